@@ -17,6 +17,11 @@ struct Case {
   std::string items_unit;       // what `items` counts ("triangles", "points", ...)
   std::function<double()> run;  // one repetition; returns the number of items processed
   int repeats = 5;
+  /// Run once after the timed repetitions, untimed: measures the last result (errors, counts)
+  /// and reports them with report_figure().
+  std::function<void()> check = nullptr;
+  /// Run before each repetition, untimed: prepares the input (a fresh copy to modify).
+  std::function<void()> setup = nullptr;
 };
 
 std::vector<Case>& registry();

@@ -9,6 +9,9 @@
 #include "core/samples/samples.h"
 
 namespace polylab::bench {
+
+const HalfedgeMesh& bumpy_sphere();  // simplification_bench.cpp
+
 namespace {
 
 // A torus of 1000 x 500 quads split into 1,000,000 triangles (500,000 vertices).
@@ -50,6 +53,7 @@ const Registrar write({"io.write_ply_binary_1M", "triangles", [] {
 int write_inputs(const std::string& folder) {
   write_file_bytes(folder + "/torus_1M.ply", ply_bytes());
   write_file_bytes(folder + "/torus_1M.obj", obj_bytes());
+  write_file_bytes(folder + "/bumpy_1.3M.ply", write_ply(to_soup(bumpy_sphere()), true));
   return 0;
 }
 

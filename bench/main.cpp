@@ -33,10 +33,12 @@ int main(int argc, char** argv) {
     std::map<std::string, double> figures;
     current_figures = &figures;
     for (int r = 0; r < c.repeats; ++r) {
+      if (c.setup) c.setup();
       const double t0 = now_ms();
       items = c.run();
       times.push_back(now_ms() - t0);
     }
+    if (c.check) c.check();
     current_figures = nullptr;
     std::sort(times.begin(), times.end());
     std::printf(

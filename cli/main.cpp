@@ -182,9 +182,14 @@ int command_run(const std::vector<std::string>& args) {
 
   Loaded loaded = load_input(files[0]);
   Model model{std::move(loaded.mesh), loaded.repairs};
-  // Other models named by parameters (reference, target) are loaded on demand and kept.
+  // Other models named by parameters (reference, target): "original" is the input as loaded,
+  // "previous" the model before the current step; anything else is loaded on demand and kept.
+  const Model original = model;
+  Model previous = model;
   std::map<std::string, std::unique_ptr<Model>> others;
   ModelResolver resolver = [&](const std::string& name) -> const Model& {
+    if (name == "original") return original;
+    if (name == "previous") return previous;
     auto& slot = others[name];
     if (!slot) {
       Loaded other = load_input(name);
@@ -202,6 +207,7 @@ int command_run(const std::vector<std::string>& args) {
             std::fprintf(stderr, "\r%s: %-40s %3d%%", name.c_str(), stage.c_str(), int(f * 100));
         },
         nullptr, std::chrono::milliseconds(100));
+    previous = model;
     const OpResult r = run_operation(model, *steps[k].op, values[k], progress, &resolver);
     if (show) std::fprintf(stderr, "\r%s: done in %.2f s%40s\n", name.c_str(), r.seconds, "");
     std::string key = name;

@@ -5,6 +5,7 @@ import { spawnSync } from 'node:child_process';
 import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { meshoptimizerSimplify } from './bench_peers.mjs';
 import { buildNative, buildWasm, nativeDir, root, wasmDir } from './build.mjs';
 
 const filter = process.argv[2] ?? '';
@@ -104,12 +105,15 @@ const rows = native.map((n) => {
 });
 
 let browser;
-if ('io.read_ply_binary_1M'.includes(filter) || filter === '') {
-  const inputs = mkdtempSync(join(tmpdir(), 'polylab-inputs-'));
-  spawnSync(join(nativeDir, 'polylab_bench'), ['--write', inputs], { stdio: 'inherit' });
-  browser = await browserLoad(join(inputs, 'torus_1M.ply'));
-  rmSync(inputs, { recursive: true, force: true });
+let peers = [];
+const inputs = mkdtempSync(join(tmpdir(), 'polylab-inputs-'));
+spawnSync(join(nativeDir, 'polylab_bench'), ['--write', inputs], { stdio: 'inherit' });
+if ('io.read_ply_binary_1M'.includes(filter) || filter === '') browser = await browserLoad(join(inputs, 'torus_1M.ply'));
+if ('simplify.qem'.includes(filter) || filter.startsWith('simplify') || filter === '') {
+  // The same input file as polylab_bench's simplify cases, errors measured by the same code.
+  peers = await meshoptimizerSimplify(join(inputs, 'bumpy_1.3M.ply'), [0.1, 0.01], join(nativeDir, 'polylab'), inputs);
 }
+rmSync(inputs, { recursive: true, force: true });
 
 const fmt = (v, d = 1) => (v === undefined ? '–' : v.toFixed(d));
 const lines = [
@@ -117,10 +121,21 @@ const lines = [
   '|---|---|---:|---:|---:|---:|',
   ...rows.map((r) => `| ${r.case} | ${(r.items / 1e6).toFixed(2)}M ${r.unit} | ${fmt(r.native_ms)} | ${fmt(r.wasm_ms)} | ${fmt(r.ratio, 2)} | ${fmt(r.wasm_ms ? r.items / r.wasm_ms / 1e3 : undefined, 2)} |`),
 ];
+if (peers.length > 0) {
+  const pct = (v) => (v === undefined ? '–' : v.toExponential(2));
+  lines.push('', 'Simplification of the 1.3M-triangle bumpy sphere, side by side (error: fraction of the bbox diagonal, symmetric):', '',
+    '| method | faces | ms | Hausdorff | RMS |', '|---|---:|---:|---:|---:|');
+  for (const r of rows.filter((x) => x.case.startsWith('simplify.qem'))) {
+    for (const [where, ms, f] of [['native', r.native_ms, r.figures.native], ['wasm', r.wasm_ms, r.figures.wasm]]) {
+      if (f) lines.push(`| Polylab ${r.case.replace('simplify.', '')} (${where}) | ${f.faces} | ${fmt(ms)} | ${pct(f.hausdorff_ratio)} | ${pct(f.rms_ratio)} |`);
+    }
+  }
+  for (const p of peers) lines.push(`| ${p.case} (npm, wasm) | ${p.faces} | ${fmt(p.ms)} | ${pct(p.hausdorff_ratio)} | ${pct(p.rms_ratio)} |`);
+}
 if (browser !== undefined) {
   lines.push('', `Browser (Chromium, SwiftShader): 1M-triangle binary PLY from file input to first frame: ${browser.loadMs.toFixed(0)} ms (median of 3).`);
   lines.push(`Browser, mesh.fill_holes on two 900-edge holes: longest gap between progress reports ${browser.progressGapMs.toFixed(0)} ms; cancel to model back ${browser.cancelMs.toFixed(0)} ms (worst of 3).`);
 }
 console.log('\n' + lines.join('\n'));
 mkdirSync(join(root, 'bench', 'results'), { recursive: true });
-writeFileSync(join(root, 'bench', 'results', 'latest.json'), JSON.stringify({ date: new Date().toISOString(), rows, browser }, null, 2));
+writeFileSync(join(root, 'bench', 'results', 'latest.json'), JSON.stringify({ date: new Date().toISOString(), rows, peers, browser }, null, 2));

@@ -11,6 +11,7 @@
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
 
+#include <map>
 #include <new>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -133,11 +134,13 @@ class Mesh {
   }
 
   Mesh* clone() const { return new Mesh(model_.mesh, model_.repairs); }
+  const Model& model() const { return model_; }
 
   /// Runs a registered operation atomically. `params` is a JSON object; `progress(fraction,
   /// stage)` is called at most every 50 ms and cancels the run by returning true. Returns JSON
   /// {figures, fields: [{name, location}], seconds}.
-  std::string run(const std::string& name, const std::string& params, val progress_callback) {
+  std::string run(const std::string& name, const std::string& params, val progress_callback,
+                  val references) {
     return guarded([&] {
       const Operation& op = registry().get(name);
       nlohmann::json json_params;
@@ -155,7 +158,23 @@ class Mesh {
           },
           nullptr, std::chrono::milliseconds(50));
       self = &progress;
-      const OpResult r = run_operation(model_, op, values, progress);
+      // Other models the parameters name: built-in samples, or the meshes the caller passes
+      // (JavaScript object name -> Mesh, such as the page's "original" and "previous").
+      std::map<std::string, Model> samples;
+      ModelResolver resolver = [&](const std::string& other) -> const Model& {
+        if (other.rfind("sample:", 0) == 0) {
+          auto it = samples.find(other);
+          if (it == samples.end())
+            it = samples.emplace(other, Model{make_sample(other.substr(7)), {}}).first;
+          return it->second;
+        }
+        if (!references.isUndefined() && !references.isNull() &&
+            references.hasOwnProperty(other.c_str()))
+          return references[other].as<Mesh*>(emscripten::allow_raw_pointers())->model();
+        throw InputError("there is no model '" + other +
+                         "' to use here; use original, previous or sample:NAME");
+      };
+      const OpResult r = run_operation(model_, op, values, progress, &resolver);
       nlohmann::ordered_json out;
       out["figures"] = r.figures;
       out["fields"] = nlohmann::ordered_json::array();

@@ -178,10 +178,28 @@ bool is_collapse_ok(const HalfedgeMesh& m, HalfedgeId h) {
   if (vl.is_valid() && vl == vr) return false;
   if (m.is_boundary(v0) && m.is_boundary(v1) && !m.is_boundary(h) && !m.is_boundary(o))
     return false;
-  // Common neighbours of v0 and v1 must be the apexes of the triangles on h.
+  // Common neighbours of v0 and v1 must be the apexes of the triangles on h. v1's one-ring
+  // is gathered once into a small array (valences are small), so this is O(valence^2) over
+  // contiguous memory rather than a halfedge walk per neighbour.
+  VertexId ring[64];
+  size_t ring_size = 0;
+  bool ring_complete = true;
+  for (VertexId w : m.vertices(v1)) {
+    if (ring_size == 64) {
+      ring_complete = false;
+      break;
+    }
+    ring[ring_size++] = w;
+  }
   for (VertexId w : m.vertices(v0)) {
     if (w == v1 || w == vl || w == vr) continue;
-    if (m.find_halfedge(w, v1).is_valid()) return false;
+    bool common = false;
+    if (ring_complete) {
+      for (size_t i = 0; i < ring_size && !common; ++i) common = ring[i] == w;
+    } else {
+      common = m.find_halfedge(w, v1).is_valid();
+    }
+    if (common) return false;
   }
   // No face other than those on h may contain both ends (it would use a vertex twice).
   const FaceId fh = m.face(h), fo = m.face(o);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 namespace polylab {
 
@@ -77,6 +78,7 @@ const Registry& registry() {
     register_mesh_operations(r);
     register_curvature_operations(r);
     register_smoothing_operations(r);
+    register_simplification_operations(r);
     return r;
   }();
   return instance;
@@ -136,7 +138,13 @@ OpResult run_operation(Model& model, const Operation& operation, const ParamValu
   OpResult result;
   result.figures = std::move(context.figures);
   result.fields = context.fields();
-  for (const FieldInfo& f : result.fields) result.figures[f.name] = field_summary(work.mesh, f);
+  for (const FieldInfo& f : result.fields) {
+    // A field's summary is reported under the field's name; a scalar figure of that name
+    // would be silently overwritten, so the operation must name them apart.
+    if (result.figures.contains(f.name))
+      throw std::logic_error(operation.name + ": figure and field share the name " + f.name);
+    result.figures[f.name] = field_summary(work.mesh, f);
+  }
   result.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   model = std::move(work);

@@ -114,5 +114,6 @@ nlohmann::ordered_json operations_json();
 void register_mesh_operations(Registry& registry);
 void register_curvature_operations(Registry& registry);
 void register_smoothing_operations(Registry& registry);
+void register_simplification_operations(Registry& registry);
 
 }  // namespace polylab

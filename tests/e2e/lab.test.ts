@@ -150,6 +150,34 @@ describe('curvature and smoothing', () => {
   });
 });
 
+describe('simplification and measures', () => {
+  it('simplifies the bunny, measures the distance to the original, and the link reproduces both', async () => {
+    const page = await openPage(inject('baseUrl'));
+    expect(await stat(page, 'faces')).toBe('3,674');
+    await runFromPanel(page, 'simplify.qem', { target_ratio: '0.1' });
+    expect(await stat(page, 'faces')).toBe('366');
+    const before = await runs(page);
+    await page.selectOption('[data-testid="op-select"]', 'measure.distance');
+    expect(await page.locator('[data-testid="param-reference"] option').allTextContents()).toEqual(
+      expect.arrayContaining(['original', 'previous', 'sample:bunny']));
+    await page.selectOption('[data-testid="param-reference"]', 'original');
+    await page.click('[data-testid="op-run"]');
+    await page.waitForFunction((n) => window.polylabApp.runs > n, before, { timeout: 60_000 });
+    const hausdorff = Number(await page.locator('[data-testid="figures"] [data-figure="hausdorff_ratio"]').textContent());
+    expect(hausdorff).toBeGreaterThan(0.005);
+    expect(hausdorff).toBeLessThan(0.015);
+    expect(await page.locator('[data-testid="field-select"]').inputValue()).toBe('distance');
+    expect(page.url()).toContain('reference');
+
+    const again = await openPage(page.url());
+    await again.waitForFunction(() => window.polylabApp.runs >= 2, null, { timeout: 60_000 });
+    expect(await stat(again, 'faces')).toBe('366');
+    expect(Number(await again.locator('[data-testid="figures"] [data-figure="hausdorff_ratio"]').textContent())).toBe(hausdorff);
+    await again.close();
+    await page.close();
+  });
+});
+
 describe('cancel', () => {
   for (const [mode, url] of [['shared flag (isolated page)', 'baseUrl'], ['worker restart (static host, sub-path)', 'subpathUrl']] as const) {
     it(`stops a long operation and leaves the model unchanged: ${mode}`, async () => {

@@ -151,3 +151,31 @@ TEST(Cli, RunRefusesBadOperationsAndParameters) {
   EXPECT_EQ(run_cli("run mesh.fill_holes sample:points-cube " + out).status, 1);
   EXPECT_EQ(std::fopen(out.c_str(), "rb"), nullptr);
 }
+
+// A second model passed as a parameter: a file, a sample, or the pipeline's own input.
+TEST(Cli, ReferenceModelsForDistances) {
+  const std::string simplified = temp_path("bunny10.ply");
+  Result r =
+      run_cli("run simplify.qem sample:bunny " + simplified + " --param target_ratio=0.1 --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["faces_after"], 366);
+  r = run_cli("run measure.distance " + simplified + " --param reference=sample:bunny --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto from_sample = nlohmann::json::parse(r.out);
+  EXPECT_GT(from_sample["hausdorff_ratio"].get<double>(), 0.001);
+  EXPECT_LT(from_sample["hausdorff_ratio"].get<double>(), 0.015);
+  EXPECT_EQ(from_sample["distance"]["count"], 185) << "a per-vertex field on the simplified mesh";
+  const std::string bunny = temp_path("bunny.ply");
+  ASSERT_EQ(run_cli("convert sample:bunny " + bunny).status, 0);
+  r = run_cli("run measure.distance " + simplified + " --param reference=" + bunny + " --json");
+  EXPECT_EQ(nlohmann::json::parse(r.out)["hausdorff_ratio"], from_sample["hausdorff_ratio"]);
+  r = run_cli(
+      "run simplify.qem --param target_ratio=0.1 --then measure.distance --param "
+      "reference=original sample:bunny --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["measure.distance"]["hausdorff_ratio"],
+            from_sample["hausdorff_ratio"]);
+  r = run_cli("run measure.distance sample:bunny --param reference=/nonexistent/file.ply");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("/nonexistent/file.ply"), std::string::npos) << r.out;
+}

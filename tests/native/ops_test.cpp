@@ -194,3 +194,18 @@ TEST(RunOperation, ProgressRisesMonotonicallyToOne) {
   }
   EXPECT_EQ(seen.back(), 1.0);
 }
+
+TEST(RunOperation, EveryOperationRunsWithItsDefaults) {
+  // Catches an operation whose figures and fields share a name, or whose defaults are invalid.
+  const Model sphere{make_icosphere(1.0, 3), {}};
+  const Model cloud{make_sample("points-sphere"), {}};
+  const ModelResolver resolver = [&](const std::string&) -> const Model& { return sphere; };
+  for (const Operation& op : registry().all()) {
+    Model model = op.input == InputKind::PointCloud ? cloud : sphere;
+    nlohmann::json params = nlohmann::json::object();
+    for (const ParamSpec& p : op.params)
+      if (p.type == ParamType::Model) params[p.name] = "original";
+    Progress progress;
+    EXPECT_NO_THROW(run_operation(model, op, op.parse(params), progress, &resolver)) << op.name;
+  }
+}

@@ -136,6 +136,31 @@ describe('Polylab API in Node', () => {
     await m.dispose();
   });
 
+  it('simplifies, remeshes and measures against another model from a script', async () => {
+    const bunny = await Polylab.load('sample:bunny');
+    const small = await Polylab.load('sample:bunny');
+    const r = await small.run('simplify.qem', { target_ratio: 0.1 });
+    expect(r.figures.faces_after).toBe(366);
+    // A Model as the reference, or the same sample by name: the same figures.
+    const byModel = await small.run('measure.distance', { reference: bunny });
+    const bySample = await small.run('measure.distance', { reference: 'sample:bunny' });
+    expect(byModel.figures.hausdorff_ratio).toBe(bySample.figures.hausdorff_ratio);
+    expect(byModel.figures.hausdorff_ratio as number).toBeLessThan(0.015);
+    expect((await small.field('distance')).length).toBe(small.stats().vertices);
+    await expect(small.run('measure.distance', { reference: 'sample:nothing' })).rejects.toThrow(/nothing/);
+    expect(small.stats().faces).toBe(366); // a failed run changes nothing
+
+    const remeshed = await bunny.run('remesh.isotropic', { edge_length_ratio: 0.02, feature_angle: 0 });
+    expect(remeshed.figures.mean_edge_length as number).toBeGreaterThan(0.9 * (remeshed.figures.target_edge_length as number));
+    expect(remeshed.figures.mean_edge_length as number).toBeLessThan(1.1 * (remeshed.figures.target_edge_length as number));
+    const quality = await bunny.run('measure.quality');
+    expect(quality.figures.min_angle as number).toBeGreaterThan(20);
+    expect((quality.figures.valence_histogram as number[]).length).toBe(13);
+    const flips = await bunny.run('optimize.flips', { energy: 'valence' });
+    expect(flips.figures.energy_after as number).toBeLessThanOrEqual(flips.figures.energy_before as number);
+    for (const m of [bunny, small]) await m.dispose();
+  });
+
   it('lists the operations with their schemas', async () => {
     const ops = await Polylab.operations();
     const fill = ops.find((o) => o.name === 'mesh.fill_holes')!;

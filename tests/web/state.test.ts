@@ -107,6 +107,7 @@ describe('history', () => {
     for (let i = 0; i < 10; ++i) h.push(entry(`step ${i}`, 300));
     expect(h.bytes).toBeLessThanOrEqual(1000);
     expect(h.all.length).toBe(3);
+    expect(h.all[0].label).toBe('open'); // the opened model stays, for "original"
     expect(h.current?.label).toBe('step 9');
     const g = new History({ maxEntries: 21, maxBytes: 1e9 });
     g.reset(entry('open'));

@@ -52,8 +52,12 @@ export interface ModelLike {
   readonly name: string;
   /** Statistics: vertices, faces, components, genus, bounding box, fields, ... */
   stats(): MeshStats;
-  /** Runs an operation from the registry (see Polylab.operations()) on this model. */
-  run(operation: string, params?: Record<string, ParamValue>, options?: RunCallOptions): Promise<RunInfo>;
+  /**
+   * Runs an operation from the registry (see Polylab.operations()) on this model. A parameter
+   * that names another model (the reference of measure.distance) takes a sample name
+   * ('sample:bunny') or another Model of the same Polylab.
+   */
+  run(operation: string, params?: Record<string, ParamValue | ModelLike>, options?: RunCallOptions): Promise<RunInfo>;
   /** Flat arrays for rendering (positions, normals, triangles, edges). */
   toArrays(): MeshArrays;
   /** Values of a scalar field, one per vertex or per face. */
@@ -81,10 +85,23 @@ export class Model implements ModelLike {
     return this.loaded.stats;
   }
 
-  async run(operation: string, params: Record<string, ParamValue> = {}, options: RunCallOptions = {}): Promise<RunInfo> {
+  async run(operation: string, params: Record<string, ParamValue | ModelLike> = {}, options: RunCallOptions = {}): Promise<RunInfo> {
     this.check();
-    const runOptions: RunOptions = { onProgress: options.onProgress, signal: options.signal };
-    const result = await this.engine.run(this.loaded.model, operation, params, runOptions);
+    const values: Record<string, ParamValue> = {};
+    const references: Record<string, Uint8Array> = {};
+    for (const [key, value] of Object.entries(params)) {
+      if (!(value instanceof Model)) {
+        values[key] = value as ParamValue;
+        continue;
+      }
+      if (value.engine !== this.engine) throw new PolylabError(`${operation}: '${key}' is a model of another Polylab instance`, 'input');
+      value.check();
+      const name = `model:${key}`;
+      references[name] = await this.engine.snapshot(value.loaded.model);
+      values[key] = name;
+    }
+    const runOptions: RunOptions = { onProgress: options.onProgress, signal: options.signal, references };
+    const result = await this.engine.run(this.loaded.model, operation, values, runOptions);
     this.loaded = result;
     return { figures: result.figures, fields: result.fields, seconds: result.seconds };
   }

@@ -100,6 +100,7 @@ export class App {
       option.title = s.description;
       select.add(option);
     }
+    this.panel.modelChoices = ['original', 'previous', ...this.samples.filter((s) => !s.pointCloud).map((s) => `sample:${s.name}`)];
     this.panel.setOperations(this.operations);
     window.addEventListener('hashchange', () => {
       if (location.hash !== this.writtenHash) void this.openLink(location.hash);
@@ -191,9 +192,11 @@ export class App {
     }
     let info: RunInfo | null = null;
     const ok = await this.task(label ?? `${operation}…`, true, async (signal) => {
+      const references = this.references(operation, params);
       const result = await this.engine.run(current.model, operation, params, {
         signal,
         snapshot: true,
+        references,
         onProgress: (fraction, stage) => this.progress(fraction, `${label ?? operation}: ${stage}`),
       });
       const before = this.history.current!;
@@ -208,6 +211,23 @@ export class App {
       this.runs++;
     });
     return ok ? info : null;
+  }
+
+  /** Snapshots for the model parameters that name steps of the history. */
+  private references(operation: string, params: Record<string, ParamValue>): Record<string, Uint8Array> {
+    const op = this.operations.find((o) => o.name === operation);
+    const out: Record<string, Uint8Array> = {};
+    for (const p of op?.params ?? []) {
+      if (p.type !== 'model') continue;
+      const name = String(params[p.name] ?? '');
+      if (name === 'original') out.original = this.history.all[0].snapshot;
+      else if (name === 'previous') {
+        const before = this.history.all[this.history.position - 1];
+        if (!before) throw new PolylabError(`${operation}: there is no previous step to compare with`, 'input');
+        out.previous = before.snapshot;
+      }
+    }
+    return out;
   }
 
   cancel(): void {

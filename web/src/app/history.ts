@@ -79,10 +79,11 @@ export class History {
     return this.entries[i];
   }
 
+  /** Drops the oldest steps after the opened model (which "original" refers to) first. */
   private trim(): void {
-    while (this.entries.length > 1 && this.index > 0 &&
+    while (this.entries.length > 2 && this.index > 1 &&
            (this.entries.length > this.limits.maxEntries || this.bytes > this.limits.maxBytes)) {
-      this.entries.shift();
+      this.entries.splice(1, 1);
       this.index--;
     }
   }

@@ -7,6 +7,8 @@ import { validateParams } from './state';
 
 export class OperationPanel {
   private operations: OperationInfo[] = [];
+  /** Choices for parameters naming another model. */
+  modelChoices: string[] = ['original', 'previous'];
   private readers = new Map<string, () => unknown>();
   private writers = new Map<string, (v: ParamValue) => void>();
 
@@ -94,12 +96,12 @@ export class OperationPanel {
       row.classList.add('param-bool');
       this.readers.set(p.name, () => box.checked);
       this.writers.set(p.name, (v) => (box.checked = v === true));
-    } else if (p.type === 'choice') {
+    } else if (p.type === 'choice' || p.type === 'model') {
       const select = document.createElement('select');
       select.id = id;
       select.dataset.testid = id;
-      for (const c of p.choices ?? []) select.add(new Option(c, c));
-      select.value = String(p.default);
+      for (const c of p.type === 'model' ? this.modelChoices : p.choices ?? []) select.add(new Option(c, c));
+      select.value = p.type === 'model' ? this.modelChoices[0] : String(p.default);
       row.appendChild(select);
       this.readers.set(p.name, () => select.value);
       this.writers.set(p.name, (v) => (select.value = String(v)));
@@ -156,7 +158,7 @@ export class OperationPanel {
       text.id = id;
       text.dataset.testid = id;
       text.value = String(p.default);
-      text.placeholder = p.type === 'model' ? 'sample:NAME or a URL' : '';
+      text.placeholder = '';
       row.appendChild(text);
       this.readers.set(p.name, () => text.value);
       this.writers.set(p.name, (v) => (text.value = String(v)));

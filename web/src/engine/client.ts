@@ -147,7 +147,7 @@ export class WorkerEngine implements Engine {
     options.signal?.addEventListener('abort', onAbort, { once: true });
     try {
       const result = await this.send<RunResult>(
-        { kind: 'run', model: this.local(model), operation, params, options: { snapshot: true }, cancelFlag },
+        { kind: 'run', model: this.local(model), operation, params, options: { snapshot: true }, cancelFlag, references: options.references },
         false,
         options.onProgress,
       );
@@ -181,6 +181,10 @@ export class WorkerEngine implements Engine {
   async exportModel(model: number, format: FileFormat, binary = true): Promise<Uint8Array> {
     await this.restoring;
     return this.call({ kind: 'exportModel', model: this.local(model), format, binary });
+  }
+
+  async snapshot(model: number): Promise<Uint8Array> {
+    return this.call<Uint8Array>({ kind: 'snapshot', model: this.local(model) });
   }
 
   async release(model: number): Promise<void> {

@@ -36,7 +36,8 @@ function call<T>(f: () => T): T {
 export class CoreMesh {
   constructor(private handle: WasmMesh | null) {}
 
-  private get live(): WasmMesh {
+  /** @internal */
+  get live(): WasmMesh {
     if (!this.handle) throw new PolylabError('this model was already deleted', 'internal');
     return this.handle;
   }
@@ -66,9 +67,12 @@ export class CoreMesh {
   }
 
   /** Runs a registered operation on this mesh (atomically: on error or cancel it is unchanged). */
-  run(operation: string, params: Record<string, ParamValue> = {}, progress?: ProgressCallback): RunInfo {
+  run(operation: string, params: Record<string, ParamValue> = {}, progress?: ProgressCallback,
+      references: Record<string, CoreMesh> = {}): RunInfo {
     const callback = progress ? (f: number, stage: string) => progress(f, stage) === true : undefined;
-    return JSON.parse(call(() => this.live.run(operation, JSON.stringify(params), callback))) as RunInfo;
+    const others: Record<string, WasmMesh> = {};
+    for (const [name, mesh] of Object.entries(references)) others[name] = mesh.live;
+    return JSON.parse(call(() => this.live.run(operation, JSON.stringify(params), callback, others))) as RunInfo;
   }
 
   /** Values of a scalar field, one per vertex or per face. */

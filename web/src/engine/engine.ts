@@ -36,6 +36,8 @@ export interface RunOptions {
   signal?: AbortSignal;
   /** Polled while the operation runs (how a worker reads its shared cancel flag). */
   shouldCancel?: () => boolean;
+  /** Other models that model parameters may name (besides sample:NAME), as snapshots. */
+  references?: Record<string, Uint8Array>;
 }
 
 export interface LoadOptions {
@@ -55,6 +57,8 @@ export interface Engine {
   /** Sets a scalar field; returns the model's updated statistics. */
   setField(model: number, name: string, values: Float32Array | Float64Array, location: FieldLocation): Promise<MeshStats>;
   exportModel(model: number, format: FileFormat, binary?: boolean): Promise<Uint8Array>;
+  /** An exact image of the model, to pass to another run as a reference. */
+  snapshot(model: number): Promise<Uint8Array>;
   /** Frees the model's C++ object. Idempotent. */
   release(model: number): Promise<void>;
   /** Stops the engine and frees everything. */
@@ -90,10 +94,17 @@ export class LocalEngine implements Engine {
   async run(model: number, operation: string, params: Record<string, ParamValue>, options: RunOptions & LoadOptions = {}): Promise<RunResult> {
     const mesh = this.get(model);
     if (options.signal?.aborted) throw new PolylabError('cancelled', 'cancelled');
-    const info = mesh.run(operation, params, (fraction, stage) => {
-      options.onProgress?.(fraction, stage);
-      return options.signal?.aborted === true || options.shouldCancel?.() === true;
-    });
+    const references: Record<string, CoreMesh> = {};
+    let info: RunInfo;
+    try {
+      for (const [name, bytes] of Object.entries(options.references ?? {})) references[name] = this.core.meshFromSnapshot(bytes);
+      info = mesh.run(operation, params, (fraction, stage) => {
+        options.onProgress?.(fraction, stage);
+        return options.signal?.aborted === true || options.shouldCancel?.() === true;
+      }, references);
+    } finally {
+      for (const r of Object.values(references)) r.delete();
+    }
     const fieldValues: Record<string, Float32Array> = {};
     for (const f of info.fields) fieldValues[f.name] = mesh.field(f.name);
     return { ...this.describe(model, mesh, options), ...info, fieldValues };

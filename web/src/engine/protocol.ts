@@ -16,6 +16,7 @@ export type Request =
       options: LoadOptions;
       /** An Int32Array(1) over shared memory: the page stores 1 in it to cancel. */
       cancelFlag?: Int32Array;
+      references?: Record<string, Uint8Array>;
     }
   | { kind: 'field'; model: number; name: string }
   | { kind: 'vectorField'; model: number; name: string }

@@ -27,6 +27,7 @@ async function handle(engine: LocalEngine, id: number, request: Request): Promis
       const flag = request.cancelFlag;
       return engine.run(request.model, request.operation, request.params, {
         ...request.options,
+        references: request.references,
         onProgress: (fraction, stage) => scope.postMessage({ id, progress: { fraction, stage } } satisfies ResponseMessage),
         shouldCancel: flag ? () => Atomics.load(flag, 0) !== 0 : undefined,
       });

@@ -1,0 +1,156 @@
+// Registration of simplify.*, optimize.*, remesh.* and measure.* (OPERATIONS.md).
+#include <cmath>
+
+#include "core/measures/distance.h"
+#include "core/measures/quality.h"
+#include "core/mesh/measures.h"
+#include "core/ops/op_support.h"
+#include "core/ops/registry.h"
+#include "core/remeshing/edge_flips.h"
+#include "core/remeshing/isotropic_remeshing.h"
+#include "core/simplification/qem_simplification.h"
+
+namespace polylab {
+
+namespace {
+ParamSpec reference_param() {
+  return ParamSpec::model(
+      "reference",
+      "The mesh to compare with: original (as opened), previous (before the last step), "
+      "sample:NAME, or a file");
+}
+}  // namespace
+
+void register_simplification_operations(Registry& r) {
+  r.add({"simplify.qem",
+         "Quadric edge collapse (Garland-Heckbert) to a face count or an error bound",
+         InputKind::Mesh,
+         {ParamSpec::integer("target_faces", 0, 0, 100000000, "Faces to keep (0: use target_ratio)",
+                             "faces"),
+          ParamSpec::number("target_ratio", 0.1, 0.0, 1.0,
+                            "Fraction of the faces to keep (when target_faces is 0)"),
+          ParamSpec::number("max_error_ratio", 0.0, 0.0, 1.0,
+                            "Never move the surface more than this (0: no bound)",
+                            "fraction of the bbox diagonal"),
+          ParamSpec::boolean("preserve_boundary", true,
+                             "Keep boundaries in place (they only lose vertices along them)"),
+          ParamSpec::number("feature_angle", 0.0, 0.0, 180.0,
+                            "Keep edges sharper than this as features (0: none)", "degrees"),
+          ParamSpec::number("max_aspect_ratio", 0.0, 0.0, 1000.0,
+                            "Refuse collapses that make triangles thinner than this (0: no cap; 1 "
+                            "is equilateral)")},
+         [](Model& m, const ParamValues& p, OpContext& ctx) {
+           if (!m.mesh.is_triangle_mesh())
+             throw InputError("simplify.qem needs triangles; run mesh.triangulate first");
+           QemParams params;
+           const size_t faces = m.mesh.n_faces();
+           params.target_faces =
+               p.integer("target_faces") > 0
+                   ? size_t(p.integer("target_faces"))
+                   : size_t(std::llround(p.number("target_ratio") * double(faces)));
+           const double diagonal = bounding_box(m.mesh).diagonal();
+           if (p.number("max_error_ratio") > 0)
+             params.max_error = p.number("max_error_ratio") * diagonal;
+           params.preserve_boundary = p.boolean("preserve_boundary");
+           params.feature_angle = p.number("feature_angle");
+           params.max_aspect_ratio = p.number("max_aspect_ratio");
+           const QemReport report = simplify_qem(m.mesh, params, ctx.progress);
+           ctx.figures["faces_before"] = report.faces_before;
+           ctx.figures["faces_after"] = report.faces_after;
+           ctx.figures["collapses"] = report.collapses;
+           ctx.figures["max_error_ratio"] = diagonal > 0 ? report.max_error / diagonal : 0.0;
+           ctx.figures["stopped_by_error"] = report.stopped_by_error;
+         }});
+
+  r.add({"optimize.flips",
+         "Edge flips that improve the triangulation while keeping the shape",
+         InputKind::Mesh,
+         {ParamSpec::choice(
+              "energy", {"min_angle", "valence", "dihedral"}, "min_angle",
+              "min_angle: largest smallest angle (Delaunay); valence: toward 6; dihedral: "
+              "smallest squared dihedral angles"),
+          ParamSpec::number("max_deviation_ratio", 0.001, 0.0, 1.0,
+                            "A flip may move the surface at most this far from where it was",
+                            "fraction of the bbox diagonal")},
+         [](Model& m, const ParamValues& p, OpContext& ctx) {
+           if (!m.mesh.is_triangle_mesh())
+             throw InputError("optimize.flips needs triangles; run mesh.triangulate first");
+           const std::string& energy = p.text("energy");
+           FlipParams params;
+           params.energy = energy == "valence"    ? FlipEnergy::Valence
+                           : energy == "dihedral" ? FlipEnergy::Dihedral
+                                                  : FlipEnergy::MinAngle;
+           params.max_deviation = p.number("max_deviation_ratio") * bounding_box(m.mesh).diagonal();
+           const FlipReport report = optimize_flips(m.mesh, params, ctx.progress);
+           ctx.figures["flips"] = report.flips;
+           ctx.figures["energy_before"] = report.energy_before;
+           ctx.figures["energy_after"] = report.energy_after;
+         }});
+
+  r.add({"remesh.isotropic",
+         "Isotropic remeshing (Botsch-Kobbelt): even edge lengths, valence 6, on the surface",
+         InputKind::Mesh,
+         {ParamSpec::number("edge_length_ratio", 0.01, 0.0005, 0.5, "Target edge length",
+                            "fraction of the bbox diagonal"),
+          ParamSpec::integer("iterations", 10, 1, 100, "Split, collapse, flip and relax rounds"),
+          ParamSpec::number("feature_angle", 60.0, 0.0, 180.0,
+                            "Keep edges sharper than this as features (0: none)", "degrees")},
+         [](Model& m, const ParamValues& p, OpContext& ctx) {
+           if (!m.mesh.is_triangle_mesh())
+             throw InputError("remesh.isotropic needs triangles; run mesh.triangulate first");
+           IsotropicRemeshParams params;
+           params.target_edge_length =
+               p.number("edge_length_ratio") * bounding_box(m.mesh).diagonal();
+           params.iterations = int(p.integer("iterations"));
+           params.feature_angle = p.number("feature_angle");
+           const IsotropicRemeshReport report = remesh_isotropic(m.mesh, params, ctx.progress);
+           ctx.figures["target_edge_length"] = params.target_edge_length;
+           ctx.figures["mean_edge_length"] = edge_length_stats(m.mesh).mean;
+           ctx.figures["splits"] = report.splits;
+           ctx.figures["collapses"] = report.collapses;
+           ctx.figures["flips"] = report.flips;
+           ctx.figures["feature_edges"] = report.feature_edges;
+           ctx.figures["corners"] = report.corners;
+         }});
+
+  r.add({"measure.distance",
+         "Hausdorff and RMS distance to another mesh (Metro-style sampling)",
+         InputKind::Mesh,
+         {reference_param(), ParamSpec::integer("samples", 100000, 1000, 10000000,
+                                                "Points sampled on each surface", "points")},
+         [](Model& m, const ParamValues& p, OpContext& ctx) {
+           const Model& reference = ctx.model_parameter(p.text("reference"));
+           const DistanceReport d = mesh_distance(m.mesh, reference.mesh,
+                                                  {size_t(p.integer("samples")), 1}, ctx.progress);
+           const double diag = d.diagonal > 0 ? d.diagonal : 1;
+           ctx.figures["hausdorff_ratio"] = d.hausdorff / diag;
+           ctx.figures["rms_ratio"] = d.rms / diag;
+           ctx.figures["forward_hausdorff_ratio"] = d.forward.max / diag;
+           ctx.figures["forward_rms_ratio"] = d.forward.rms / diag;
+           ctx.figures["backward_hausdorff_ratio"] = d.backward.max / diag;
+           ctx.figures["backward_rms_ratio"] = d.backward.rms / diag;
+           ctx.figures["diagonal"] = d.diagonal;
+           store_vertex_field(m, ctx, "distance", d.vertex_distance);
+         }});
+
+  r.add({"measure.quality",
+         "Triangle quality (minimum angle, aspect ratio) and valence figures",
+         InputKind::Mesh,
+         {},
+         [](Model& m, const ParamValues&, OpContext& ctx) {
+           const QualityReport q = mesh_quality(m.mesh);
+           ctx.figures["min_angle"] = q.min_angle;
+           ctx.figures["mean_min_angle"] = q.mean_min_angle;
+           ctx.figures["max_aspect_ratio"] = q.max_aspect_ratio;
+           ctx.figures["degenerate_faces"] = q.degenerate_faces;
+           ctx.figures["interior_valence6"] = q.interior_valence6;
+           ctx.figures["min_angle_histogram"] = q.min_angle_histogram;
+           ctx.figures["valence_histogram"] = q.valence_histogram;
+           m.mesh.face_property<double>("f:triangle_min_angle").vector() = q.face_min_angle;
+           m.mesh.face_property<double>("f:triangle_aspect_ratio").vector() = q.face_aspect_ratio;
+           ctx.add_field("triangle_min_angle", FieldLocation::Face);
+           ctx.add_field("triangle_aspect_ratio", FieldLocation::Face);
+         }});
+}
+
+}  // namespace polylab

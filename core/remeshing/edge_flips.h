@@ -1,0 +1,55 @@
+// Mesh optimization by edge flips: each flip replaces the diagonal of two triangles by the
+// other one, changing connectivity and, off the plane, a little of the shape.
+#pragma once
+
+#include <limits>
+#include <vector>
+
+#include "core/error.h"
+#include "core/mesh/halfedge_mesh.h"
+
+namespace polylab {
+
+enum class FlipEnergy {
+  /// Maximize the smallest angle of the two triangles (Lawson's flip; in the plane it yields
+  /// the Delaunay triangulation, on a surface the intrinsic Delaunay criterion of the
+  /// triangles as they are).
+  MinAngle,
+  /// Bring valences toward 6 inside and 4 on the boundary (Botsch and Kobbelt 2004).
+  Valence,
+  /// Minimize the sum of squared dihedral angles (between face normals) over the edges of
+  /// the two triangles: edges align with the directions of least curvature (Dyn, Hormann,
+  /// Kim and Levin 2001).
+  Dihedral,
+};
+
+struct FlipParams {
+  FlipEnergy energy = FlipEnergy::MinAngle;
+  /// A flip is only taken when its new triangles stay within this distance (model units) of
+  /// the surface as it was before optimization (infinity: no bound).
+  double max_deviation = std::numeric_limits<double>::infinity();
+  /// Edges never to flip (indexed by EdgeId; empty: none), e.g. sharp features.
+  const std::vector<uint8_t>* locked_edges = nullptr;
+  size_t max_flips = 0;  // 0: up to 50 flips per edge, a guard that is never reached in practice
+};
+
+struct FlipReport {
+  size_t flips = 0;
+  double energy_before = 0, energy_after = 0;  // min angle (degrees), sum of |valence - target|,
+                                               // or sum of squared dihedral angles
+};
+
+/// Flips greedily from a work queue until no flip improves the energy locally. Each energy
+/// strictly improves with every flip, so it terminates. A flip is refused if the new edge
+/// exists already, if a new triangle is degenerate or folds over (its normal turns more than
+/// 90 degrees from the old ones), or if it leaves the deviation bound. Triangle meshes only
+/// (InputError otherwise). O(n) flips in practice, O(log n) each with a deviation bound.
+FlipReport optimize_flips(HalfedgeMesh& mesh, const FlipParams& params, Progress& progress);
+
+/// |valence + change - target| of a vertex, the target being 6 inside and 4 on the boundary.
+int valence_deviation(const HalfedgeMesh& mesh, VertexId v, int change = 0);
+
+/// The energy the flips optimize, over the whole mesh (what FlipReport reports).
+double flip_energy(const HalfedgeMesh& mesh, FlipEnergy energy);
+
+}  // namespace polylab

@@ -1,0 +1,325 @@
+#include "core/remeshing/isotropic_remeshing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "core/mesh/measures.h"
+#include "core/mesh/operators.h"
+#include "core/remeshing/edge_flips.h"
+#include "core/spatial/triangle_bvh.h"
+
+namespace polylab {
+
+namespace {
+
+class Remesher {
+ public:
+  Remesher(HalfedgeMesh& mesh, const IsotropicRemeshParams& params, IsotropicRemeshReport& report)
+      : m_(mesh),
+        p_(params),
+        r_(report),
+        high_(4.0 / 3.0 * params.target_edge_length),
+        low_(0.8 * params.target_edge_length) {
+    efeature_ = m_.edge_property<uint8_t>("e:remesh_feature", 0);
+    vfeature_ = m_.vertex_property<uint8_t>("v:remesh_feature", 0);
+    vlocked_ = m_.vertex_property<uint8_t>("v:remesh_locked", 0);
+    detect_features();
+    if (p_.project) {
+      surface_ = std::make_unique<TriangleBvh>(m_);
+      std::vector<std::array<Vec3, 3>> segments;
+      for (EdgeId e : m_.edges())
+        if (efeature_[e]) {
+          const Vec3 &a = m_.position(m_.vertex(e, 0)), &b = m_.position(m_.vertex(e, 1));
+          segments.push_back({a, b, b});
+        }
+      if (!segments.empty()) features_ = std::make_unique<TriangleBvh>(segments);
+    }
+  }
+  ~Remesher() {
+    m_.remove_edge_property("e:remesh_feature");
+    m_.remove_vertex_property("v:remesh_feature");
+    m_.remove_vertex_property("v:remesh_locked");
+  }
+
+  void run(Progress& progress) {
+    const double n = std::max(1, p_.iterations);
+    for (int it = 0; it < p_.iterations; ++it) {
+      // Each of the four steps gets a quarter of the iteration's share of the bar.
+      auto stage = [&](int k, const char* what) {
+        progress.set_range((it + 0.25 * k) / n, (it + 0.25 * (k + 1)) / n);
+        progress.step(0, what);
+      };
+      stage(0, "splitting long edges");
+      split_long_edges();
+      stage(1, "collapsing short edges");
+      collapse_short_edges(progress);
+      stage(2, "flipping toward valence 6");
+      equalize_valences(progress);
+      collapse_irregular_pairs();
+      equalize_valences(progress);
+      stage(3, "relaxing and projecting");
+      tangential_relaxation(progress);
+      adapt_length_bounds();
+    }
+    progress.set_range(0, 1);
+    m_.garbage_collection();
+  }
+
+ private:
+  // Boundary edges and edges sharper than the feature angle; corners where a feature line
+  // ends, branches, or turns sharply.
+  void detect_features() {
+    const double cos_feature = std::cos(p_.feature_angle * M_PI / 180);
+    for (EdgeId e : m_.edges()) {
+      bool feature = m_.is_boundary(e);
+      if (!feature && p_.feature_angle > 0)
+        feature = face_normal(m_, m_.face(e, 0)).dot(face_normal(m_, m_.face(e, 1))) < cos_feature;
+      if (!feature) continue;
+      efeature_[e] = 1;
+      vfeature_[m_.vertex(e, 0)] = vfeature_[m_.vertex(e, 1)] = 1;
+      ++r_.feature_edges;
+    }
+    for (VertexId v : m_.vertices()) {
+      if (!vfeature_[v]) continue;
+      VertexId ends[2];
+      int count = 0;
+      for (HalfedgeId h : m_.halfedges(v))
+        if (efeature_[m_.edge(h)]) {
+          if (count < 2) ends[count] = m_.to_vertex(h);
+          ++count;
+        }
+      bool corner = count != 2;
+      if (!corner && p_.feature_angle > 0) {
+        const Vec3 in = m_.position(v) - m_.position(ends[0]),
+                   out = m_.position(ends[1]) - m_.position(v);
+        corner = in.dot(out) < cos_feature * in.norm() * out.norm();
+      }
+      if (corner) {
+        vlocked_[v] = 1;
+        ++r_.corners;
+      }
+    }
+  }
+
+  void split_long_edges() {
+    for (int pass = 0; pass < 10; ++pass) {
+      size_t splits = 0;
+      const size_t edges = m_.edges_size();
+      for (size_t i = 0; i < edges; ++i) {
+        const EdgeId e(static_cast<uint32_t>(i));
+        if (m_.is_deleted(e) || !(edge_length(m_, e) > high_)) continue;
+        const HalfedgeId h = m_.halfedge(e, 0);
+        const VertexId b = m_.to_vertex(h);
+        const bool feature = efeature_[e] != 0;
+        const VertexId v =
+            split_edge(m_, e, 0.5 * (m_.position(m_.from_vertex(h)) + m_.position(b)));
+        vlocked_[v] = 0;
+        vfeature_[v] = feature;
+        // split_edge leaves e from the old start to v; the other half runs from v to b, and
+        // the edges across the faces are new and not features.
+        for (HalfedgeId g : m_.halfedges(v))
+          efeature_[m_.edge(g)] = feature && (m_.edge(g) == e || m_.to_vertex(g) == b);
+        ++splits;
+      }
+      r_.splits += splits;
+      if (splits == 0) break;
+    }
+  }
+
+  // Whether from(h) may go into to(h): it is free to move there, the link condition holds,
+  // no edge at to(h) becomes long, and no face turns over.
+  bool collapse_allowed(HalfedgeId h) const {
+    const VertexId v0 = m_.from_vertex(h), v1 = m_.to_vertex(h);
+    if (vlocked_[v0]) return false;
+    if (vfeature_[v0] && !efeature_[m_.edge(h)])
+      return false;  // features only slide along themselves
+    if (!is_collapse_ok(m_, h)) return false;
+    const Vec3& target = m_.position(v1);
+    for (HalfedgeId g : m_.halfedges(v0)) {
+      const VertexId w = m_.to_vertex(g);
+      if (w != v1 && (m_.position(w) - target).squaredNorm() > high_ * high_) return false;
+      const FaceId f = m_.face(g);
+      if (!f.is_valid() || f == m_.face(h) || f == m_.face(m_.opposite(h))) continue;
+      const Vec3 &p1 = m_.position(m_.to_vertex(g)), &p2 = m_.position(m_.to_vertex(m_.next(g)));
+      const Vec3 before = (p1 - m_.position(v0)).cross(p2 - m_.position(v0)),
+                 after = (p1 - target).cross(p2 - target);
+      if (!(before.dot(after) > 0)) return false;
+    }
+    return true;
+  }
+
+  void collapse_short_edges(Progress& progress) {
+    for (int pass = 0; pass < 10; ++pass) {
+      size_t collapses = 0;
+      for (size_t i = 0; i < m_.edges_size(); ++i) {
+        if ((i & 0xFFFF) == 0)
+          progress.step((pass + double(i) / double(m_.edges_size())) / 10,
+                        "collapsing short edges");
+        const EdgeId e(static_cast<uint32_t>(i));
+        if (m_.is_deleted(e) || !(edge_length(m_, e) < low_)) continue;
+        HalfedgeId h01 = m_.halfedge(e, 0), h10 = m_.halfedge(e, 1);
+        bool ok01 = collapse_allowed(h01), ok10 = collapse_allowed(h10);
+        if (!ok01 && !ok10) continue;
+        // Remove the vertex of lower valence (Botsch and Kobbelt).
+        HalfedgeId h =
+            ok01 && (!ok10 || m_.valence(m_.from_vertex(h01)) <= m_.valence(m_.from_vertex(h10)))
+                ? h01
+                : h10;
+        // The collapse deletes edge(prev(h)) and edge(next(opposite(h))); a feature there
+        // passes to the edge of the same triangle that stays.
+        if (!m_.is_boundary(h) && efeature_[m_.edge(m_.prev(h))])
+          efeature_[m_.edge(m_.next(h))] = 1;
+        const HalfedgeId o = m_.opposite(h);
+        if (!m_.is_boundary(o) && efeature_[m_.edge(m_.next(o))])
+          efeature_[m_.edge(m_.prev(o))] = 1;
+        collapse(m_, h);
+        ++collapses;
+      }
+      r_.collapses += collapses;
+      if (collapses == 0) break;
+    }
+  }
+
+  // The split and collapse bounds leave the mean edge length anywhere between 4/5 and 4/3 of
+  // the target; scaling them by target / mean after each iteration steers the mean to it.
+  void adapt_length_bounds() {
+    double sum = 0;
+    size_t count = 0;
+    for (EdgeId e : m_.edges()) {
+      sum += edge_length(m_, e);
+      ++count;
+    }
+    if (count == 0 || !(sum > 0)) return;
+    const double scale = std::clamp(p_.target_edge_length * double(count) / sum, 0.9, 1.1);
+    high_ *= scale;
+    low_ *= scale;
+  }
+
+  // Collapses (to the midpoint) edges whose removal lowers the valence energy: two valence-5
+  // ends next to valence-7 apexes are a pair of dislocations that no flip can remove.
+  void collapse_irregular_pairs() {
+    size_t collapses = 0;
+    for (size_t i = 0; i < m_.edges_size(); ++i) {
+      const EdgeId e(static_cast<uint32_t>(i));
+      if (m_.is_deleted(e) || m_.is_boundary(e) || efeature_[e]) continue;
+      const HalfedgeId h = m_.halfedge(e, 0), o = m_.halfedge(e, 1);
+      const VertexId a = m_.from_vertex(h), b = m_.to_vertex(h);
+      if (vfeature_[a] || vfeature_[b] || m_.is_boundary(a) || m_.is_boundary(b)) continue;
+      const VertexId c = m_.to_vertex(m_.next(h)), d = m_.to_vertex(m_.next(o));
+      const int before = valence_deviation(m_, a) + valence_deviation(m_, b) +
+                         valence_deviation(m_, c) + valence_deviation(m_, d);
+      // The merged vertex keeps the neighbours of both ends but a, b, c, d counted once.
+      const int after = std::abs(int(m_.valence(a) + m_.valence(b)) - 4 - 6) +
+                        valence_deviation(m_, c, -1) + valence_deviation(m_, d, -1);
+      if (after >= before) continue;
+      const Vec3 mid = 0.5 * (m_.position(a) + m_.position(b));
+      const Vec3 old_b = m_.position(b);
+      m_.position(b) = mid;
+      const bool ok = collapse_allowed(h);
+      if (!ok) {
+        m_.position(b) = old_b;
+        continue;
+      }
+      collapse(m_, h);
+      ++collapses;
+    }
+    r_.collapses += collapses;
+  }
+
+  void equalize_valences(Progress& progress) {
+    FlipParams flips;
+    flips.energy = FlipEnergy::Valence;
+    flips.locked_edges = &efeature_.vector();
+    // Without garbage collection the mesh may hold deleted edges; flips skip them.
+    r_.flips += optimize_flips(m_, flips, progress).flips;
+  }
+
+  // Uniform Laplacian relaxation restricted to the tangent plane (Botsch and Kobbelt), then
+  // projection onto the input: free vertices onto its surface, feature vertices onto its
+  // feature lines.
+  void tangential_relaxation(Progress& progress) {
+    const std::vector<Vec3> normals = vertex_normals(m_, NormalWeighting::Area);
+    std::vector<Vec3> moved(m_.vertices_size());
+    for (VertexId v : m_.vertices()) {
+      if ((v.idx() & 0x3FFF) == 0)
+        progress.step(double(v.idx()) / double(m_.vertices_size()), "relaxing and projecting");
+      const Vec3& p = m_.position(v);
+      moved[v.idx()] = p;
+      if (vlocked_[v] || m_.is_isolated(v)) continue;
+      Vec3 target = Vec3::Zero();
+      if (vfeature_[v]) {
+        // Toward the midpoint of its two feature neighbours, along the line through them.
+        Vec3 ends[2];
+        int count = 0;
+        for (HalfedgeId h : m_.halfedges(v))
+          if (efeature_[m_.edge(h)] && count < 2) ends[count++] = m_.position(m_.to_vertex(h));
+        if (count != 2) continue;
+        const Vec3 t = (ends[1] - ends[0]).normalized();
+        const Vec3 u = 0.5 * (ends[0] + ends[1]) - p;
+        target = p + t * t.dot(u);
+      } else {
+        double weight = 0;
+        for (VertexId w : m_.vertices(v)) {
+          target += m_.position(w);
+          weight += 1;
+        }
+        if (!(weight > 0)) continue;
+        const Vec3 u = target / weight - p;
+        const Vec3& n = normals[v.idx()];
+        target = p + u - n * n.dot(u);
+      }
+      if (p_.project) {
+        const TriangleBvh* onto = vfeature_[v] && features_ ? features_.get() : surface_.get();
+        target = onto->closest(target).point;
+      }
+      moved[v.idx()] = target;
+    }
+    for (VertexId v : m_.vertices()) m_.position(v) = moved[v.idx()];
+  }
+
+  HalfedgeMesh& m_;
+  const IsotropicRemeshParams& p_;
+  IsotropicRemeshReport& r_;
+  double high_, low_;
+  EdgeProperty<uint8_t> efeature_;
+  VertexProperty<uint8_t> vfeature_, vlocked_;
+  std::unique_ptr<TriangleBvh> surface_, features_;
+};
+
+}  // namespace
+
+IsotropicRemeshReport remesh_isotropic(HalfedgeMesh& mesh, const IsotropicRemeshParams& params,
+                                       Progress& progress) {
+  if (!(params.target_edge_length > 0) || !std::isfinite(params.target_edge_length))
+    throw InputError("the target edge length must be a positive number");
+  if (params.iterations < 0) throw InputError("the number of iterations must not be negative");
+  if (params.feature_angle < 0 || params.feature_angle > 180)
+    throw InputError("the feature angle must be in [0, 180]");
+  mesh.garbage_collection();
+  if (mesh.n_faces() == 0) throw InputError("remeshing needs a mesh with faces");
+  if (!mesh.is_triangle_mesh())
+    throw InputError("remeshing needs triangles; run mesh.triangulate first");
+  const double diagonal = bounding_box(mesh).diagonal();
+  // Each face becomes about (area / (sqrt(3)/4 L^2)) triangles: refuse what would not fit
+  // in memory rather than run out of it.
+  const double expected =
+      2.31 * surface_area(mesh) / (params.target_edge_length * params.target_edge_length);
+  if (expected > 5e7)
+    throw InputError("the target edge length " + std::to_string(params.target_edge_length) +
+                     " would make about " + std::to_string(size_t(expected)) +
+                     " triangles (diagonal " + std::to_string(diagonal) + "); choose a longer one");
+  const bool had_normals = mesh.has_vertex_property("v:normal");
+  for (const char* name : {"v:color", "v:texcoord"})
+    if (mesh.has_vertex_property(name)) mesh.remove_vertex_property(name);
+  if (mesh.get_halfedge_property<Vec2>("h:texcoord")) mesh.remove_halfedge_property("h:texcoord");
+  IsotropicRemeshReport report;
+  {
+    Remesher remesher(mesh, params, report);
+    remesher.run(progress);
+  }
+  if (had_normals) compute_vertex_normals(mesh);
+  return report;
+}
+
+}  // namespace polylab

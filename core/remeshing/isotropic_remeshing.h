@@ -1,0 +1,40 @@
+// Isotropic remeshing (Botsch and Kobbelt 2004, "A remeshing approach to multiresolution
+// modeling"): equal edge lengths, valence 6, near-equilateral triangles, on the input surface.
+#pragma once
+
+#include "core/error.h"
+#include "core/mesh/halfedge_mesh.h"
+
+namespace polylab {
+
+struct IsotropicRemeshParams {
+  double target_edge_length = 0;  // model units; must be positive
+  int iterations = 10;
+  /// Edges whose faces meet at more than this angle (degrees) are sharp features: they stay
+  /// edges of the result, remeshed along themselves. Feature and boundary vertices where the
+  /// line turns by more than this are corners and never move. 0: no features (boundaries
+  /// are still kept, but their corners may be rounded).
+  double feature_angle = 60;
+  /// Project the vertices back onto the input surface (and feature lines) after each
+  /// relaxation; without it the surface slowly shrinks where it is curved.
+  bool project = true;
+};
+
+struct IsotropicRemeshReport {
+  size_t splits = 0, collapses = 0, flips = 0;
+  size_t feature_edges = 0;  // of the input, boundaries included
+  size_t corners = 0;        // vertices held fixed
+};
+
+/// Each iteration: split edges longer than 4/3 of the target at their midpoint, collapse edges
+/// shorter than 4/5 of it (unless that makes an edge longer than 4/3, breaks the link
+/// condition or flips a face), flip edges toward valence 6 (4 on boundaries), move vertices
+/// toward the centroid of their neighbours within the tangent plane (feature vertices along
+/// their feature line), and project onto the input through a BVH. Boundaries and features
+/// keep their place. Triangle meshes only (InputError otherwise). O(n log n) per iteration.
+/// Vertex normals are recomputed if the mesh had them; other attributes (colours, UVs) do not
+/// survive new vertices and are removed.
+IsotropicRemeshReport remesh_isotropic(HalfedgeMesh& mesh, const IsotropicRemeshParams& params,
+                                       Progress& progress);
+
+}  // namespace polylab

@@ -1,0 +1,46 @@
+// Quadric error simplification (Garland and Heckbert 1997): edges collapse in order of the
+// squared distance of their optimal vertex to the planes of the faces merged into it.
+#pragma once
+
+#include <limits>
+
+#include "core/error.h"
+#include "core/mesh/halfedge_mesh.h"
+
+namespace polylab {
+
+struct QemParams {
+  size_t target_faces = 0;  // stop at this many faces (0: only the error bound stops)
+  /// Stop before the first collapse whose vertex would be farther than this (model units)
+  /// from the planes of the original faces merged into it. The bound is conservative: it is
+  /// the root of the sum of squared plane distances, which no single distance exceeds.
+  double max_error = std::numeric_limits<double>::infinity();
+  /// Constraint quadrics (planes through each boundary edge, perpendicular to its face) keep
+  /// boundaries where they are; boundary vertices then only slide along their boundary.
+  bool preserve_boundary = true;
+  /// Edges whose faces meet at more than this angle (degrees; 0: none) are kept as sharp
+  /// features with the same constraint quadrics.
+  double feature_angle = 0;
+  /// Refuse collapses that leave a triangle with circumradius / (2 inradius) above this
+  /// (0: no cap). 1 is equilateral; a cap of about 10-20 keeps slivers out.
+  double max_aspect_ratio = 0;
+};
+
+struct QemReport {
+  size_t faces_before = 0, faces_after = 0;
+  size_t collapses = 0;
+  double max_error = 0;  // the largest error bound of a collapse that was made (model units)
+  bool stopped_by_error = false;
+};
+
+/// Simplifies a triangle mesh in place (polygon meshes: throws InputError; triangulate first).
+/// Every collapse passes the link condition (topology: genus, boundaries and manifoldness are
+/// kept) and a normal-flip test on all changed faces. The optimal position solves the quadric's
+/// 3x3 system regularized toward the edge midpoint, so singular quadrics (flat regions,
+/// straight creases) place the vertex near the edge instead of far away. Vertex
+/// normals, colours and texture coordinates (per vertex, or per corner with seams kept) are
+/// interpolated along each collapsed edge. An indexed heap (keys updated in place) makes it
+/// O(n log n). Leaves deleted elements for garbage_collection().
+QemReport simplify_qem(HalfedgeMesh& mesh, const QemParams& params, Progress& progress);
+
+}  // namespace polylab

@@ -1,0 +1,152 @@
+#include "core/spatial/triangle_bvh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+#include "core/geometry/closest_point.h"
+
+namespace polylab {
+
+namespace {
+constexpr uint32_t kLeafSize = 4;
+
+double box_distance2(const Eigen::Vector3d& p, const Eigen::Vector3d& lo,
+                     const Eigen::Vector3d& hi) {
+  const Eigen::Vector3d d = (lo - p).cwiseMax(p - hi).cwiseMax(0.0);
+  return d.squaredNorm();
+}
+}  // namespace
+
+TriangleBvh::TriangleBvh(const HalfedgeMesh& mesh) {
+  for (FaceId f : mesh.faces()) {
+    const HalfedgeId h0 = mesh.halfedge(f);
+    const Vec3& a = mesh.position(mesh.from_vertex(h0));
+    for (HalfedgeId h = mesh.next(h0); mesh.next(h) != h0; h = mesh.next(h)) {
+      triangles_.push_back(
+          {a, mesh.position(mesh.from_vertex(h)), mesh.position(mesh.to_vertex(h))});
+      face_of_.push_back(f.idx());
+    }
+  }
+  build_nodes();
+}
+
+TriangleBvh::TriangleBvh(const std::vector<std::array<Vec3, 3>>& triangles) {
+  triangles_.reserve(triangles.size());
+  for (const auto& t : triangles) {
+    face_of_.push_back(uint32_t(triangles_.size()));
+    triangles_.push_back({t[0], t[1], t[2]});
+  }
+  build_nodes();
+}
+
+void TriangleBvh::build_nodes() {
+  if (triangles_.empty()) return;
+  nodes_.reserve(2 * triangles_.size() / kLeafSize + 2);
+  nodes_.push_back({});
+  build(0, 0, uint32_t(triangles_.size()), 0);
+}
+
+void TriangleBvh::build(uint32_t node, uint32_t first, uint32_t count, int depth) {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  Eigen::Vector3d clo = lo, chi = hi;  // bounds of the centroids, to choose the split axis
+  for (uint32_t i = first; i < first + count; ++i) {
+    const Triangle& t = triangles_[i];
+    lo = lo.cwiseMin(t.a).cwiseMin(t.b).cwiseMin(t.c);
+    hi = hi.cwiseMax(t.a).cwiseMax(t.b).cwiseMax(t.c);
+    const Vec3 c = (t.a + t.b + t.c) / 3;
+    clo = clo.cwiseMin(c);
+    chi = chi.cwiseMax(c);
+  }
+  nodes_[node].min = lo;
+  nodes_[node].max = hi;
+  if (count <= kLeafSize || depth > 60) {
+    nodes_[node].left_or_first = first;
+    nodes_[node].count = count;
+    return;
+  }
+  // Median split on the longest axis of the centroids: balanced, so queries are O(log n).
+  int axis = 0;
+  (chi - clo).maxCoeff(&axis);
+  const uint32_t mid = first + count / 2;
+  auto centroid = [axis](const Triangle& t) { return t.a[axis] + t.b[axis] + t.c[axis]; };
+  // Keep face_of_ in step with triangles_ by sorting indices, then permuting both.
+  std::vector<uint32_t> order(count);
+  for (uint32_t i = 0; i < count; ++i) order[i] = first + i;
+  std::nth_element(
+      order.begin(), order.begin() + (mid - first), order.end(),
+      [&](uint32_t x, uint32_t y) { return centroid(triangles_[x]) < centroid(triangles_[y]); });
+  std::vector<Triangle> tris(count);
+  std::vector<uint32_t> faces(count);
+  for (uint32_t i = 0; i < count; ++i) {
+    tris[i] = triangles_[order[i]];
+    faces[i] = face_of_[order[i]];
+  }
+  std::copy(tris.begin(), tris.end(), triangles_.begin() + first);
+  std::copy(faces.begin(), faces.end(), face_of_.begin() + first);
+  const uint32_t left = uint32_t(nodes_.size());
+  nodes_.push_back({});
+  nodes_.push_back({});
+  nodes_[node].left_or_first = left;
+  nodes_[node].count = 0;
+  build(left, first, mid - first, depth + 1);
+  build(left + 1, mid, first + count - mid, depth + 1);
+}
+
+TriangleBvh::Hit TriangleBvh::closest(const Vec3& p) const {
+  return closest_within(p, std::numeric_limits<double>::infinity());
+}
+
+TriangleBvh::Hit TriangleBvh::closest_within(const Vec3& p, double max_distance) const {
+  if (triangles_.empty()) throw InputError("there is no surface to find a closest point on");
+  Hit best;
+  best.distance = std::numeric_limits<double>::infinity();
+  double best2 = max_distance * max_distance;
+  uint32_t stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& n = nodes_[stack[--top]];
+    if (box_distance2(p, n.min, n.max) >= best2) continue;
+    if (n.count > 0) {
+      for (uint32_t i = n.left_or_first; i < n.left_or_first + n.count; ++i) {
+        const Triangle& t = triangles_[i];
+        const Vec3 q = closest_point_on_triangle(p, t.a, t.b, t.c);
+        const double d2 = (q - p).squaredNorm();
+        if (d2 < best2) {
+          best2 = d2;
+          best.point = q;
+          best.triangle = i;
+        }
+      }
+    } else {
+      // Visit the nearer child first so the bound tightens early.
+      const uint32_t l = n.left_or_first, r = l + 1;
+      const double dl = box_distance2(p, nodes_[l].min, nodes_[l].max);
+      const double dr = box_distance2(p, nodes_[r].min, nodes_[r].max);
+      if (dl < dr) {
+        stack[top++] = r;
+        stack[top++] = l;
+      } else {
+        stack[top++] = l;
+        stack[top++] = r;
+      }
+    }
+  }
+  if (best.triangle != UINT32_MAX) best.distance = std::sqrt(best2);
+  return best;
+}
+
+Vec3 TriangleBvh::barycentric(uint32_t triangle, const Vec3& p) const {
+  const Triangle& t = triangles_[triangle];
+  const Vec3 v0 = t.b - t.a, v1 = t.c - t.a, v2 = p - t.a;
+  const double d00 = v0.dot(v0), d01 = v0.dot(v1), d11 = v1.dot(v1), d20 = v2.dot(v0),
+               d21 = v2.dot(v1);
+  const double denom = d00 * d11 - d01 * d01;
+  if (!(std::abs(denom) > 0)) return Vec3(1, 0, 0);
+  const double v = (d11 * d20 - d01 * d21) / denom, w = (d00 * d21 - d01 * d20) / denom;
+  return Vec3(1 - v - w, v, w);
+}
+
+}  // namespace polylab

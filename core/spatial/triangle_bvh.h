@@ -1,0 +1,57 @@
+// A bounding-volume hierarchy over triangles for closest-point queries: the surface a remesher
+// projects onto, and the reference a distance measure samples against.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "core/mesh/halfedge_mesh.h"
+
+namespace polylab {
+
+class TriangleBvh {
+ public:
+  /// Indexes the triangles of a mesh (polygons are fan-triangulated). The BVH keeps its own
+  /// copy of the geometry, so the mesh may change afterwards. O(n log n) to build.
+  explicit TriangleBvh(const HalfedgeMesh& mesh);
+  /// Indexes free triangles (a, b, c); face(i) is then i. Degenerate ones are allowed: a
+  /// segment (a, b, b) makes a BVH of polylines (the feature lines a remesher keeps).
+  explicit TriangleBvh(const std::vector<std::array<Vec3, 3>>& triangles);
+
+  struct Hit {
+    Vec3 point = Vec3::Zero();
+    double distance = 0;
+    uint32_t triangle = UINT32_MAX;  // index into triangles(); face() gives the mesh face
+  };
+
+  /// The closest point of the surface to p. O(log n) expected. Throws on an empty BVH.
+  Hit closest(const Vec3& p) const;
+
+  /// The closest point, searching only within `max_distance` (faster when the answer is near);
+  /// distance = infinity when nothing is that close.
+  Hit closest_within(const Vec3& p, double max_distance) const;
+
+  size_t size() const { return triangles_.size(); }
+  FaceId face(uint32_t triangle) const { return FaceId(face_of_[triangle]); }
+  /// Barycentric coordinates of a point on triangle t (for interpolating attributes).
+  Vec3 barycentric(uint32_t triangle, const Vec3& p) const;
+
+ private:
+  struct Triangle {
+    Vec3 a, b, c;
+  };
+  struct Node {
+    Eigen::Vector3d min = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero();
+    uint32_t left_or_first = 0;  // child index (internal) or first triangle (leaf)
+    uint32_t count = 0;          // 0 for internal nodes
+  };
+  void build_nodes();
+  void build(uint32_t node, uint32_t first, uint32_t count, int depth);
+
+  std::vector<Triangle> triangles_;
+  std::vector<uint32_t> face_of_;
+  std::vector<Node> nodes_;
+};
+
+}  // namespace polylab

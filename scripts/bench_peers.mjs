@@ -1,0 +1,77 @@
+// The npm peers that issues name, measured in the same run as Polylab on the same input files,
+// with their errors measured by the same code as Polylab's (`polylab run measure.distance`).
+import { spawnSync } from 'node:child_process';
+import { readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { performance } from 'node:perf_hooks';
+
+// Reads the binary PLY that `polylab_bench --write` makes (double x y z; uchar-int triangles).
+export function readTrianglePly(file) {
+  const bytes = readFileSync(file);
+  const end = bytes.indexOf('end_header\n') + 'end_header\n'.length;
+  const header = bytes.subarray(0, end).toString('latin1');
+  const vertices = Number(/element vertex (\d+)/.exec(header)[1]);
+  const faces = Number(/element face (\d+)/.exec(header)[1]);
+  if (!/property double x\nproperty double y\nproperty double z\nelement face/.test(header)) {
+    throw new Error(`${file}: not the layout polylab_bench writes`);
+  }
+  const view = new DataView(bytes.buffer, bytes.byteOffset + end);
+  const positions = new Float32Array(3 * vertices);
+  for (let i = 0; i < 3 * vertices; ++i) positions[i] = view.getFloat64(8 * i, true);
+  const indices = new Uint32Array(3 * faces);
+  let at = 24 * vertices;
+  for (let f = 0; f < faces; ++f, at += 13) {
+    if (view.getUint8(at) !== 3) throw new Error(`${file}: face ${f} is not a triangle`);
+    for (let k = 0; k < 3; ++k) indices[3 * f + k] = view.getInt32(at + 1 + 4 * k, true);
+  }
+  return { positions, indices };
+}
+
+function writeObj(file, positions, indices) {
+  const lines = [];
+  for (let i = 0; i < positions.length; i += 3) lines.push(`v ${positions[i]} ${positions[i + 1]} ${positions[i + 2]}`);
+  for (let i = 0; i < indices.length; i += 3) lines.push(`f ${indices[i] + 1} ${indices[i + 1] + 1} ${indices[i + 2] + 1}`);
+  writeFileSync(file, lines.join('\n') + '\n');
+}
+
+// Symmetric Hausdorff and RMS distance (fractions of the diagonal) through the native CLI.
+export function measureDistance(cli, file, reference, samples = 200000) {
+  const r = spawnSync(cli, ['run', 'measure.distance', file, '--param', `reference=${reference}`, '--param', `samples=${samples}`, '--json'], { encoding: 'utf8' });
+  if (r.status !== 0) throw new Error(`measure.distance failed: ${r.stderr}`);
+  const figures = JSON.parse(r.stdout);
+  return { hausdorff_ratio: figures.hausdorff_ratio, rms_ratio: figures.rms_ratio };
+}
+
+// meshoptimizer's simplifier (npm, WebAssembly) on the benchmark mesh to each ratio: `simplify`
+// keeps vertices where they are (what three.js's SimplifyModifier runs), `simplifyWithUpdate`
+// also moves them to better places.
+export async function meshoptimizerSimplify(input, ratios, cli, scratch) {
+  const { MeshoptSimplifier } = await import('meshoptimizer');
+  await MeshoptSimplifier.ready;
+  const mesh = readTrianglePly(input);
+  const rows = [];
+  for (const ratio of ratios) {
+    const target = 3 * Math.floor((ratio * mesh.indices.length) / 3);
+    for (const method of ['simplify', 'simplifyWithUpdate']) {
+      const times = [];
+      let result;
+      for (let repeat = 0; repeat < 3; ++repeat) {
+        const indices = mesh.indices.slice();
+        const positions = mesh.positions.slice();
+        const t0 = performance.now();
+        if (method === 'simplify') {
+          result = { indices: MeshoptSimplifier.simplify(indices, positions, 3, target, 1.0)[0], positions };
+        } else {
+          const [count] = MeshoptSimplifier.simplifyWithUpdate(indices, positions, 3, new Float32Array(0), 0, [], null, target, 1.0);
+          result = { indices: indices.subarray(0, count), positions };
+        }
+        times.push(performance.now() - t0);
+      }
+      times.sort((a, b) => a - b);
+      const out = join(scratch, `meshopt_${method}_${ratio}.obj`);
+      writeObj(out, result.positions, result.indices);
+      rows.push({ case: `meshoptimizer.${method}_${ratio * 100}pct`, ms: times[1], faces: result.indices.length / 3, ...measureDistance(cli, out, input) });
+    }
+  }
+  return rows;
+}

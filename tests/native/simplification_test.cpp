@@ -1,0 +1,222 @@
+// Quadric simplification with measured figures: error against the input, topology kept,
+// boundaries in place, planar regions down to two triangles, attributes carried along.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/measures/distance.h"
+#include "core/measures/quality.h"
+#include "core/mesh/measures.h"
+#include "core/mesh/topology.h"
+#include "core/samples/samples.h"
+#include "core/simplification/qem_simplification.h"
+#include "test_util.h"
+
+using namespace polylab;
+
+namespace {
+
+Progress quiet;
+
+QemReport simplify(HalfedgeMesh& m, size_t target_faces, double max_error = INFINITY) {
+  QemParams p;
+  p.target_faces = target_faces;
+  p.max_error = max_error;
+  const QemReport r = simplify_qem(m, p, quiet);
+  m.garbage_collection();
+  return r;
+}
+
+// The largest distance from any point of polyline loops `from` (sampled) to polyline loops `to`.
+double boundary_distance(const HalfedgeMesh& from, const HalfedgeMesh& to) {
+  std::vector<std::pair<Vec3, Vec3>> segments;
+  for (const auto& loop : boundary_loops(to))
+    for (HalfedgeId h : loop)
+      segments.push_back({to.position(to.from_vertex(h)), to.position(to.to_vertex(h))});
+  double worst = 0;
+  for (const auto& loop : boundary_loops(from))
+    for (HalfedgeId h : loop)
+      for (double t = 0; t <= 1; t += 0.1) {
+        const Vec3 x =
+            (1 - t) * from.position(from.from_vertex(h)) + t * from.position(from.to_vertex(h));
+        double best = INFINITY;
+        for (const auto& [a, b] : segments) {
+          const Vec3 d = b - a;
+          const double s = std::clamp((x - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+          best = std::min(best, (a + s * d - x).norm());
+        }
+        worst = std::max(worst, best);
+      }
+  return worst;
+}
+
+}  // namespace
+
+// The npm bunny has 3,674 triangles, so 10% leaves 367: the aim of 1% of the diagonal
+// is not reached at this resolution (we measure 1.37%; meshoptimizer's simplifier gives 1.97%
+// on the same input), so the bound here is 1.5%.
+TEST(Qem, BunnyToTenPercentStaysClose) {
+  const HalfedgeMesh bunny = make_bunny();
+  HalfedgeMesh m = bunny;
+  const size_t target = bunny.n_faces() / 10;
+  const QemReport r = simplify(m, target);
+  // Interior collapses remove two faces: an odd target is missed by one.
+  EXPECT_LE(target - m.n_faces(), 1u);
+  EXPECT_EQ(r.faces_after, m.n_faces());
+  EXPECT_MESH_VALID(m);
+  EXPECT_EQ(boundary_loops(m).size(), boundary_loops(bunny).size());
+  EXPECT_EQ(genus(m), genus(bunny));
+  const DistanceReport d = mesh_distance(m, bunny, {200000, 1}, quiet);
+  EXPECT_LT(d.hausdorff / d.diagonal, 0.015);
+  EXPECT_LT(d.rms / d.diagonal, 0.003);
+}
+
+TEST(Qem, ClosedMeshesKeepTopologyAtOnePercent) {
+  for (const HalfedgeMesh& input : {make_icosphere(1.0, 5), make_torus(1.0, 0.4, 96, 48)}) {
+    HalfedgeMesh m = input;
+    const size_t target = input.n_faces() / 100;
+    simplify(m, target);
+    EXPECT_LE(m.n_faces(), target + 1);
+    EXPECT_MESH_VALID(m);
+    EXPECT_TRUE(boundary_loops(m).empty());
+    EXPECT_EQ(genus(m), genus(input));
+    EXPECT_EQ(connected_components(m).count, 1u);
+    EXPECT_EQ(mesh_quality(m).degenerate_faces, 0u);
+  }
+}
+
+// An open height field: with an error bound, the boundary may lose vertices but every point of
+// the old boundary stays within the bound of the new one, and the new one lies on the old.
+TEST(Qem, BoundaryPreservedWithinErrorBound) {
+  HalfedgeMesh input = make_grid(40, 40);
+  for (Vec3& p : input.positions()) p.z() = 0.1 * std::sin(3 * p.x()) * std::cos(2 * p.y());
+  HalfedgeMesh m = input;
+  const double bound = 0.002;
+  const QemReport r = simplify(m, 0, bound);
+  EXPECT_TRUE(r.stopped_by_error);
+  EXPECT_LT(m.n_faces(), input.n_faces() / 5);
+  EXPECT_MESH_VALID(m);
+  ASSERT_EQ(boundary_loops(m).size(), 1u);
+  EXPECT_LT(boundary_distance(input, m), bound);
+  EXPECT_LT(boundary_distance(m, input), bound);
+  const DistanceReport d = mesh_distance(m, input, {100000, 1}, quiet);
+  EXPECT_LT(d.hausdorff, 2 * bound);
+}
+
+TEST(Qem, PlanarRegionsBecomeTwoTrianglesEach) {
+  HalfedgeMesh grid = make_grid(20, 20, 2.0, 1.0);
+  simplify(grid, 0, 1e-6);
+  EXPECT_EQ(grid.n_faces(), 2u);
+  EXPECT_EQ(grid.n_vertices(), 4u);
+  EXPECT_NEAR(surface_area(grid), 2.0, 1e-12);
+
+  HalfedgeMesh cube = make_cube(2.0, 16);
+  simplify(cube, 0, 1e-6);
+  EXPECT_EQ(cube.n_faces(), 12u);
+  EXPECT_EQ(cube.n_vertices(), 8u);
+  EXPECT_NEAR(enclosed_volume(cube), 8.0, 1e-9);
+  EXPECT_MESH_VALID(cube);
+}
+
+// Normals and colours follow the surface; corner UVs across a seam stay on their side of it.
+TEST(Qem, AttributesAreCarriedAlong) {
+  HalfedgeMesh m = make_icosphere(1.0, 5);
+  auto normal = m.vertex_property<Vec3>("v:normal");
+  auto color = m.vertex_property<Eigen::Vector3f>("v:color");
+  for (VertexId v : m.vertices()) {
+    normal[v] = m.position(v).normalized();
+    color[v] = (0.5 * (m.position(v) + Vec3::Ones())).cast<float>();
+  }
+  simplify(m, m.n_faces() / 20);
+  normal = m.get_vertex_property<Vec3>("v:normal");
+  color = m.get_vertex_property<Eigen::Vector3f>("v:color");
+  double worst_normal = 0, worst_color = 0;
+  for (VertexId v : m.vertices()) {
+    const Vec3 p = m.position(v).normalized();
+    worst_normal = std::max(worst_normal, std::acos(std::min(1.0, normal[v].dot(p))) * 180 / M_PI);
+    worst_color =
+        std::max(worst_color, (color[v].cast<double>() - 0.5 * (p + Vec3::Ones())).norm());
+  }
+  EXPECT_LT(worst_normal, 3.0);
+  EXPECT_LT(worst_color, 0.03);
+
+  // A cylinder unrolled: u = angle / 2 pi, cut along angle 0 (u is 0 on one side, 1 on the other).
+  HalfedgeMesh tube = make_cylinder(1.0, 2.0, 64, 32);
+  auto angle_u = [](const Vec3& p) {
+    return std::atan2(p.y(), p.x()) / (2 * M_PI) + (p.y() < 0 ? 1.0 : 0.0);
+  };
+  auto expected_uv = [&](const HalfedgeMesh& t, HalfedgeId h) {
+    const Vec3 p = t.position(t.to_vertex(h));
+    double u = angle_u(p);
+    if (angle_u(face_centroid(t, t.face(h))) > 0.5 && u < 0.25) u += 1;  // the far side of the seam
+    return Vec2(u, p.z() / 2);
+  };
+  auto uv = tube.halfedge_property<Vec2>("h:texcoord");
+  for (FaceId f : tube.faces())
+    for (HalfedgeId h : tube.halfedges(f)) uv[h] = expected_uv(tube, h);
+  simplify(tube, tube.n_faces() / 5);
+  uv = tube.get_halfedge_property<Vec2>("h:texcoord");
+  double worst_uv = 0;
+  for (FaceId f : tube.faces())
+    for (HalfedgeId h : tube.halfedges(f))
+      worst_uv = std::max(worst_uv, (uv[h] - expected_uv(tube, h)).norm());
+  EXPECT_LT(worst_uv, 0.02);
+}
+
+TEST(Qem, AspectRatioCapKeepsSliversOut) {
+  HalfedgeMesh input = make_icosphere(1.0, 5);
+  for (Vec3& p : input.positions()) p *= 1 + 0.2 * std::sin(5 * p.x()) * std::sin(4 * p.y());
+  HalfedgeMesh capped = input;
+  QemParams p;
+  p.target_faces = input.n_faces() / 20;
+  p.max_aspect_ratio = 8;
+  simplify_qem(capped, p, quiet);
+  capped.garbage_collection();
+  EXPECT_LE(mesh_quality(capped).max_aspect_ratio, 8.0);
+}
+
+TEST(Qem, BadInputIsRefusedAndLeavesTheMesh) {
+  HalfedgeMesh quads = make_grid(4, 4, 1.0, 1.0, true);
+  const size_t faces = quads.n_faces();
+  try {
+    simplify(quads, 4);
+    FAIL() << "quads accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("triangulate"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(quads.n_faces(), faces);
+  HalfedgeMesh tri = make_grid(4, 4);
+  QemParams p;
+  p.max_error = -1;
+  EXPECT_THROW(simplify_qem(tri, p, quiet), InputError);
+}
+
+TEST(Distance, IdenticalAndOffsetSurfaces) {
+  const HalfedgeMesh sphere = make_icosphere(1.0, 4);
+  const DistanceReport same = mesh_distance(sphere, sphere, {20000, 1}, quiet);
+  EXPECT_LT(same.hausdorff, 1e-12);
+  EXPECT_LT(same.rms, 1e-12);
+  // A copy scaled by 1.01: every face plane moves out by 1% of its distance to the centre
+  // (0.9990 to 1 for this sphere), so distances lie in [0.00999, 0.01].
+  HalfedgeMesh bigger = sphere;
+  for (Vec3& p : bigger.positions()) p *= 1.01;
+  const DistanceReport d = mesh_distance(bigger, sphere, {20000, 1}, quiet);
+  EXPECT_NEAR(d.hausdorff, 0.01, 2e-5);
+  EXPECT_NEAR(d.rms, 0.01, 2e-5);
+  EXPECT_NEAR(d.forward.max, d.backward.max, 2e-5);
+  for (VertexId v : bigger.vertices()) EXPECT_NEAR(d.vertex_distance[v.idx()], 0.01, 2e-5);
+  EXPECT_THROW(mesh_distance(sample_surface(sphere, {100, false, 1}), sphere, {}, quiet),
+               InputError);
+}
+
+TEST(Quality, RightTrianglesAndIcosphereValences) {
+  const QualityReport grid = mesh_quality(make_grid(10, 10));
+  EXPECT_NEAR(grid.min_angle, 45.0, 1e-9);
+  EXPECT_NEAR(grid.max_aspect_ratio, (std::sqrt(2.0) / 2) / (2 - std::sqrt(2.0)), 1e-9);
+  EXPECT_EQ(grid.min_angle_histogram[7], 200u);  // the 42-48 degree bin
+  const HalfedgeMesh ico = make_icosphere(1.0, 3);
+  const QualityReport q = mesh_quality(ico);
+  EXPECT_EQ(q.valence_histogram[5], 12u);
+  EXPECT_EQ(q.valence_histogram[6], ico.n_vertices() - 12);
+  EXPECT_NEAR(q.interior_valence6, double(ico.n_vertices() - 12) / double(ico.n_vertices()), 1e-12);
+}
