@@ -67,6 +67,8 @@ class Progress {
     range_begin_ = begin;
     range_end_ = end;
   }
+  double range_begin() const { return range_begin_; }
+  double range_end() const { return range_end_; }
 
  private:
   void step_slow(double fraction, const char* stage) {

@@ -115,11 +115,13 @@ if ('simplify.qem'.includes(filter) || filter.startsWith('simplify') || filter =
 }
 rmSync(inputs, { recursive: true, force: true });
 
+// A case's reported figures, compactly: "flipped 0, angle_distortion_mean 0.0123".
+const figureText = (f) => Object.entries(f ?? {}).map(([k, v]) => `${k} ${Number(v.toPrecision(3))}`).join(', ');
 const fmt = (v, d = 1) => (v === undefined ? '–' : v.toFixed(d));
 const lines = [
-  '| case | size | native ms | wasm ms | wasm/native | wasm Mitems/s |',
-  '|---|---|---:|---:|---:|---:|',
-  ...rows.map((r) => `| ${r.case} | ${(r.items / 1e6).toFixed(2)}M ${r.unit} | ${fmt(r.native_ms)} | ${fmt(r.wasm_ms)} | ${fmt(r.ratio, 2)} | ${fmt(r.wasm_ms ? r.items / r.wasm_ms / 1e3 : undefined, 2)} |`),
+  '| case | size | native ms | wasm ms | wasm/native | wasm Mitems/s | figures (wasm) |',
+  '|---|---|---:|---:|---:|---:|---|',
+  ...rows.map((r) => `| ${r.case} | ${(r.items / 1e6).toFixed(2)}M ${r.unit} | ${fmt(r.native_ms)} | ${fmt(r.wasm_ms)} | ${fmt(r.ratio, 2)} | ${fmt(r.wasm_ms ? r.items / r.wasm_ms / 1e3 : undefined, 2)} | ${figureText(r.figures.wasm ?? r.figures.native)} |`),
 ];
 if (peers.length > 0) {
   const pct = (v) => (v === undefined ? '–' : v.toExponential(2));

@@ -8,6 +8,8 @@
 //   triangles      Uint32Array, 3 vertex indices per triangle (polygons triangulated for display)
 //   triangleFaces  Uint32Array, for each triangle the face it belongs to
 //   edges          Uint32Array, 2 vertex indices per edge (the polygon edges, for wireframes)
+//   uvs            Float32Array, 2 per display-triangle corner (6 per triangle); empty without UVs
+//   seams          Uint32Array, 2 vertex indices per texture-seam edge
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
 
@@ -24,6 +26,7 @@
 #include "core/mesh/stats.h"
 #include "core/mesh/triangulate.h"
 #include "core/ops/registry.h"
+#include "core/parametrization/atlas.h"
 #include "core/samples/samples.h"
 
 using emscripten::val;
@@ -311,8 +314,14 @@ class Mesh {
       val out = val::object();
       out.set("triangles", to_typed_array(triangles, "Uint32Array"));
       out.set("faces", to_typed_array(faces, "Uint32Array"));
+      out.set("uvs", to_typed_array(corner_uvs(), "Float32Array"));
       return out;
     });
+  }
+
+  /// Texture seams: 2 vertex indices per edge where the corner UVs differ across it.
+  val seams() const {
+    return guarded([&] { return to_typed_array(uv_seam_edges(model_.mesh), "Uint32Array"); });
   }
 
   val edges() const {
@@ -335,6 +344,25 @@ class Mesh {
   }
 
  private:
+  // UVs of every display-triangle corner (6 floats per triangle), empty without UVs. Polygon
+  // meshes show per-vertex UVs only (their display triangles have no corners of their own).
+  std::vector<float> corner_uvs() const {
+    const HalfedgeMesh& mesh = model_.mesh;
+    const auto htex = mesh.get_halfedge_property<Vec2>("h:texcoord");
+    const auto vtex = mesh.get_vertex_property<Vec2>("v:texcoord");
+    std::vector<float> out;
+    if (mesh.is_triangle_mesh() && (htex || vtex)) {
+      out.reserve(6 * mesh.n_faces());
+      for (FaceId f : mesh.faces())
+        for (HalfedgeId h : mesh.halfedges(f)) {
+          const Vec2 t = htex ? htex[h] : vtex[mesh.to_vertex(h)];
+          out.push_back(float(t.x()));
+          out.push_back(float(t.y()));
+        }
+    }
+    return out;
+  }
+
   Model model_;
 };
 
@@ -369,6 +397,7 @@ EMSCRIPTEN_BINDINGS(polylab) {
       .function("colors", &Mesh::colors)
       .function("triangulation", &Mesh::triangulation)
       .function("edges", &Mesh::edges)
+      .function("seams", &Mesh::seams)
       .function("exportBytes", &Mesh::export_bytes);
   function("samplesJson", &samples_json);
   function(

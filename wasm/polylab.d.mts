@@ -9,7 +9,9 @@ export interface WasmMesh {
   positions(): Float32Array;
   normals(): Float32Array;
   colors(): Float32Array;
-  triangulation(): { triangles: Uint32Array; faces: Uint32Array };
+  triangulation(): { triangles: Uint32Array; faces: Uint32Array; uvs: Float32Array };
+  /** Texture seams: 2 vertex indices per edge where the corner UVs differ across it. */
+  seams(): Uint32Array;
   edges(): Uint32Array;
   exportBytes(format: string, binary: boolean): Uint8Array;
   /** Runs an operation; params is a JSON object; progress returns true to cancel. Returns JSON. */

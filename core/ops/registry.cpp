@@ -79,6 +79,7 @@ const Registry& registry() {
     register_curvature_operations(r);
     register_smoothing_operations(r);
     register_simplification_operations(r);
+    register_parametrization_operations(r);
     return r;
   }();
   return instance;

@@ -115,5 +115,6 @@ void register_mesh_operations(Registry& registry);
 void register_curvature_operations(Registry& registry);
 void register_smoothing_operations(Registry& registry);
 void register_simplification_operations(Registry& registry);
+void register_parametrization_operations(Registry& registry);
 
 }  // namespace polylab

@@ -178,6 +178,53 @@ describe('simplification and measures', () => {
   });
 });
 
+describe('parametrization', () => {
+  it('flattens the torus: UV layout, checker and seams, an OBJ with vt, and a link that reproduces it', async () => {
+    const page = await openPage(inject('baseUrl'));
+    const loads = await page.evaluate(() => window.polylabApp.loads);
+    await page.selectOption('[data-testid="sample-select"]', 'torus');
+    await page.waitForFunction((n) => window.polylabApp.loads > n, loads);
+    expect(await page.locator('[data-testid="uv-toggle"]').isDisabled()).toBe(true);
+    await runFromPanel(page, 'param.lscm');
+    const figure = (name: string) => page.locator(`[data-testid="figures"] [data-figure="${name}"]`).textContent();
+    expect(await figure('flipped_triangles')).toBe('0');
+    expect(Number(await figure('seam_edges'))).toBeGreaterThan(0);
+    await expect.poll(() => page.locator('[data-testid="uv-panel"]').isVisible()).toBe(true);
+    expect(await page.locator('[data-testid="uv-note"]').textContent()).toMatch(/9,216 triangles · \d+ seam edges$/);
+    expect(await page.locator('[data-testid="checker-toggle"]').isChecked()).toBe(true);
+    // The layout is drawn: many pixels differ from the panel's background.
+    const drawn = await page.evaluate(() => {
+      const c = document.querySelector<HTMLCanvasElement>('[data-testid="uv-view"]')!;
+      const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+      let n = 0;
+      for (let i = 0; i < d.length; i += 4) if (d[i] > 100) ++n;
+      return n;
+    });
+    expect(drawn).toBeGreaterThan(5000);
+    // The checker is what changes the picture: off shows the plain surface, on again the same checker.
+    const viewport = () => page.locator('[data-testid="viewport"]').screenshot();
+    const checkered = await viewport();
+    await page.locator('[data-testid="checker-toggle"]').uncheck();
+    await expect.poll(async () => (await viewport()).equals(checkered)).toBe(false);
+    await page.locator('[data-testid="checker-toggle"]').check();
+    await expect.poll(async () => (await viewport()).equals(checkered)).toBe(true);
+
+    await page.selectOption('[data-testid="export-format"]', 'obj');
+    const [download] = await Promise.all([page.waitForEvent('download'), page.locator('[data-testid="export"]').click()]);
+    const { readFileSync } = await import('node:fs');
+    const obj = readFileSync(await download.path()).toString();
+    expect(obj.split('\n').filter((l) => l.startsWith('vt ')).length).toBeGreaterThan(4608); // seams add corners
+    expect(obj).toMatch(/\nf \d+\/\d+ \d+\/\d+ \d+\/\d+/);
+
+    const again = await openPage(page.url());
+    await again.waitForFunction(() => window.polylabApp.runs >= 1, null, { timeout: 60_000 });
+    await expect.poll(() => again.locator('[data-testid="uv-panel"]').isVisible()).toBe(true);
+    expect(await again.locator('[data-testid="checker-toggle"]').isChecked()).toBe(true);
+    await again.close();
+    await page.close();
+  });
+});
+
 describe('cancel', () => {
   for (const [mode, url] of [['shared flag (isolated page)', 'baseUrl'], ['worker restart (static host, sub-path)', 'subpathUrl']] as const) {
     it(`stops a long operation and leaves the model unchanged: ${mode}`, async () => {

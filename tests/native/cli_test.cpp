@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -178,4 +179,30 @@ TEST(Cli, ReferenceModelsForDistances) {
   r = run_cli("run measure.distance sample:bunny --param reference=/nonexistent/file.ply");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("/nonexistent/file.ply"), std::string::npos) << r.out;
+}
+
+TEST(Cli, ParametrizationWritesUvsWithSeams) {
+  const std::string out = temp_path("flat.obj");
+  const Result r =
+      run_cli("run param.arap sample:torus " + out + " --param init=mean_value --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto figures = nlohmann::json::parse(r.out);
+  EXPECT_EQ(figures["charts"], 1);
+  EXPECT_GT(figures["seam_edges"].get<double>(), 0);
+  EXPECT_LT(figures["energy_after"].get<double>(), figures["energy_before"].get<double>());
+  EXPECT_TRUE(figures["angle_distortion"].contains("median"));
+  FILE* f = fopen(out.c_str(), "r");
+  ASSERT_NE(f, nullptr);
+  size_t vt = 0, slashed_faces = 0;
+  char line[512];
+  while (fgets(line, sizeof line, f)) {
+    if (std::strncmp(line, "vt ", 3) == 0) ++vt;
+    if (std::strncmp(line, "f ", 2) == 0 && std::strchr(line, '/')) ++slashed_faces;
+  }
+  fclose(f);
+  EXPECT_GT(vt, 4608u);  // more corners than vertices: the seams
+  EXPECT_EQ(slashed_faces, 9216u);
+  const Result bad = run_cli("run param.tutte sample:points-torus " + temp_path("x.obj"));
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.out.find("point cloud"), std::string::npos) << bad.out;
 }

@@ -13,15 +13,6 @@ using namespace polylab;
 
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
 bool same_mesh(const HalfedgeMesh& a, const HalfedgeMesh& b) {
   const PolygonSoup sa = to_soup(a), sb = to_soup(b);
   return sa.positions == sb.positions && sa.face_offsets == sb.face_offsets &&

@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <string>
+
+#include "core/error.h"
 #include "core/mesh/halfedge_mesh.h"
 #include "core/mesh/validity.h"
 
@@ -11,3 +15,13 @@
     const auto validity_report = polylab::check_validity(mesh);     \
     EXPECT_TRUE(validity_report.ok()) << validity_report.summary(); \
   } while (0)
+
+/// The message of the polylab::Error that f throws, or "(no error)".
+inline std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const polylab::Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}

@@ -161,6 +161,27 @@ describe('Polylab API in Node', () => {
     for (const m of [bunny, small]) await m.dispose();
   });
 
+  it('flattens a closed surface from a script: per-corner UVs, seams, distortion and OBJ vt', async () => {
+    const torus = await Polylab.load('sample:torus');
+    const before = torus.toArrays();
+    expect(before.uvs.length).toBe(0);
+    expect(before.seams.length).toBe(0);
+    const r = await torus.run('param.mean_value', { boundary: 'square' });
+    expect(r.figures.flipped_triangles).toBe(0);
+    expect(r.figures.charts).toBe(1);
+    const a = torus.toArrays();
+    expect(a.uvs.length).toBe(6 * torus.stats().faces);
+    expect(a.uvs.reduce((m, u) => Math.min(m, u), 1)).toBeGreaterThanOrEqual(0);
+    expect(a.uvs.reduce((m, u) => Math.max(m, u), 0)).toBeLessThanOrEqual(1);
+    expect(a.seams.length).toBe(2 * (r.figures.seam_edges as number));
+    expect((await torus.field('angle_distortion')).length).toBe(torus.stats().faces);
+    const obj = new TextDecoder().decode(await torus.export('obj'));
+    expect(obj).toContain('\nvt ');
+    await expect(torus.run('param.arap', { iterations: 0 })).rejects.toThrow(/iterations/);
+    expect(torus.toArrays().uvs).toEqual(a.uvs); // a refused run changes nothing
+    await torus.dispose();
+  });
+
   it('lists the operations with their schemas', async () => {
     const ops = await Polylab.operations();
     const fill = ops.find((o) => o.name === 'mesh.fill_holes')!;

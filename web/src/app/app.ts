@@ -17,6 +17,7 @@ import {
 } from '../engine/types';
 import { fieldColors, fieldRange } from '../view/colormap';
 import { FieldLegend } from '../view/field_legend';
+import { UvView } from '../view/uv_view';
 import { Viewer } from '../view/viewer';
 import { History, type HistoryEntry } from './history';
 import { OperationPanel } from './op_panel';
@@ -72,9 +73,11 @@ export class App {
   private legend: FieldLegend;
   private fieldCache = new Map<string, Float32Array>();
   private writtenHash = '';
+  private uvView: UvView;
 
   constructor(private engine: Engine) {
     this.viewer = new Viewer(element('view'));
+    this.uvView = new UvView(element<HTMLCanvasElement>('uv-view'));
     this.viewer.onCameraChange = () => {
       this.view.camera = this.viewer.getCamera();
       this.writeHash();
@@ -170,6 +173,7 @@ export class App {
       for (const [k, v] of Object.entries((loaded as RunResult).fieldValues)) this.fieldCache.set(k, v);
     }
     this.viewer.setModel(loaded.arrays, keepCamera);
+    this.showUvs(loaded.arrays);
     this.showStats(name, loaded.stats);
     this.updateFieldList();
     await this.applyField();
@@ -203,8 +207,10 @@ export class App {
       const state: LabState = { ...before.state, steps: [...before.state.steps, { op: operation, params }], view: this.view };
       this.history.push({ label: operation, detail: paramText(params), seconds: result.seconds, state, snapshot: result.snapshot!,
         stats: result.stats, figures: result.figures });
-      // Show the first field an operation produced.
+      // Show the first field an operation produced; a new parametrization shows its UVs.
       if (result.fields.length > 0) this.view.field = result.fields[0].name;
+      // (the checker alone: field colours would tint it; the distortion fields stay listed).
+      if (operation.startsWith('param.') && result.arrays.uvs.length > 0) this.view = { ...this.view, field: '', checker: true, uv: true };
       await this.show(current.name, result, true);
       this.showFigures(operation, result);
       info = { figures: result.figures, fields: result.fields, seconds: result.seconds };
@@ -538,7 +544,10 @@ export class App {
     element<HTMLSelectElement>('colormap-select').value = this.view.colormap;
     element<HTMLInputElement>('field-clamp').value = String(this.view.clamp);
     element<HTMLInputElement>('directions-toggle').checked = this.view.directions;
-    this.viewer.apply({ shading: this.view.shading, wireframe: this.view.wireframe, pointSize: this.view.pointSize });
+    element<HTMLInputElement>('checker-toggle').checked = this.view.checker;
+    element<HTMLInputElement>('uv-toggle').checked = this.view.uv;
+    this.viewer.apply({ shading: this.view.shading, wireframe: this.view.wireframe, pointSize: this.view.pointSize, checker: this.view.checker });
+    element('uv-panel').hidden = !(this.view.uv && this.viewer.hasUvs);
   }
 
   private setView(change: Partial<ViewState>): void {
@@ -562,6 +571,10 @@ export class App {
     shading.addEventListener('change', () => this.setView({ shading: shading.value === 'flat' ? 'flat' : 'smooth' }));
     const wire = element<HTMLInputElement>('wireframe-toggle');
     wire.addEventListener('change', () => this.setView({ wireframe: wire.checked }));
+    const checker = element<HTMLInputElement>('checker-toggle');
+    checker.addEventListener('change', () => this.setView({ checker: checker.checked }));
+    const uv = element<HTMLInputElement>('uv-toggle');
+    uv.addEventListener('change', () => this.setView({ uv: uv.checked }));
     const pointSize = element<HTMLInputElement>('point-size');
     pointSize.addEventListener('input', () => this.setView({ pointSize: Number(pointSize.value) }));
     element('fit-view').addEventListener('click', () => this.viewer.fitView());
@@ -656,7 +669,24 @@ export class App {
         wire.checked = !wire.checked;
         this.setView({ wireframe: wire.checked });
       }
+      if (key === 'c' && this.viewer.hasUvs) this.setView({ checker: !this.view.checker });
+      if (key === 'u' && this.viewer.hasUvs) this.setView({ uv: !this.view.uv });
     });
+  }
+
+  /** Fills the UV layout panel and enables the UV toggles when the model has UVs. */
+  private showUvs(arrays: MeshArrays): void {
+    const has = arrays.uvs.length > 0;
+    element<HTMLInputElement>('checker-toggle').disabled = !has;
+    element<HTMLInputElement>('uv-toggle').disabled = !has;
+    element('uv-panel').hidden = !(has && this.view.uv);
+    const flipped = this.uvView.setModel(has ? arrays : null);
+    const seams = arrays.seams.length / 2;
+    element('uv-note').textContent = has
+      ? `${formatNumber(arrays.uvs.length / 6)} triangles · ${formatNumber(seams)} seam edges` +
+        (flipped > 0 ? ` · ${formatNumber(flipped)} flipped` : '')
+      : '';
+    this.applyViewSettings();
   }
 
   /** The current model for the console API (window.polylab.current). */

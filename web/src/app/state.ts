@@ -29,6 +29,10 @@ export interface ViewState {
   clamp: number;
   /** Draw the principal directions, if the model has them. */
   directions: boolean;
+  /** A checkerboard texture through the model's UVs. */
+  checker: boolean;
+  /** The UV layout panel beside the 3D view. */
+  uv: boolean;
   /** Camera position and target (7 numbers with the vertical field of view), or empty. */
   camera: number[];
 }
@@ -47,6 +51,8 @@ export const DEFAULT_VIEW: ViewState = {
   colormap: 'viridis',
   clamp: 2,
   directions: false,
+  checker: false,
+  uv: false,
   camera: [],
 };
 
@@ -127,6 +133,8 @@ export function encodeState(state: LabState): string {
   if (v.colormap !== DEFAULT_VIEW.colormap) view.push(`colormap:${v.colormap}`);
   if (v.clamp !== DEFAULT_VIEW.clamp) view.push(`clamp:${v.clamp}`);
   if (v.directions) view.push('directions:1');
+  if (v.checker) view.push('checker:1');
+  if (v.uv) view.push('uv:1');
   if (v.camera.length === 7) view.push(`camera:${v.camera.map((x) => Number(x.toPrecision(6))).join(',')}`);
   if (view.length) parts.push(`view=${view.join(';')}`);
   return parts.join('&');
@@ -235,6 +243,12 @@ function parseView(value: string, view: ViewState): void {
         break;
       case 'directions':
         view.directions = raw === '1' || raw === 'true';
+        break;
+      case 'checker':
+        view.checker = raw === '1' || raw === 'true';
+        break;
+      case 'uv':
+        view.uv = raw === '1' || raw === 'true';
         break;
       case 'points':
         view.pointSize = number(1, 20);

@@ -57,6 +57,8 @@ export class CoreMesh {
         triangles: t.triangles,
         triangleFaces: t.faces,
         edges: m.edges(),
+        uvs: t.uvs,
+        seams: m.seams(),
       };
     });
   }

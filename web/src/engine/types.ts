@@ -46,6 +46,10 @@ export interface MeshArrays {
   triangleFaces: Uint32Array;
   /** 2 vertex indices per edge of the polygons. */
   edges: Uint32Array;
+  /** UVs of the triangle corners, 6 per triangle (in the order of `triangles`), or empty. */
+  uvs: Float32Array;
+  /** 2 vertex indices per texture-seam edge (where corner UVs differ across the edge). */
+  seams: Uint32Array;
 }
 
 export type FieldLocation = 'vertex' | 'face';

@@ -12,14 +12,32 @@ export interface ViewSettings {
   wireframe: boolean;
   /** Point size in CSS pixels, for point clouds. */
   pointSize: number;
+  /** A checkerboard texture through the model's UVs, if it has them. */
+  checker: boolean;
 }
 
-export const DEFAULT_VIEW: ViewSettings = { shading: 'smooth', wireframe: false, pointSize: 2 };
+export const DEFAULT_VIEW: ViewSettings = { shading: 'smooth', wireframe: false, pointSize: 2, checker: false };
 
 const FRONT_COLOR = 0xaebbd0;
 const BACK_COLOR = 0xb5654f; // back faces show where orientation is flipped or a hole opens
 const WIRE_COLOR = 0x1c2430;
 const POINT_COLOR = 0x8fb8ff;
+const SEAM_COLOR = 0xff5a36;
+const CHECKER_SQUARES = 16; // squares along each side of the unit UV square
+
+/** A checkerboard texture: 2x2 texels repeated, sampled without smoothing. */
+function createCheckerTexture(): THREE.DataTexture {
+  const light = [236, 238, 242, 255], dark = [70, 84, 110, 255];
+  const texels = new Uint8Array([...light, ...dark, ...dark, ...light]);
+  const texture = new THREE.DataTexture(texels, 2, 2, THREE.RGBAFormat);
+  texture.wrapS = texture.wrapT = THREE.RepeatWrapping;
+  texture.repeat.set(CHECKER_SQUARES / 2, CHECKER_SQUARES / 2);
+  texture.magFilter = THREE.NearestFilter;
+  texture.minFilter = THREE.NearestFilter;
+  texture.colorSpace = THREE.SRGBColorSpace;
+  texture.needsUpdate = true;
+  return texture;
+}
 
 /**
  * One double-sided material for the surface; back faces get their own colour (in the shader,
@@ -58,6 +76,11 @@ export class Viewer {
   private pointMaterial = new THREE.PointsMaterial({ color: POINT_COLOR, size: 2, sizeAttenuation: false });
   private surface: THREE.Mesh | THREE.Points | null = null;
   private wire: THREE.LineSegments | null = null;
+  private seams: THREE.LineSegments | null = null;
+  private seamMaterial = new THREE.LineBasicMaterial({ color: SEAM_COLOR });
+  private checkerTexture = createCheckerTexture();
+  private fieldColors: Float32Array | null = null;
+  private fieldLocation: FieldLocation = 'vertex';
   private directions: THREE.LineSegments | null = null;
   private indexed: THREE.BufferGeometry | null = null; // the model's own geometry
   private arrays: MeshArrays | null = null;
@@ -118,6 +141,14 @@ export class Viewer {
       this.wire = new THREE.LineSegments(wireGeometry, this.wireMaterial);
       this.wire.visible = this.settings.wireframe;
       this.model.add(this.surface, this.wire);
+      if (arrays.seams.length > 0) {
+        // Seams show where the surface was cut for its UVs.
+        const seamGeometry = new THREE.BufferGeometry();
+        seamGeometry.setAttribute('position', geometry.getAttribute('position'));
+        seamGeometry.setIndex(new THREE.BufferAttribute(arrays.seams, 1));
+        this.seams = new THREE.LineSegments(seamGeometry, this.seamMaterial);
+        this.model.add(this.seams);
+      }
     } else {
       this.surface = new THREE.Points(geometry, this.pointMaterial);
       this.model.add(this.surface);
@@ -129,33 +160,51 @@ export class Viewer {
     this.requestRender();
   }
 
+  /** True when the model has texture coordinates to show. */
+  get hasUvs(): boolean {
+    return (this.arrays?.uvs.length ?? 0) > 0;
+  }
+
   /**
    * Colours the model: one RGB triple per vertex or per face (a scalar field through a colour
-   * map), or null for the model's own colours. Per-face colours draw each triangle with its
-   * own vertices, so faces keep distinct colours.
+   * map), or null for the model's own colours.
    */
   showColors(colors: Float32Array | null, location: FieldLocation): void {
+    this.fieldColors = colors;
+    this.fieldLocation = location;
+    this.refreshSurface();
+  }
+
+  /**
+   * Rebuilds the surface's geometry for the current colours and texture. Per-face colours and
+   * per-corner UVs (seams) need each triangle to have its own corners; otherwise the model's
+   * indexed geometry is used as it is.
+   */
+  private refreshSurface(): void {
     if (!this.surface || !this.indexed || !this.arrays) return;
     const a = this.arrays;
+    const colors = this.fieldColors, location = this.fieldLocation;
     const own = a.colors.length === a.positions.length && a.colors.length > 0 ? a.colors : null;
+    const textured = this.settings.checker && a.uvs.length > 0 && a.triangles.length > 0;
     let geometry = this.indexed;
     const vertexColors = colors && location === 'vertex' ? colors : colors ? null : own;
-    if (colors && location === 'face' && a.triangles.length > 0) {
-      // Unshared corners: position, normal and colour per triangle corner.
+    if ((colors && location === 'face' && a.triangles.length > 0) || textured) {
       const n = a.triangles.length;
-      const positions = new Float32Array(3 * n), normals = new Float32Array(3 * n), rgb = new Float32Array(3 * n);
+      const positions = new Float32Array(3 * n), normals = new Float32Array(3 * n);
+      const rgb = colors || vertexColors ? new Float32Array(3 * n) : null;
       for (let c = 0; c < n; ++c) {
         const v = a.triangles[c], f = a.triangleFaces[Math.floor(c / 3)];
         for (let k = 0; k < 3; ++k) {
           positions[3 * c + k] = a.positions[3 * v + k];
           normals[3 * c + k] = a.normals[3 * v + k];
-          rgb[3 * c + k] = colors[3 * f + k];
+          if (rgb) rgb[3 * c + k] = colors && location === 'face' ? colors[3 * f + k] : vertexColors![3 * v + k];
         }
       }
       geometry = new THREE.BufferGeometry();
       geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
       geometry.setAttribute('normal', new THREE.BufferAttribute(normals, 3));
-      geometry.setAttribute('color', new THREE.BufferAttribute(rgb, 3));
+      if (rgb) geometry.setAttribute('color', new THREE.BufferAttribute(rgb, 3));
+      if (textured) geometry.setAttribute('uv', new THREE.BufferAttribute(a.uvs, 2));
     } else if (vertexColors) {
       geometry.setAttribute('color', new THREE.BufferAttribute(vertexColors, 3));
     } else {
@@ -168,8 +217,9 @@ export class Viewer {
       m.vertexColors = colored;
       m.needsUpdate = true;
     }
-    // Field colours are shown as they are, not tinted by the surface colour.
-    this.surfaceMaterial.color.set(colored ? 0xffffff : FRONT_COLOR);
+    this.surfaceMaterial.map = textured ? this.checkerTexture : null;
+    // Field colours and the checker are shown as they are, not tinted by the surface colour.
+    this.surfaceMaterial.color.set(colored || textured ? 0xffffff : FRONT_COLOR);
     this.pointMaterial.color.set(colored ? 0xffffff : POINT_COLOR);
     this.requestRender();
   }
@@ -218,13 +268,15 @@ export class Viewer {
       }
     }
     this.indexed?.dispose();
-    this.surface = this.wire = this.indexed = this.directions = null;
+    this.surface = this.wire = this.seams = this.indexed = this.directions = null;
     this.arrays = null;
     this.requestRender();
   }
 
   apply(settings: Partial<ViewSettings>): void {
+    const checkerChanged = settings.checker !== undefined && settings.checker !== this.settings.checker;
     this.settings = { ...this.settings, ...settings };
+    if (checkerChanged) this.refreshSurface();
     const flat = this.settings.shading === 'flat';
     if (this.surfaceMaterial.flatShading !== flat) {
       this.surfaceMaterial.flatShading = flat;
