@@ -80,6 +80,8 @@ const Registry& registry() {
     register_smoothing_operations(r);
     register_simplification_operations(r);
     register_parametrization_operations(r);
+    register_pointcloud_operations(r);
+    register_reconstruction_operations(r);
     return r;
   }();
   return instance;

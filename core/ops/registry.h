@@ -116,5 +116,7 @@ void register_curvature_operations(Registry& registry);
 void register_smoothing_operations(Registry& registry);
 void register_simplification_operations(Registry& registry);
 void register_parametrization_operations(Registry& registry);
+void register_pointcloud_operations(Registry& registry);
+void register_reconstruction_operations(Registry& registry);
 
 }  // namespace polylab

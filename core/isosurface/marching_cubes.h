@@ -1,0 +1,25 @@
+// Marching cubes (Lorensen and Cline 1987) with the ambiguity of every cube face resolved by
+// the asymptotic decider (Nielson and Hamann 1991). The decision depends only on the face's
+// four values, so the two cubes sharing a face always agree: the surface has no cracks, and is
+// a closed 2-manifold wherever the zero set is closed and the grid known. The case tables are
+// generated, not typed in: for each sign pattern and face decision, the contour segments on
+// the six faces are linked into loops around the cube.
+#pragma once
+
+#include "core/error.h"
+#include "core/isosurface/scalar_grid.h"
+#include "core/mesh/halfedge_mesh.h"
+
+namespace polylab {
+
+struct MarchingCubesParams {
+  double iso = 0;  // the level extracted; inside is below it, and triangles face outward
+};
+
+/// The welded, consistently oriented isosurface (normals toward increasing values). Cells with
+/// an unknown (NaN) corner are skipped. Memory: two slices of edge indices besides the output.
+/// Cost: O(cells) plus O(output).
+HalfedgeMesh marching_cubes(const ScalarGrid& grid, const MarchingCubesParams& params,
+                            Progress& progress);
+
+}  // namespace polylab

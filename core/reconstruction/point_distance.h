@@ -1,0 +1,35 @@
+// Distance fields of a point cloud on a grid, for volumetric reconstruction: the signed
+// distance to the tangent planes of oriented points (Hoppe et al. 1992), known only in a
+// narrow band around the points, and the plain (unsigned) distance to the nearest point.
+#pragma once
+
+#include <vector>
+
+#include "core/error.h"
+#include "core/isosurface/scalar_grid.h"
+
+namespace polylab {
+
+struct PointDistanceParams {
+  int k = 6;         // neighbours whose tangent planes are averaged (Gaussian weights)
+  double band = 0;   // nodes farther than this from every point stay NaN (model units), > 0
+  double sigma = 0;  // width of the weights (model units); 0: half the band
+};
+
+/// Fills the nodes of `grid` within `band` of a point with the weighted signed distance to the
+/// tangent planes of the nearest points, negative inside (normals point out); others NaN.
+/// Preconditions: points and unit normals of equal, non-zero size. O(band nodes * k log n).
+void signed_distance_from_points(const std::vector<Vec3>& points, const std::vector<Vec3>& normals,
+                                 ScalarGrid& grid, const PointDistanceParams& params,
+                                 Progress& progress);
+
+/// Unknown (NaN) nodes that the grid's border reaches through unknown nodes become +value,
+/// the others (enclosed by the band) -value: the inside and outside of a closed band.
+/// Returns the number of enclosed unknown nodes.
+size_t classify_unknown_nodes(ScalarGrid& grid, float value);
+
+/// Marks the nodes within `band` of any point (index per node, 1 = near). O(points * band^3).
+std::vector<char> nodes_near_points(const std::vector<Vec3>& points, const ScalarGrid& grid,
+                                    double band);
+
+}  // namespace polylab

@@ -1,0 +1,47 @@
+// Nearest-neighbour search over a fixed set of 3D points: a k-d tree (nanoflann, kept out of
+// this header) built once, queried for the k nearest points or for all points within a
+// radius. Every algorithm that needs point neighbours goes through this class.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/mesh/halfedge_mesh.h"
+
+namespace polylab {
+
+class PointKdTree {
+ public:
+  /// Builds the tree over `points` (copied). O(n log n).
+  explicit PointKdTree(std::vector<Vec3> points);
+  ~PointKdTree();
+  PointKdTree(PointKdTree&&) noexcept;
+  PointKdTree& operator=(PointKdTree&&) noexcept;
+
+  size_t size() const;
+  const std::vector<Vec3>& points() const;
+
+  /// The k nearest points to q (fewer if the set is smaller), nearest first: their indices
+  /// and squared distances. Returns how many were found.
+  size_t knn(const Vec3& q, size_t k, uint32_t* indices, double* squared_distances) const;
+  /// Convenience: the indices only.
+  std::vector<uint32_t> knn(const Vec3& q, size_t k) const;
+  /// The nearest point's index and squared distance (the set must not be empty).
+  uint32_t nearest(const Vec3& q, double* squared_distance = nullptr) const;
+  /// Every point within `radius` of q (unsorted), as indices; squared distances appended to
+  /// `squared_distances` when given.
+  void radius(const Vec3& q, double radius, std::vector<uint32_t>& indices,
+              std::vector<double>* squared_distances = nullptr) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The k nearest neighbours of every point of the set itself (excluding the point), k per
+/// point in one flat array (fewer points than k+1: padded by repeating the last neighbour).
+/// O(n k log n).
+std::vector<uint32_t> self_knn(const PointKdTree& tree, size_t k);
+
+}  // namespace polylab
