@@ -81,7 +81,7 @@ ScalarGrid field_grid(Model& m, const ParamValues& p, OpContext& ctx) {
   BoundingBox box;
   for (const Vec3& q : points) box.add(q);
   ScalarGrid grid = grid_over(box, resolution, 3);
-  const double band = std::max(3 * grid.cell, 2.5 * mean_point_spacing(points));
+  const double band = distance_band(points, grid.cell);
   signed_distance_from_points(points, normals, grid, {6, band, 0}, ctx.progress);
   ctx.progress.set_range(0.8, 1);
   return grid;

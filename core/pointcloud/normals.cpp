@@ -25,7 +25,8 @@ bool pca_normal(const std::vector<Vec3>& points, const uint32_t* index, size_t m
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
   eigen.computeDirect(c);
   const Vec3 values = eigen.eigenvalues();  // ascending
-  if (!(values[1] > 1e-12 * values[2]) || !(values[2] > 0)) return false;
+  // computeDirect's closed form is accurate to about 1e-9 of the largest value.
+  if (!(values[1] > 1e-6 * values[2]) || !(values[2] > 0)) return false;
   normal = eigen.eigenvectors().col(0).normalized();
   return true;
 }

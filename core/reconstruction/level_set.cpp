@@ -61,13 +61,15 @@ HalfedgeMesh reconstruct_level_set(const std::vector<Vec3>& points,
   if (points.size() < 10) throw InputError("level-set reconstruction needs at least 10 points");
   ScalarGrid phi = grid_over(box_of(points), params.resolution, 4);
   const double h = phi.cell;
-  const double spacing = mean_point_spacing(points);
   // The band must bridge the gaps between samples, or inside and outside meet.
-  const float band = float(std::max(3 * h, 2.5 * spacing));
+  const float band = float(distance_band(points, h));
   progress.set_range(0.0, 0.3);
   signed_distance_from_points(points, normals, phi, {6, band, 0}, progress);
-  const size_t enclosed = classify_unknown_nodes(phi, band);
-  if (enclosed == 0)
+  const Classification classes = classify_unknown_nodes(phi, band);
+  const size_t enclosed = classes.enclosed;
+  // A few inside nodes may touch the outside in narrow crevices, where the tangent planes of
+  // both walls mix; an open surface lets a large part of its inside side do so.
+  if (enclosed == 0 || 50 * classes.leaks > classes.inside_band)
     throw InputError("the points do not enclose a volume at this resolution: the band around "
                      "them has holes; lower the resolution, or check the normals point outward");
   LevelSetReport r;

@@ -2,9 +2,14 @@
 
 #include <cmath>
 
+#include "core/pointcloud/point_cloud.h"
 #include "core/spatial/point_kdtree.h"
 
 namespace polylab {
+
+double distance_band(const std::vector<Vec3>& points, double cell) {
+  return std::max(3 * cell, 4 * mean_point_spacing(points));
+}
 
 std::vector<char> nodes_near_points(const std::vector<Vec3>& points, const ScalarGrid& grid,
                                     double band) {
@@ -57,40 +62,85 @@ void signed_distance_from_points(const std::vector<Vec3>& points, const std::vec
   }
 }
 
-size_t classify_unknown_nodes(ScalarGrid& grid, float value) {
-  std::vector<char> reached(grid.size(), 0);
-  std::vector<size_t> stack;
-  auto push = [&](int i, int j, int k) {
-    const size_t n = grid.index(i, j, k);
-    if (!reached[n] && std::isnan(grid.values[n])) {
-      reached[n] = 1;
-      stack.push_back(n);
-    }
-  };
-  for (int k = 0; k < grid.nz; ++k)
-    for (int j = 0; j < grid.ny; ++j)
-      for (int i = 0; i < grid.nx; ++i)
-        if (i == 0 || j == 0 || k == 0 || i == grid.nx - 1 || j == grid.ny - 1 || k == grid.nz - 1)
-          push(i, j, k);
+Classification classify_unknown_nodes(ScalarGrid& grid, float value) {
+  // Connected regions of unknown nodes: the one touching the grid's border is outside; any
+  // other takes the sign most of the known nodes around it have (the true inside is ringed by
+  // negative nodes; a small pocket inside the band itself, between random samples, by nodes
+  // of either sign).
   const size_t sy = size_t(grid.nx), sz = size_t(grid.nx) * size_t(grid.ny);
-  while (!stack.empty()) {
-    const size_t n = stack.back();
-    stack.pop_back();
+  constexpr uint32_t kNone = UINT32_MAX;
+  std::vector<uint32_t> region(grid.size(), kNone);
+  auto on_border = [&](size_t n) {
     const int i = int(n % sy), j = int((n / sy) % size_t(grid.ny)), k = int(n / sz);
-    if (i > 0) push(i - 1, j, k);
-    if (i + 1 < grid.nx) push(i + 1, j, k);
-    if (j > 0) push(i, j - 1, k);
-    if (j + 1 < grid.ny) push(i, j + 1, k);
-    if (k > 0) push(i, j, k - 1);
-    if (k + 1 < grid.nz) push(i, j, k + 1);
+    return i == 0 || j == 0 || k == 0 || i == grid.nx - 1 || j == grid.ny - 1 || k == grid.nz - 1;
+  };
+  auto neighbours = [&](size_t n, size_t out[6]) {
+    const int i = int(n % sy), j = int((n / sy) % size_t(grid.ny)), k = int(n / sz);
+    int m = 0;
+    if (i > 0) out[m++] = n - 1;
+    if (i + 1 < grid.nx) out[m++] = n + 1;
+    if (j > 0) out[m++] = n - sy;
+    if (j + 1 < grid.ny) out[m++] = n + sy;
+    if (k > 0) out[m++] = n - sz;
+    if (k + 1 < grid.nz) out[m++] = n + sz;
+    return m;
+  };
+  std::vector<float> sign;  // per region
+  std::vector<size_t> stack, members;
+  Classification out;
+  // Region 0 is the border's: flood it first so that it is outside whatever its neighbours.
+  std::vector<size_t> seeds;
+  for (size_t n = 0; n < grid.size(); ++n)
+    if (std::isnan(grid.values[n]) && on_border(n)) seeds.push_back(n);
+  for (size_t n = 0; n < grid.size(); ++n)
+    if (std::isnan(grid.values[n]) && !on_border(n)) seeds.push_back(n);
+  for (size_t seed : seeds) {
+    if (region[seed] != kNone) continue;
+    const uint32_t id = uint32_t(sign.size());
+    const bool border = id == 0 && on_border(seed);
+    size_t negative = 0, positive = 0;
+    members.clear();
+    region[seed] = id;
+    stack.push_back(seed);
+    // The border region also grows from every other border node.
+    if (border)
+      for (size_t n : seeds) {
+        if (!on_border(n)) break;
+        if (region[n] == kNone) {
+          region[n] = id;
+          stack.push_back(n);
+        }
+      }
+    while (!stack.empty()) {
+      const size_t n = stack.back();
+      stack.pop_back();
+      members.push_back(n);
+      size_t nb[6];
+      const int m = neighbours(n, nb);
+      for (int q = 0; q < m; ++q) {
+        const float v = grid.values[nb[q]];
+        if (std::isnan(v)) {
+          if (region[nb[q]] == kNone) {
+            region[nb[q]] = id;
+            stack.push_back(nb[q]);
+          }
+        } else if (v < 0) {
+          ++negative;
+        } else {
+          ++positive;
+        }
+      }
+    }
+    const bool inside = !border && negative >= positive;
+    sign.push_back(inside ? -1.0f : 1.0f);
+    if (inside) out.enclosed += members.size();
+    if (border) out.leaks = negative;  // inside nodes that touch the outside
   }
-  size_t enclosed = 0;
   for (size_t n = 0; n < grid.size(); ++n) {
-    if (!std::isnan(grid.values[n])) continue;
-    grid.values[n] = reached[n] ? value : -value;
-    enclosed += !reached[n];
+    if (region[n] != kNone) grid.values[n] = value * sign[region[n]];
+    else out.inside_band += grid.values[n] < 0;
   }
-  return enclosed;
+  return out;
 }
 
 }  // namespace polylab

@@ -23,10 +23,22 @@ void signed_distance_from_points(const std::vector<Vec3>& points, const std::vec
                                  ScalarGrid& grid, const PointDistanceParams& params,
                                  Progress& progress);
 
+struct Classification {
+  size_t enclosed = 0;  // unknown nodes the band encloses (now inside)
+  size_t leaks = 0;     // known inside (negative) nodes next to the outside: the band is open
+  size_t inside_band = 0;  // known inside (negative) nodes
+};
+
 /// Unknown (NaN) nodes that the grid's border reaches through unknown nodes become +value,
-/// the others (enclosed by the band) -value: the inside and outside of a closed band.
-/// Returns the number of enclosed unknown nodes.
-size_t classify_unknown_nodes(ScalarGrid& grid, float value);
+/// the others (enclosed by the band) -value: the inside and outside of a closed band. Where
+/// the band is open (an open surface, or samples too sparse for the band), inside nodes touch
+/// the outside; they are counted as leaks.
+Classification classify_unknown_nodes(ScalarGrid& grid, float value);
+
+/// The width of the band around the points where their distance is computed: 3 cells, or
+/// 4 point spacings where the samples are sparser, so that the band has no holes between
+/// randomly spread samples.
+double distance_band(const std::vector<Vec3>& points, double cell);
 
 /// Marks the nodes within `band` of any point (index per node, 1 = near). O(points * band^3).
 std::vector<char> nodes_near_points(const std::vector<Vec3>& points, const ScalarGrid& grid,

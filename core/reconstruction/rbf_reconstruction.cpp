@@ -163,8 +163,11 @@ HalfedgeMesh reconstruct_rbf(const std::vector<Vec3>& points, const std::vector<
   RbfReport r;
   r.constraints = total;
   ScalarGrid grid = grid_over(box, params.resolution, 3);
-  const double band = std::max(3 * grid.cell, 2.5 * mean_point_spacing(points));
+  const double band = distance_band(points, grid.cell);
   const std::vector<char> near = nodes_near_points(points, grid, band);
+  // The function near the points; elsewhere the sign of the region (outside, enclosed inside,
+  // or a small pocket between samples) so that the surface is closed even where the band is
+  // thinner than a cell's reach.
   auto fill_grid = [&](const std::function<double(const Vec3&)>& f) {
     for (int k = 0; k < grid.nz; ++k) {
       progress.step(0.6 + 0.35 * k / grid.nz, "evaluating the RBF");
@@ -174,6 +177,9 @@ HalfedgeMesh reconstruct_rbf(const std::vector<Vec3>& points, const std::vector<
           grid.values[n] = near[n] ? float(f(grid.node(i, j, k))) : NAN;
         }
     }
+    for (float& v : grid.values)  // a ball's edge may leave a node without a value
+      if (!std::isfinite(v)) v = NAN;
+    classify_unknown_nodes(grid, float(band));
   };
   if (points.size() > size_t(params.max_points_global)) {
     const Partition partition = fit_partition(points, x, value, tree, box, band, cubic, progress);

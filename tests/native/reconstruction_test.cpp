@@ -1,0 +1,233 @@
+// Isosurfaces and reconstruction: marching cubes and dual contouring of known fields, and
+// meshes rebuilt from points sampled off known surfaces.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/isosurface/analytic_fields.h"
+#include "core/isosurface/dual_contouring.h"
+#include "core/isosurface/marching_cubes.h"
+#include "core/measures/distance.h"
+#include "core/mesh/measures.h"
+#include "core/mesh/topology.h"
+#include "core/ops/registry.h"
+#include "core/pointcloud/point_cloud.h"
+#include "core/reconstruction/level_set.h"
+#include "core/reconstruction/rbf_reconstruction.h"
+#include "core/samples/samples.h"
+#include "test_util.h"
+
+using namespace polylab;
+
+namespace {
+
+HalfedgeMesh extract(const std::string& field, int resolution) {
+  const AnalyticField& f = analytic_field(field);
+  ScalarGrid grid = grid_over(f.box, resolution, 1);
+  Progress progress;
+  sample_field(grid, f.value, progress);
+  return marching_cubes(grid, {}, progress);
+}
+
+void expect_closed_manifold(const HalfedgeMesh& mesh, const std::string& what) {
+  EXPECT_MESH_VALID(mesh);
+  EXPECT_TRUE(boundary_loops(mesh).empty()) << what;
+  for (VertexId v : mesh.vertices()) {
+    if (!mesh.is_manifold(v)) {
+      ADD_FAILURE() << what << ": vertex " << v.idx() << " is not manifold";
+      break;
+    }
+  }
+}
+
+struct Sampled {
+  HalfedgeMesh surface;
+  std::vector<Vec3> points, normals;
+};
+
+Sampled sampled(HalfedgeMesh surface, size_t count) {
+  SurfaceSampleParams params;
+  params.count = count;
+  const HalfedgeMesh cloud = sample_surface(surface, params);
+  Sampled s{std::move(surface), checked_points(cloud, 1, "test"), {}};
+  const auto n = cloud.get_vertex_property<Vec3>("v:normal");
+  for (VertexId v : cloud.vertices()) s.normals.push_back(n[v]);
+  return s;
+}
+
+double hausdorff_ratio(const HalfedgeMesh& result, const HalfedgeMesh& surface) {
+  Progress progress;
+  const DistanceReport d = mesh_distance(result, surface, {50000, 1}, progress);
+  return d.hausdorff / d.diagonal;
+}
+
+}  // namespace
+
+TEST(MarchingCubes, AnalyticFieldsGiveClosedManifoldsOfTheRightTopology) {
+  const HalfedgeMesh sphere = extract("sphere", 48);
+  expect_closed_manifold(sphere, "sphere");
+  EXPECT_EQ(euler_characteristic(sphere), 2);
+  EXPECT_NEAR(enclosed_volume(sphere), 4 * M_PI / 3, 0.01 * 4 * M_PI / 3);
+  const HalfedgeMesh torus = extract("torus", 48);
+  expect_closed_manifold(torus, "torus");
+  EXPECT_EQ(euler_characteristic(torus), 0);
+  EXPECT_NEAR(enclosed_volume(torus), 2 * M_PI * M_PI * 0.4 * 0.4, 0.02 * 2 * M_PI * M_PI * 0.16);
+  // Two balls touching at one point: the grid sees two closed spheres.
+  const HalfedgeMesh two = extract("two_spheres", 64);
+  expect_closed_manifold(two, "two spheres");
+  EXPECT_EQ(connected_components(two).count, 2u);
+  EXPECT_EQ(euler_characteristic(two), 4);
+  // A gyroid ball: many tunnels, closed and manifold at two resolutions.
+  const HalfedgeMesh gyroid = extract("gyroid", 96), finer = extract("gyroid", 128);
+  expect_closed_manifold(gyroid, "gyroid");
+  expect_closed_manifold(finer, "finer gyroid");
+  // Where the sheet meets the capping ball at a grazing angle, small pieces come and go with
+  // the resolution (4 components of total genus 13 at 96 cells, 16 of genus 16 at 128); both
+  // are closed orientable surfaces with many tunnels.
+  for (const HalfedgeMesh* m : {&gyroid, &finer}) {
+    EXPECT_EQ(euler_characteristic(*m) % 2, 0);
+    EXPECT_LE(euler_characteristic(*m), 0);
+    EXPECT_GE(genus(*m), 10);
+  }
+}
+
+TEST(MarchingCubes, SaddleFacesNeverCrack) {
+  // Random fields make ambiguous faces everywhere: the asymptotic decider keeps both sides
+  // of every face in agreement, so the result is still closed and manifold.
+  ScalarGrid grid = grid_over([] {
+    BoundingBox b;
+    b.min = Vec3::Zero();
+    b.max = Vec3::Ones();
+    return b;
+  }(), 24, 0);
+  uint64_t state = 12345;
+  for (float& v : grid.values) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    v = float(double(state >> 11) / double(1ull << 53) - 0.5);
+  }
+  // Outside the box everything is positive: close the border.
+  for (int k = 0; k < grid.nz; ++k)
+    for (int j = 0; j < grid.ny; ++j)
+      for (int i = 0; i < grid.nx; ++i)
+        if (i == 0 || j == 0 || k == 0 || i == grid.nx - 1 || j == grid.ny - 1 || k == grid.nz - 1)
+          grid.values[grid.index(i, j, k)] = 1;
+  Progress progress;
+  const HalfedgeMesh mesh = marching_cubes(grid, {}, progress);
+  EXPECT_GT(mesh.n_faces(), 10000u);
+  expect_closed_manifold(mesh, "random field");
+}
+
+TEST(DualContouring, KeepsTheCornersOfACube) {
+  // The max-norm cube |p|_inf = 0.6: marching cubes bevels its corners, dual contouring keeps
+  // them.
+  BoundingBox box;
+  box.min = Vec3::Constant(-1);
+  box.max = Vec3::Constant(1);
+  ScalarGrid grid = grid_over(box, 31, 1);
+  Progress progress;
+  sample_field(grid, [](const Vec3& p) { return p.cwiseAbs().maxCoeff() - 0.6; }, progress);
+  auto corner_error = [](const HalfedgeMesh& m) {
+    double worst = 0;
+    for (int c = 0; c < 8; ++c) {
+      const Vec3 corner(c & 1 ? 0.6 : -0.6, c & 2 ? 0.6 : -0.6, c & 4 ? 0.6 : -0.6);
+      double best = INFINITY;
+      for (VertexId v : m.vertices()) best = std::min(best, (m.position(v) - corner).norm());
+      worst = std::max(worst, best);
+    }
+    return worst;
+  };
+  DualContouringReport report;
+  const HalfedgeMesh dc = dual_contouring(grid, {}, progress, &report);
+  const HalfedgeMesh mc = marching_cubes(grid, {}, progress);
+  // The grid's finite-difference normals blur the kink, so the corner is not exact; it is
+  // still far closer than marching cubes' bevel.
+  const double dc_error = corner_error(dc), mc_error = corner_error(mc);
+  EXPECT_LT(dc_error, 0.3 * grid.cell);
+  EXPECT_LT(dc_error, 0.5 * mc_error);
+  RecordProperty("corner_error_dc", std::to_string(dc_error));
+  RecordProperty("corner_error_mc", std::to_string(mc_error));
+  EXPECT_EQ(report.non_manifold_repairs, 0u);
+  expect_closed_manifold(dc, "dual contouring");
+  EXPECT_NEAR(enclosed_volume(dc), 1.2 * 1.2 * 1.2, 0.01);
+  EXPECT_GT(std::abs(enclosed_volume(mc) - 1.2 * 1.2 * 1.2), std::abs(enclosed_volume(dc) - 1.2 * 1.2 * 1.2));
+}
+
+TEST(Reconstruction, RbfAndLevelSetRebuildSampledSurfaces) {
+  struct Case {
+    const char* name;
+    HalfedgeMesh surface;
+    long genus;
+  };
+  Case cases[] = {{"sphere", make_icosphere(1.0, 5), 0},
+                  {"torus", make_torus(1.0, 0.4, 192, 96), 1},
+                  {"bunny", make_bunny(), 0}};
+  Progress progress;
+  for (Case& c : cases) {
+    const Sampled s = sampled(std::move(c.surface), 20000);
+    const HalfedgeMesh rbf = reconstruct_rbf(s.points, s.normals, {}, progress);
+    const HalfedgeMesh level_set = reconstruct_level_set(s.points, s.normals, {}, progress);
+    for (const auto& [method, mesh] : {std::pair<const char*, const HalfedgeMesh*>{"rbf", &rbf},
+                                       {"level set", &level_set}}) {
+      const std::string what = std::string(c.name) + " " + method;
+      expect_closed_manifold(*mesh, what);
+      EXPECT_EQ(connected_components(*mesh).count, 1u) << what;
+      EXPECT_EQ(genus(*mesh), c.genus) << what;
+      const double h = hausdorff_ratio(*mesh, s.surface);
+      EXPECT_LT(h, 0.01) << what;
+      RecordProperty(c.name + std::string("_") + (method[0] == 'r' ? "rbf" : "level_set") + "_hausdorff",
+                     std::to_string(h));
+    }
+  }
+}
+
+TEST(Reconstruction, SmallCloudsUseOneGreedyGlobalFit) {
+  const Sampled s = sampled(make_icosphere(1.0, 4), 1500);
+  Progress progress;
+  RbfReport report;
+  RbfParams params;
+  params.resolution = 64;
+  params.tolerance = 1e-5 * 2 * std::sqrt(3.0);
+  const HalfedgeMesh mesh = reconstruct_rbf(s.points, s.normals, params, progress, &report);
+  EXPECT_EQ(report.local_fits, 0u);
+  EXPECT_GT(report.fits, 1) << "the greedy reduction refits";
+  EXPECT_LT(report.centres, report.constraints);
+  expect_closed_manifold(mesh, "global rbf");
+  EXPECT_LT(hausdorff_ratio(mesh, s.surface), 0.01);
+}
+
+TEST(Reconstruction, OpenOrTinyCloudsGetClearErrors) {
+  // A hemisphere of points encloses nothing.
+  Sampled s = sampled(make_icosphere(1.0, 4), 5000);
+  std::vector<Vec3> points, normals;
+  for (size_t i = 0; i < s.points.size(); ++i)
+    if (s.points[i].z() > 0) {
+      points.push_back(s.points[i]);
+      normals.push_back(s.normals[i]);
+    }
+  Progress progress;
+  EXPECT_NE(error_of([&] { reconstruct_level_set(points, normals, {}, progress); }).find("do not enclose"),
+            std::string::npos);
+  points.resize(5);
+  normals.resize(5);
+  EXPECT_NE(error_of([&] { reconstruct_rbf(points, normals, {}, progress); }).find("at least 10"),
+            std::string::npos);
+  // Operations: a cloud becomes a mesh; a failure leaves the cloud.
+  Model cloud{make_sample("points-torus"), {}};
+  const Operation& op = registry().get("recon.level_set");
+  const OpResult r = run_operation(cloud, op, op.parse(nlohmann::json{{"resolution", 64}}), progress);
+  EXPECT_EQ(r.figures["genus"], 1);
+  EXPECT_EQ(r.figures["boundary_loops"], 0);
+  EXPECT_GT(cloud.mesh.n_faces(), 1000u);
+  HalfedgeMesh half;
+  auto n = half.add_vertex_property<Vec3>("v:normal");
+  for (size_t i = 0; i < points.size(); ++i) n[half.new_vertex(s.points[i])] = s.normals[i];
+  for (size_t i = 0; i < s.points.size(); ++i)
+    if (s.points[i].z() > 0.1) n[half.new_vertex(s.points[i])] = s.normals[i];
+  Model open{half, {}};
+  const size_t before = open.mesh.n_vertices();
+  EXPECT_NE(error_of([&] { run_operation(open, op, op.parse(nlohmann::json::object()), progress); })
+                .find("do not enclose"),
+            std::string::npos);
+  EXPECT_EQ(open.mesh.n_vertices(), before);
+  EXPECT_EQ(open.mesh.n_faces(), 0u);
+}
