@@ -18,8 +18,11 @@ Vec3 node_gradient(const ScalarGrid& g, int i, int j, int k) {
     int lo[3] = {i, j, k}, hi[3] = {i, j, k};
     lo[a] = std::max(0, at[a] - 1);
     hi[a] = std::min(size[a] - 1, at[a] + 1);
-    const double vl = g.values[g.index(lo[0], lo[1], lo[2])], vh = g.values[g.index(hi[0], hi[1], hi[2])];
-    out[a] = std::isnan(vl) || std::isnan(vh) || hi[a] == lo[a] ? 0 : (vh - vl) / ((hi[a] - lo[a]) * g.cell);
+    const double vl = g.values[g.index(lo[0], lo[1], lo[2])],
+                 vh = g.values[g.index(hi[0], hi[1], hi[2])];
+    out[a] = std::isnan(vl) || std::isnan(vh) || hi[a] == lo[a]
+                 ? 0
+                 : (vh - vl) / ((hi[a] - lo[a]) * g.cell);
   }
   return out;
 }
@@ -31,7 +34,9 @@ HalfedgeMesh dual_contouring(const ScalarGrid& grid, const DualContouringParams&
   const int nx = grid.nx, ny = grid.ny, nz = grid.nz;
   const float iso = float(params.iso);
   auto value = [&](int i, int j, int k) { return grid.values[grid.index(i, j, k)]; };
-  auto cell_key = [&](int i, int j, int k) { return (uint64_t(k) * uint64_t(ny) + uint64_t(j)) * uint64_t(nx) + uint64_t(i); };
+  auto cell_key = [&](int i, int j, int k) {
+    return (uint64_t(k) * uint64_t(ny) + uint64_t(j)) * uint64_t(nx) + uint64_t(i);
+  };
   std::unordered_map<uint64_t, uint32_t> cell_vertex;
   PolygonSoup soup;
   // Cell vertices.
@@ -40,14 +45,8 @@ HalfedgeMesh dual_contouring(const ScalarGrid& grid, const DualContouringParams&
     for (int j = 0; j + 1 < ny; ++j)
       for (int i = 0; i + 1 < nx; ++i) {
         float v[8];
-        int inside = 0;
-        bool known = true;
-        for (int c = 0; c < 8; ++c) {
-          v[c] = value(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
-          known = known && !std::isnan(v[c]);
-          inside |= int(v[c] < iso) << c;
-        }
-        if (!known || inside == 0 || inside == 255) continue;
+        int inside;
+        if (!cell_corners(grid, i, j, k, iso, v, inside) || inside == 0 || inside == 255) continue;
         Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
         Vec3 b = Vec3::Zero(), mass = Vec3::Zero();
         int crossings = 0;
@@ -59,8 +58,10 @@ HalfedgeMesh dual_contouring(const ScalarGrid& grid, const DualContouringParams&
             const Vec3 p1 = grid.node(i + (c1 & 1), j + ((c1 >> 1) & 1), k + ((c1 >> 2) & 1));
             const double t = double(iso - v[c0]) / double(v[c1] - v[c0]);
             const Vec3 p = p0 + t * (p1 - p0);
-            const Vec3 n = (1 - t) * node_gradient(grid, i + (c0 & 1), j + ((c0 >> 1) & 1), k + ((c0 >> 2) & 1)) +
-                           t * node_gradient(grid, i + (c1 & 1), j + ((c1 >> 1) & 1), k + ((c1 >> 2) & 1));
+            const Vec3 n =
+                (1 - t) *
+                    node_gradient(grid, i + (c0 & 1), j + ((c0 >> 1) & 1), k + ((c0 >> 2) & 1)) +
+                t * node_gradient(grid, i + (c1 & 1), j + ((c1 >> 1) & 1), k + ((c1 >> 2) & 1));
             mass += p;
             ++crossings;
             if (n.norm() > 0) {
@@ -75,7 +76,8 @@ HalfedgeMesh dual_contouring(const ScalarGrid& grid, const DualContouringParams&
         const double r = params.regularization * std::max(A.trace(), 1e-12);
         Vec3 x = (A + r * Eigen::Matrix3d::Identity()).ldlt().solve(b + r * mass);
         const Vec3 lo = grid.node(i, j, k), hi = grid.node(i + 1, j + 1, k + 1);
-        if (!x.allFinite() || (x.array() < lo.array()).any() || (x.array() > hi.array()).any()) x = mass;
+        if (!x.allFinite() || (x.array() < lo.array()).any() || (x.array() > hi.array()).any())
+          x = mass;
         cell_vertex.emplace(cell_key(i, j, k), uint32_t(soup.positions.size()));
         soup.positions.push_back(x);
       }
@@ -120,8 +122,10 @@ HalfedgeMesh dual_contouring(const ScalarGrid& grid, const DualContouringParams&
               break;
             }
             const auto it = cell_vertex.find(cell_key(cell[0], cell[1], cell[2]));
-            if (it == cell_vertex.end()) complete = false;
-            else q[n] = it->second;
+            if (it == cell_vertex.end())
+              complete = false;
+            else
+              q[n] = it->second;
           }
           if (!complete) continue;
           if (!(v0 < iso)) std::swap(q[1], q[3]);  // inside at the far end: face the other way
@@ -132,7 +136,8 @@ HalfedgeMesh dual_contouring(const ScalarGrid& grid, const DualContouringParams&
   progress.step(0.95, "building the mesh");
   BuildResult built = build_mesh(soup);
   if (report)
-    report->non_manifold_repairs = built.report.non_manifold_edges + built.report.non_manifold_vertices +
+    report->non_manifold_repairs = built.report.non_manifold_edges +
+                                   built.report.non_manifold_vertices +
                                    built.report.degenerate_faces;
   return std::move(built.mesh);
 }

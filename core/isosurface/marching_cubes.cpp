@@ -28,14 +28,15 @@ struct Faces {
   Faces() {
     const int raw[6][4] = {{0, 2, 6, 4}, {1, 3, 7, 5}, {0, 1, 5, 4},
                            {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 5, 7, 6}};
-    const Vec3 outward[6] = {-Vec3::UnitX(), Vec3::UnitX(), -Vec3::UnitY(),
+    const Vec3 outward[6] = {-Vec3::UnitX(), Vec3::UnitX(),  -Vec3::UnitY(),
                              Vec3::UnitY(),  -Vec3::UnitZ(), Vec3::UnitZ()};
     auto pos = [](int c) { return Vec3(c & 1, (c >> 1) & 1, (c >> 2) & 1); };
     for (int f = 0; f < 6; ++f) {
       const Vec3 n = (pos(raw[f][1]) - pos(raw[f][0])).cross(pos(raw[f][2]) - pos(raw[f][1]));
       const bool ccw = n.dot(outward[f]) > 0;
       for (int i = 0; i < 4; ++i) corner[f][i] = ccw ? raw[f][i] : raw[f][3 - i];
-      for (int i = 0; i < 4; ++i) edge[f][i] = std::max(0, edge_between(corner[f][i], corner[f][(i + 1) % 4]));
+      for (int i = 0; i < 4; ++i)
+        edge[f][i] = std::max(0, edge_between(corner[f][i], corner[f][(i + 1) % 4]));
     }
   }
 };
@@ -43,7 +44,7 @@ const Faces kFaces;
 
 // The contour of one configuration: loops of crossed edges (at most 4 loops, 12 edges).
 struct Contour {
-  uint8_t count = 0;            // edges in all loops
+  uint8_t count = 0;  // edges in all loops
   uint8_t loops = 0;
   uint8_t loop_size[4] = {};
   uint8_t edges[12] = {};
@@ -148,7 +149,8 @@ HalfedgeMesh marching_cubes(const ScalarGrid& grid, const MarchingCubesParams& p
   auto crossing = [&](int i0, int j0, int k0, int i1, int j1, int k1) {
     const float a = grid.values[grid.index(i0, j0, k0)], b = grid.values[grid.index(i1, j1, k1)];
     const double t = double(iso - a) / double(b - a);
-    soup.positions.push_back(grid.node(i0, j0, k0) + t * (grid.node(i1, j1, k1) - grid.node(i0, j0, k0)));
+    soup.positions.push_back(grid.node(i0, j0, k0) +
+                             t * (grid.node(i1, j1, k1) - grid.node(i0, j0, k0)));
     return uint32_t(soup.positions.size() - 1);
   };
   std::fill(xy_low.begin(), xy_low.end(), kUnset);
@@ -159,21 +161,16 @@ HalfedgeMesh marching_cubes(const ScalarGrid& grid, const MarchingCubesParams& p
     for (int j = 0; j + 1 < ny; ++j)
       for (int i = 0; i + 1 < nx; ++i) {
         float v[8];
-        int inside = 0;
-        bool known = true;
-        for (int c = 0; c < 8; ++c) {
-          v[c] = grid.values[grid.index(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1))];
-          known = known && !std::isnan(v[c]);
-          inside |= int(v[c] < iso) << c;
-        }
-        if (inside == 0 || inside == 255 || !known) continue;
+        int inside;
+        if (!cell_corners(grid, i, j, k, iso, v, inside) || inside == 0 || inside == 255) continue;
         // Asymptotic decider on the ambiguous faces: the saddle of the bilinear interpolant
         // (q0 q2 - q1 q3) / (q0 + q2 - q1 - q3) below the level joins the inside corners.
         int joined = 0;
         for (int f = 0; f < 6; ++f) {
           const int* q = kFaces.corner[f];
           const bool in0 = (inside >> q[0]) & 1, in1 = (inside >> q[1]) & 1;
-          if (in0 != ((inside >> q[2]) & 1) || in1 != ((inside >> q[3]) & 1) || in0 == in1) continue;
+          if (in0 != ((inside >> q[2]) & 1) || in1 != ((inside >> q[3]) & 1) || in0 == in1)
+            continue;
           const double a = v[q[0]] - iso, b = v[q[1]] - iso, c = v[q[2]] - iso, d = v[q[3]] - iso;
           const double denominator = a + c - b - d;
           const double saddle = denominator != 0 ? (a * c - b * d) / denominator : 0;
@@ -187,9 +184,12 @@ HalfedgeMesh marching_cubes(const ScalarGrid& grid, const MarchingCubesParams& p
           const int i0 = i + (c0 & 1), j0 = j + ((c0 >> 1) & 1), k0 = (c0 >> 2) & 1;
           const int i1 = i + (c1 & 1), j1 = j + ((c1 >> 1) & 1), k1 = (c1 >> 2) & 1;
           uint32_t* slot;
-          if (k0 != k1) slot = &z_edges[size_t(j0) * nx + i0];
-          else if (j0 != j1) slot = &(k0 ? xy_high : xy_low)[slice + size_t(j0) * nx + i0];
-          else slot = &(k0 ? xy_high : xy_low)[size_t(j0) * nx + i0];
+          if (k0 != k1)
+            slot = &z_edges[size_t(j0) * nx + i0];
+          else if (j0 != j1)
+            slot = &(k0 ? xy_high : xy_low)[slice + size_t(j0) * nx + i0];
+          else
+            slot = &(k0 ? xy_high : xy_low)[size_t(j0) * nx + i0];
           if (*slot == kUnset) *slot = crossing(i0, j0, k + k0, i1, j1, k + k1);
           id[n] = *slot;
         }

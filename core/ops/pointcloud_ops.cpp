@@ -14,7 +14,9 @@ namespace polylab {
 
 namespace {
 
-size_t live_vertices(const HalfedgeMesh& m) { return m.n_vertices(); }
+size_t live_vertices(const HalfedgeMesh& m) {
+  return m.n_vertices();
+}
 
 }  // namespace
 
@@ -108,9 +110,9 @@ void register_pointcloud_operations(Registry& r) {
           ParamSpec::number("radius_ratio", 0.0, 0.0, 0.5,
                             "Fit over this radius instead of k neighbours (0: use k)",
                             "fraction of the bbox diagonal"),
-          ParamSpec::number("viewpoint_x", 0.0, -1e9, 1e9, "Viewpoint x", "model units"),
-          ParamSpec::number("viewpoint_y", 0.0, -1e9, 1e9, "Viewpoint y", "model units"),
-          ParamSpec::number("viewpoint_z", 0.0, -1e9, 1e9, "Viewpoint z", "model units")},
+          ParamSpec::number("viewpoint_x", 0.0, -1e6, 1e6, "Viewpoint x", "model units"),
+          ParamSpec::number("viewpoint_y", 0.0, -1e6, 1e6, "Viewpoint y", "model units"),
+          ParamSpec::number("viewpoint_z", 0.0, -1e6, 1e6, "Viewpoint z", "model units")},
          [](Model& m, const ParamValues& p, OpContext& ctx) {
            NormalParams params;
            params.k = int(p.integer("k"));
@@ -122,7 +124,8 @@ void register_pointcloud_operations(Registry& r) {
            params.viewpoint =
                Vec3(p.number("viewpoint_x"), p.number("viewpoint_y"), p.number("viewpoint_z"));
            NormalReport report;
-           const std::vector<Vec3> normals = estimate_normals(m.mesh, params, ctx.progress, &report);
+           const std::vector<Vec3> normals =
+               estimate_normals(m.mesh, params, ctx.progress, &report);
            m.mesh.vertex_property<Vec3>("v:normal").vector() = normals;
            ctx.figures["points"] = m.mesh.n_vertices();
            ctx.figures["trees"] = report.trees;

@@ -46,8 +46,9 @@ std::vector<Vec3> estimate_normals(const HalfedgeMesh& cloud, const NormalParams
     std::vector<uint32_t> index(k + 1), within;
     std::vector<double> d(k + 1);
     size_t degenerate = 0, first_degenerate = 0;
-    for (size_t i = 0; i < n; ++i) {
-      if ((i & 0xFFF) == 0) progress.step(0.5 * double(i) / double(n), "fitting planes");
+    for (size_t step = 0; step < n; ++step) {
+      const size_t i = tree.leaf_order()[step];  // neighbours after each other
+      if ((step & 0xFFF) == 0) progress.step(0.5 * double(step) / double(n), "fitting planes");
       const size_t m = tree.knn(points[i], k + 1, index.data(), d.data());
       size_t w = 0;
       for (size_t j = 0; j < m && w < k; ++j)
@@ -110,11 +111,7 @@ std::vector<Vec3> estimate_normals(const HalfedgeMesh& cloud, const NormalParams
     }
   }
   if (report) *report = r;
-  std::vector<Vec3> out(cloud.vertices_size(), Vec3::UnitZ());
-  size_t i = 0;
-  for (VertexId v : cloud.vertices())
-    if (!cloud.is_deleted(v)) out[v.idx()] = normal[i++];
-  return out;
+  return by_vertex<Vec3>(cloud, normal, Vec3::UnitZ());
 }
 
 }  // namespace polylab

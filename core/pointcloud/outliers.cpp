@@ -18,8 +18,9 @@ std::vector<char> find_inliers(const HalfedgeMesh& cloud, const OutlierParams& p
     std::vector<double> mean_distance(n);
     std::vector<uint32_t> index(k + 1);
     std::vector<double> d(k + 1);
-    for (size_t i = 0; i < n; ++i) {
-      if ((i & 0xFFF) == 0) progress.step(0.9 * double(i) / double(n), "neighbour distances");
+    for (size_t step = 0; step < n; ++step) {
+      const size_t i = tree.leaf_order()[step];  // neighbours after each other
+      if ((step & 0xFFF) == 0) progress.step(0.9 * double(step) / double(n), "neighbour distances");
       const size_t m = tree.knn(points[i], k + 1, index.data(), d.data());
       double sum = 0;
       for (size_t j = 1; j < m; ++j) sum += std::sqrt(d[j]);  // j = 0 is the point itself
@@ -34,17 +35,14 @@ std::vector<char> find_inliers(const HalfedgeMesh& cloud, const OutlierParams& p
   } else {
     if (!(params.radius > 0)) throw InputError("radius outlier removal needs a positive radius");
     std::vector<uint32_t> found;
-    for (size_t i = 0; i < n; ++i) {
-      if ((i & 0xFFF) == 0) progress.step(0.9 * double(i) / double(n), "counting neighbours");
+    for (size_t step = 0; step < n; ++step) {
+      const size_t i = tree.leaf_order()[step];  // neighbours after each other
+      if ((step & 0xFFF) == 0) progress.step(0.9 * double(step) / double(n), "counting neighbours");
       tree.radius(points[i], params.radius, found);
       keep_dense[i] = long(found.size()) - 1 >= params.min_neighbors;  // without itself
     }
   }
-  std::vector<char> keep(cloud.vertices_size(), 0);
-  size_t i = 0;
-  for (VertexId v : cloud.vertices())
-    if (!cloud.is_deleted(v)) keep[v.idx()] = keep_dense[i++];
-  return keep;
+  return by_vertex<char>(cloud, keep_dense, 0);
 }
 
 }  // namespace polylab

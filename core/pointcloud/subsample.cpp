@@ -36,8 +36,9 @@ std::vector<char> eliminate(const std::vector<Vec3>& points, size_t count, doubl
   std::vector<double> weight(n, 0);
   std::vector<uint32_t> found;
   std::vector<double> d2;
-  for (size_t i = 0; i < n; ++i) {
-    if ((i & 0xFFF) == 0) progress.step(0.5 * double(i) / double(n), "neighbourhoods");
+  for (size_t step = 0; step < n; ++step) {
+    const size_t i = tree.leaf_order()[step];  // neighbours after each other
+    if ((step & 0xFFF) == 0) progress.step(0.5 * double(step) / double(n), "neighbourhoods");
     found.clear();
     d2.clear();
     tree.radius(points[i], reach, found, &d2);
@@ -59,7 +60,8 @@ std::vector<char> eliminate(const std::vector<Vec3>& points, size_t count, doubl
     if (!keep[i] || w != weight[i]) continue;  // stale entry
     keep[i] = 0;
     --left;
-    if ((left & 0xFFF) == 0) progress.step(0.5 + 0.5 * double(n - left) / double(n - count), "eliminating");
+    if ((left & 0xFFF) == 0)
+      progress.step(0.5 + 0.5 * double(n - left) / double(n - count), "eliminating");
     for (const auto& [j, wij] : neighbours[i]) {
       if (!keep[j]) continue;
       weight[j] -= wij;
@@ -88,11 +90,7 @@ std::vector<char> subsample(const HalfedgeMesh& cloud, const SubsampleParams& pa
     }
     dense = eliminate(points, count, area, progress);
   }
-  std::vector<char> keep(cloud.vertices_size(), 0);
-  size_t i = 0;
-  for (VertexId v : cloud.vertices())
-    if (!cloud.is_deleted(v)) keep[v.idx()] = dense[i++];
-  return keep;
+  return by_vertex<char>(cloud, dense, 0);
 }
 
 }  // namespace polylab

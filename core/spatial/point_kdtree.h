@@ -21,6 +21,10 @@ class PointKdTree {
 
   size_t size() const;
   const std::vector<Vec3>& points() const;
+  /// The point indices in the order of the tree's leaves (nearby points together): querying
+  /// every point in this order touches memory coherently, several times faster than in
+  /// the input's order on large sets.
+  const std::vector<uint32_t>& leaf_order() const;
 
   /// The k nearest points to q (fewer if the set is smaller), nearest first: their indices
   /// and squared distances. Returns how many were found.

@@ -184,7 +184,7 @@ describe('parametrization', () => {
     const loads = await page.evaluate(() => window.polylabApp.loads);
     await page.selectOption('[data-testid="sample-select"]', 'torus');
     await page.waitForFunction((n) => window.polylabApp.loads > n, loads);
-    expect(await page.locator('[data-testid="uv-toggle"]').isDisabled()).toBe(true);
+    expect(await page.locator('[data-testid="uv-toggle"]').isVisible()).toBe(false);
     await runFromPanel(page, 'param.lscm');
     const figure = (name: string) => page.locator(`[data-testid="figures"] [data-figure="${name}"]`).textContent();
     expect(await figure('flipped_triangles')).toBe('0');
@@ -221,6 +221,26 @@ describe('parametrization', () => {
     await expect.poll(() => again.locator('[data-testid="uv-panel"]').isVisible()).toBe(true);
     expect(await again.locator('[data-testid="checker-toggle"]').isChecked()).toBe(true);
     await again.close();
+    await page.close();
+  });
+});
+
+describe('point clouds', () => {
+  it('estimates normals, shows them, reconstructs a watertight torus and undoes back to the points', async () => {
+    const page = await openPage(inject('baseUrl'));
+    const loads = await page.evaluate(() => window.polylabApp.loads);
+    await page.selectOption('[data-testid="sample-select"]', 'points-torus');
+    await page.waitForFunction((n) => window.polylabApp.loads > n, loads);
+    expect(await stat(page, 'faces')).toBe('0');
+    await runFromPanel(page, 'points.normals', { k: '12' });
+    await page.locator('[data-testid="normals-toggle"]').check();
+    expect(page.url()).toContain('normals:1');
+    await runFromPanel(page, 'recon.level_set', { resolution: '64' });
+    expect(Number((await stat(page, 'faces'))!.replace(/,/g, ''))).toBeGreaterThan(5000);
+    expect(await stat(page, 'genus')).toBe('1');
+    expect(await stat(page, 'boundary-loops')).toBe('0');
+    await page.click('[data-testid="undo"]');
+    await expect.poll(() => stat(page, 'faces')).toBe('0');
     await page.close();
   });
 });

@@ -206,3 +206,23 @@ TEST(Cli, ParametrizationWritesUvsWithSeams) {
   EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.out.find("point cloud"), std::string::npos) << bad.out;
 }
+
+TEST(Cli, ReconstructsAPointCloudAndExtractsFields) {
+  const std::string out = temp_path("torus_recon.ply");
+  const Result r =
+      run_cli("run recon.level_set sample:points-torus " + out + " --param resolution=64 --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto figures = nlohmann::json::parse(r.out);
+  EXPECT_EQ(figures["genus"], 1);
+  EXPECT_EQ(figures["boundary_loops"], 0);
+  const auto info = nlohmann::json::parse(run_cli("info " + out + " --json").out);
+  EXPECT_EQ(info["genus"], 1);
+  EXPECT_TRUE(info["manifold"].get<bool>());
+  const Result mc = run_cli("run iso.marching_cubes sample:sphere " + temp_path("two.ply") +
+                            " --param field=two_spheres --json");
+  ASSERT_EQ(mc.status, 0) << mc.out;
+  EXPECT_EQ(nlohmann::json::parse(mc.out)["components"], 2);
+  const Result bad = run_cli("run iso.marching_cubes sample:sphere --param field=teapot");
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.out.find("teapot"), std::string::npos) << bad.out;
+}

@@ -182,6 +182,22 @@ describe('Polylab API in Node', () => {
     await torus.dispose();
   });
 
+  it('turns a point cloud into a watertight mesh from a script, and refuses a mesh for point operations', async () => {
+    const cloud = await Polylab.load('sample:points-sphere');
+    const before = cloud.stats().vertices;
+    await expect(cloud.run('points.downsample', { voxel_ratio: 0 })).rejects.toThrow(/voxel_ratio/);
+    const r = await cloud.run('recon.rbf', { resolution: 48 });
+    expect(r.figures.genus).toBe(0);
+    expect(r.figures.boundary_loops).toBe(0);
+    expect(cloud.stats().faces).toBeGreaterThan(1000);
+    const gyroid = await Polylab.load('sample:sphere');
+    const g = await gyroid.run('iso.marching_cubes', { field: 'torus', resolution: 40 });
+    expect(g.figures.genus).toBe(1);
+    await expect(gyroid.run('points.normals')).rejects.toThrow(/point clouds/);
+    expect(before).toBe(20000);
+    for (const m of [cloud, gyroid]) await m.dispose();
+  });
+
   it('lists the operations with their schemas', async () => {
     const ops = await Polylab.operations();
     const fill = ops.find((o) => o.name === 'mesh.fill_holes')!;

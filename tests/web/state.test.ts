@@ -35,7 +35,7 @@ describe('links', () => {
         { op: 'mesh.clean', params: validateParams(operations.find((o) => o.name === 'mesh.clean')!, { merge_distance_ratio: 0.001 }) },
         { op: 'mesh.fill_holes', params: validateParams(fill, { max_hole_edges: 42, fair: false }) },
       ],
-      view: { ...DEFAULT_VIEW, shading: 'flat', wireframe: true, checker: true, uv: true, field: 'filled', colormap: 'coolwarm', clamp: 5, camera: [1, 2, 3, 0, 0, 0, 40] },
+      view: { ...DEFAULT_VIEW, shading: 'flat', wireframe: true, normals: true, checker: true, uv: true, field: 'filled', colormap: 'coolwarm', clamp: 5, camera: [1, 2, 3, 0, 0, 0, 40] },
     };
     const hash = encodeState(state);
     expect(hash).toMatch(/^model=sample:noisy-torus&step=mesh\.clean;merge_distance_ratio=0\.001&step=mesh\.fill_holes;max_hole_edges=42;refine=true;fair=false&view=/);

@@ -341,12 +341,24 @@ export class App {
     const current = this.current;
     const available = current?.stats.vector_fields.includes('principal_direction_max') ?? false;
     element('directions-row').hidden = !available;
-    if (!current || !available || !this.view.directions) return this.viewer.showDirections([], 0);
-    const [max, min] = await Promise.all([
-      this.engine.vectorField(current.model, 'principal_direction_max'),
-      this.engine.vectorField(current.model, 'principal_direction_min'),
-    ]);
-    this.viewer.showDirections([{ directions: max, color: 0xff9a3c }, { directions: min, color: 0x4fd6ff }], 0.8 * current.stats.edge_length.mean);
+    const hasNormals = (current?.stats.attributes.normals ?? false) || (current?.stats.faces ?? 0) > 0;
+    element('normals-row').hidden = !current || !hasNormals;
+    if (!current) return this.viewer.showDirections([]);
+    const fields: Parameters<Viewer['showDirections']>[0] = [];
+    if (available && this.view.directions) {
+      const [max, min] = await Promise.all([
+        this.engine.vectorField(current.model, 'principal_direction_max'),
+        this.engine.vectorField(current.model, 'principal_direction_min'),
+      ]);
+      const length = 0.8 * current.stats.edge_length.mean;
+      fields.push({ directions: max, color: 0xff9a3c, length, centred: true }, { directions: min, color: 0x4fd6ff, length, centred: true });
+    }
+    if (hasNormals && this.view.normals) {
+      const box = current.stats.bbox;
+      const length = current.stats.faces > 0 ? 1.5 * current.stats.edge_length.mean : 0.008 * box.diagonal;
+      fields.push({ directions: current.arrays.normals, color: 0xb8f06a, length, centred: false });
+    }
+    this.viewer.showDirections(fields);
   }
 
   private updateFieldList(): void {
@@ -544,6 +556,7 @@ export class App {
     element<HTMLSelectElement>('colormap-select').value = this.view.colormap;
     element<HTMLInputElement>('field-clamp').value = String(this.view.clamp);
     element<HTMLInputElement>('directions-toggle').checked = this.view.directions;
+    element<HTMLInputElement>('normals-toggle').checked = this.view.normals;
     element<HTMLInputElement>('checker-toggle').checked = this.view.checker;
     element<HTMLInputElement>('uv-toggle').checked = this.view.uv;
     this.viewer.apply({ shading: this.view.shading, wireframe: this.view.wireframe, pointSize: this.view.pointSize, checker: this.view.checker });
@@ -616,6 +629,11 @@ export class App {
       this.view.directions = directions.checked;
       void this.applyDirections().then(() => this.writeHash());
     });
+    const normals = element<HTMLInputElement>('normals-toggle');
+    normals.addEventListener('change', () => {
+      this.view.normals = normals.checked;
+      void this.applyDirections().then(() => this.writeHash());
+    });
     const clamp = element<HTMLInputElement>('field-clamp');
     clamp.addEventListener('change', () => {
       const v = Number(clamp.value);
@@ -670,6 +688,11 @@ export class App {
         this.setView({ wireframe: wire.checked });
       }
       if (key === 'c' && this.viewer.hasUvs) this.setView({ checker: !this.view.checker });
+      if (key === 'n' && !element('normals-row').hidden) {
+        this.view.normals = !this.view.normals;
+        element<HTMLInputElement>('normals-toggle').checked = this.view.normals;
+        void this.applyDirections().then(() => this.writeHash());
+      }
       if (key === 'u' && this.viewer.hasUvs) this.setView({ uv: !this.view.uv });
     });
   }
@@ -677,8 +700,12 @@ export class App {
   /** Fills the UV layout panel and enables the UV toggles when the model has UVs. */
   private showUvs(arrays: MeshArrays): void {
     const has = arrays.uvs.length > 0;
-    element<HTMLInputElement>('checker-toggle').disabled = !has;
-    element<HTMLInputElement>('uv-toggle').disabled = !has;
+    // The UV toggles only show for models with UVs.
+    for (const id of ['checker-toggle', 'uv-toggle']) {
+      const toggle = element<HTMLInputElement>(id);
+      toggle.disabled = !has;
+      toggle.parentElement!.hidden = !has;
+    }
     element('uv-panel').hidden = !(has && this.view.uv);
     const flipped = this.uvView.setModel(has ? arrays : null);
     const seams = arrays.seams.length / 2;

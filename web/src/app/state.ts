@@ -29,6 +29,8 @@ export interface ViewState {
   clamp: number;
   /** Draw the principal directions, if the model has them. */
   directions: boolean;
+  /** Draw the normals as short segments. */
+  normals: boolean;
   /** A checkerboard texture through the model's UVs. */
   checker: boolean;
   /** The UV layout panel beside the 3D view. */
@@ -51,6 +53,7 @@ export const DEFAULT_VIEW: ViewState = {
   colormap: 'viridis',
   clamp: 2,
   directions: false,
+  normals: false,
   checker: false,
   uv: false,
   camera: [],
@@ -133,6 +136,7 @@ export function encodeState(state: LabState): string {
   if (v.colormap !== DEFAULT_VIEW.colormap) view.push(`colormap:${v.colormap}`);
   if (v.clamp !== DEFAULT_VIEW.clamp) view.push(`clamp:${v.clamp}`);
   if (v.directions) view.push('directions:1');
+  if (v.normals) view.push('normals:1');
   if (v.checker) view.push('checker:1');
   if (v.uv) view.push('uv:1');
   if (v.camera.length === 7) view.push(`camera:${v.camera.map((x) => Number(x.toPrecision(6))).join(',')}`);
@@ -243,6 +247,9 @@ function parseView(value: string, view: ViewState): void {
         break;
       case 'directions':
         view.directions = raw === '1' || raw === 'true';
+        break;
+      case 'normals':
+        view.normals = raw === '1' || raw === 'true';
         break;
       case 'checker':
         view.checker = raw === '1' || raw === 'true';

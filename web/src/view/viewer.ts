@@ -225,10 +225,11 @@ export class Viewer {
   }
 
   /**
-   * Draws direction fields as short segments centred on the vertices (directions have no
-   * sign), one colour per field; at most `limit` vertices, evenly spread, for large meshes.
+   * Draws vector fields as short segments at the vertices, one colour per field: centred for
+   * directions (they have no sign), starting at the vertex for normals; at most `limit`
+   * vertices, evenly spread, for large models.
    */
-  showDirections(fields: { directions: Float32Array; color: number }[], length: number, limit = 60000): void {
+  showDirections(fields: { directions: Float32Array; color: number; length: number; centred: boolean }[], limit = 60000): void {
     if (this.directions) {
       this.model.remove(this.directions);
       this.directions.geometry.dispose();
@@ -246,7 +247,8 @@ export class Viewer {
       for (let v = 0; v < n; v += stride) {
         const dx = field.directions[3 * v], dy = field.directions[3 * v + 1], dz = field.directions[3 * v + 2];
         if (dx === 0 && dy === 0 && dz === 0) continue;
-        for (const s of [-0.5, 0.5]) {
+        const length = field.length;
+        for (const s of field.centred ? [-0.5, 0.5] : [0, 1]) {
           positions.push(a.positions[3 * v] + s * length * dx, a.positions[3 * v + 1] + s * length * dy, a.positions[3 * v + 2] + s * length * dz);
           colors.push(color.r, color.g, color.b);
         }

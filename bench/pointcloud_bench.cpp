@@ -1,0 +1,134 @@
+// Point cloud and reconstruction benchmarks: neighbour search on a million points, normal
+// estimation, marching cubes on 256^3, and a 40k-point scan reconstructed both ways, with its
+// distance to the surface it was sampled from.
+#include <cmath>
+
+#include "bench.h"
+#include "core/geometry/random.h"
+#include "core/isosurface/analytic_fields.h"
+#include "core/isosurface/marching_cubes.h"
+#include "core/measures/distance.h"
+#include "core/pointcloud/normals.h"
+#include "core/pointcloud/point_cloud.h"
+#include "core/reconstruction/level_set.h"
+#include "core/reconstruction/rbf_reconstruction.h"
+#include "core/samples/samples.h"
+#include "core/spatial/point_kdtree.h"
+
+namespace polylab::bench {
+
+namespace {
+
+Progress quiet;
+
+const std::vector<Vec3>& million_points() {
+  static const std::vector<Vec3> points = [] {
+    Random rng(11);
+    std::vector<Vec3> p(1000000);
+    for (Vec3& x : p) x = Vec3(rng.uniform(), rng.uniform(), rng.uniform());
+    return p;
+  }();
+  return points;
+}
+
+// Build plus 1M queries in random order (each one a cold walk down the tree), and build plus
+// the 8 neighbours of every point (queries in the tree's own order, as normals and outlier
+// removal make them).
+const Registrar knn({"spatial.knn8_1M_random_order", "queries",
+                     [] {
+                       const PointKdTree tree(million_points());
+                       uint32_t index[8];
+                       double d[8];
+                       double sum = 0;
+                       for (const Vec3& q : million_points()) {
+                         tree.knn(q, 8, index, d);
+                         sum += d[7];
+                       }
+                       return sum > 0 ? double(million_points().size()) : 0.0;
+                     },
+                     3});
+const Registrar self_knn_case({"spatial.self_knn8_1M", "queries",
+                               [] {
+                                 const PointKdTree tree(million_points());
+                                 const std::vector<uint32_t> neighbours = self_knn(tree, 8);
+                                 return double(neighbours.size() / 8);
+                               },
+                               3});
+
+HalfedgeMesh sampled(const HalfedgeMesh& surface, size_t count, bool normals) {
+  SurfaceSampleParams p;
+  p.count = count;
+  p.with_normals = normals;
+  return sample_surface(surface, p);
+}
+
+const HalfedgeMesh& cloud_200k() {
+  static const HalfedgeMesh cloud = sampled(make_torus(1.0, 0.4, 384, 192), 200000, false);
+  return cloud;
+}
+
+const Registrar normals({"points.normals_200k", "points",
+                         [] {
+                           estimate_normals(cloud_200k(), {}, quiet);
+                           return double(cloud_200k().n_vertices());
+                         },
+                         3});
+
+ScalarGrid gyroid_grid;
+HalfedgeMesh extracted;
+const Registrar marching({"iso.marching_cubes_256", "cells",
+                          [] {
+                            extracted = marching_cubes(gyroid_grid, {}, quiet);
+                            return double(gyroid_grid.nx - 1) * (gyroid_grid.ny - 1) *
+                                   (gyroid_grid.nz - 1);
+                          },
+                          5, [] { report_figure("triangles", double(extracted.n_faces())); },
+                          [] {
+                            if (!gyroid_grid.values.empty()) return;
+                            const AnalyticField& f = analytic_field("gyroid");
+                            gyroid_grid = grid_over(f.box, 256, 0);
+                            sample_field(gyroid_grid, f.value, quiet);
+                          }});
+
+// The bunny sampled with 40,000 points and their surface normals, as a scanner with normal
+// estimation would deliver.
+struct Scan {
+  HalfedgeMesh surface = make_bunny();
+  std::vector<Vec3> points, normals;
+  Scan() {
+    const HalfedgeMesh cloud = sampled(surface, 40000, true);
+    points = checked_points(cloud, 1, "bench");
+    const auto n = cloud.get_vertex_property<Vec3>("v:normal");
+    for (VertexId v : cloud.vertices()) normals.push_back(n[v]);
+  }
+};
+const Scan& scan() {
+  static const Scan s;
+  return s;
+}
+
+HalfedgeMesh reconstructed;
+void report_distance() {
+  const DistanceReport d = mesh_distance(reconstructed, scan().surface, {200000, 1}, quiet);
+  report_figure("faces", double(reconstructed.n_faces()));
+  report_figure("hausdorff_ratio", d.hausdorff / d.diagonal);
+  report_figure("surface_to_result_ratio", d.backward.max / d.diagonal);
+  report_figure("rms_ratio", d.rms / d.diagonal);
+}
+
+const Registrar level_set({"recon.level_set_40k", "points",
+                           [] {
+                             reconstructed =
+                                 reconstruct_level_set(scan().points, scan().normals, {}, quiet);
+                             return double(scan().points.size());
+                           },
+                           1, report_distance});
+const Registrar rbf({"recon.rbf_40k", "points",
+                     [] {
+                       reconstructed = reconstruct_rbf(scan().points, scan().normals, {}, quiet);
+                       return double(scan().points.size());
+                     },
+                     1, report_distance});
+
+}  // namespace
+}  // namespace polylab::bench
