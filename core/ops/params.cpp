@@ -85,6 +85,15 @@ ParamSpec ParamSpec::choice(std::string name, std::vector<std::string> choices, 
   return s;
 }
 
+ParamSpec ParamSpec::text(std::string name, std::string def, std::string help) {
+  ParamSpec s;
+  s.name = std::move(name);
+  s.type = ParamType::Text;
+  s.default_value = std::move(def);
+  s.help = std::move(help);
+  return s;
+}
+
 ParamSpec ParamSpec::model(std::string name, std::string help) {
   ParamSpec s;
   s.name = std::move(name);

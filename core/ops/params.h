@@ -45,6 +45,7 @@ struct ParamSpec {
   static ParamSpec choice(std::string name, std::vector<std::string> choices, std::string def,
                           std::string help);
   static ParamSpec model(std::string name, std::string help);
+  static ParamSpec text(std::string name, std::string def, std::string help);
 };
 
 /// Validated values for every parameter of one operation (defaults filled in).

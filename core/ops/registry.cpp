@@ -82,6 +82,7 @@ const Registry& registry() {
     register_parametrization_operations(r);
     register_pointcloud_operations(r);
     register_reconstruction_operations(r);
+    register_registration_operations(r);
     return r;
   }();
   return instance;

@@ -245,6 +245,25 @@ describe('point clouds', () => {
   });
 });
 
+describe('registration', () => {
+  it('moves the bunny by clicked-style pairs, brings it back by ICP, plots the RMS and colours the residual', async () => {
+    const page = await openPage(inject('baseUrl'));
+    await runFromPanel(page, 'register.pairs', { pairs: '0 0 0 > 1 2 3; 1 0 0 > 1 3 3; 0 1 0 > 0 2 3; 0 0 1 > 1 2 4' });
+    const figure = (name: string) => page.locator(`[data-testid="figures"] [data-figure="${name}"]`).textContent();
+    expect(Number(await figure('rotation_degrees'))).toBeCloseTo(90, 6);
+    await page.selectOption('[data-testid="op-select"]', 'register.icp');
+    await page.selectOption('[data-testid="param-target"]', 'original');
+    await page.selectOption('[data-testid="param-init"]', 'coarse');
+    const before = await runs(page);
+    await page.click('[data-testid="op-run"]');
+    await page.waitForFunction((n) => window.polylabApp.runs > n, before, { timeout: 60_000 });
+    expect(Number(await figure('rms_ratio'))).toBeLessThan(1e-6);
+    expect(await page.locator('[data-testid="figure-plot"]').isVisible()).toBe(true);
+    expect(await page.locator('[data-testid="field-select"]').inputValue()).toBe('residual');
+    await page.close();
+  });
+});
+
 describe('cancel', () => {
   for (const [mode, url] of [['shared flag (isolated page)', 'baseUrl'], ['worker restart (static host, sub-path)', 'subpathUrl']] as const) {
     it(`stops a long operation and leaves the model unchanged: ${mode}`, async () => {

@@ -226,3 +226,21 @@ TEST(Cli, ReconstructsAPointCloudAndExtractsFields) {
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.out.find("teapot"), std::string::npos) << bad.out;
 }
+
+TEST(Cli, RegistersAMovedScanToItsTarget) {
+  const std::string moved = temp_path("moved.ply"), back = temp_path("back.ply");
+  ASSERT_EQ(run_cli("run register.pairs sample:points-bunny " + moved +
+                    " --param \"pairs=0 0 0 > 0.5 0.2 0; 1 0 0 > 1.49 0.37 0; 0 1 0 > 0.33 1.18 0; "
+                    "0 0 1 > 0.5 0.2 1\" --json")
+                .status,
+            0);
+  const Result r = run_cli("run register.icp " + moved + " " + back +
+                           " --param target=sample:points-bunny --param init=coarse --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto figures = nlohmann::json::parse(r.out);
+  EXPECT_LT(figures["rms_ratio"].get<double>(), 1e-6);
+  EXPECT_TRUE(figures["converged"].get<bool>());
+  const Result none = run_cli("run register.pairs sample:points-bunny --param pairs=");
+  EXPECT_EQ(none.status, 1);
+  EXPECT_NE(none.out.find("at least 3 point pairs"), std::string::npos) << none.out;
+}

@@ -197,6 +197,10 @@ TEST(RunOperation, EveryOperationRunsWithItsDefaults) {
     for (const ParamSpec& p : op.params)
       if (p.type == ParamType::Model) params[p.name] = "original";
     Progress progress;
+    if (op.name == "register.pairs") {  // its default (no pairs) asks the user for some
+      EXPECT_THROW(run_operation(model, op, op.parse(params), progress, &resolver), InputError);
+      continue;
+    }
     EXPECT_NO_THROW(run_operation(model, op, op.parse(params), progress, &resolver)) << op.name;
   }
 }

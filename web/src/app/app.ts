@@ -17,6 +17,7 @@ import {
 } from '../engine/types';
 import { fieldColors, fieldRange } from '../view/colormap';
 import { FieldLegend } from '../view/field_legend';
+import { drawFigurePlot } from '../view/figure_plot';
 import { UvView } from '../view/uv_view';
 import { Viewer } from '../view/viewer';
 import { History, type HistoryEntry } from './history';
@@ -518,6 +519,11 @@ export class App {
       } else dd.textContent = String(value);
       list.append(dt, dd);
     }
+    // Per-iteration figures (ICP's RMS) are drawn as a convergence plot.
+    const plot = element<HTMLCanvasElement>('figure-plot');
+    const series = Object.entries(result.figures).find(([key, v]) => key.endsWith('_per_iteration') && Array.isArray(v) && v.length > 1);
+    plot.hidden = !series;
+    if (series) drawFigurePlot(plot, series[0].replace(/_/g, ' '), (series[1] as unknown[]).map(Number));
   }
 
   private updateHistoryUi(): void {

@@ -1,0 +1,262 @@
+// Registration of register.* and points.merge (OPERATIONS.md): aligning this model to a
+// target model, and merging aligned scans into one cloud.
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "core/mesh/measures.h"
+#include "core/ops/op_support.h"
+#include "core/ops/registry.h"
+#include "core/pointcloud/downsample.h"
+#include "core/pointcloud/normals.h"
+#include "core/pointcloud/point_cloud.h"
+#include "core/registration/icp.h"
+
+namespace polylab {
+
+namespace {
+
+ParamSpec target_param() {
+  return ParamSpec::model("target",
+                          "The model to align to: original, previous, sample:NAME, or a file");
+}
+
+// Points of a model with normals: its own v:normal, a mesh's vertex normals, or (only when
+// `needed`) normals estimated for a cloud.
+void points_and_normals(const HalfedgeMesh& m, std::vector<Vec3>& points,
+                        std::vector<Vec3>& normals, bool needed, Progress& progress,
+                        const char* what) {
+  points = checked_points(m, 3, what);
+  std::vector<Vec3> all;
+  if (auto stored = m.get_vertex_property<Vec3>("v:normal"))
+    all = stored.vector();
+  else if (m.n_faces() > 0)
+    all = vertex_normals(m);
+  else if (needed)
+    all = estimate_normals(m, {}, progress);
+  normals.clear();
+  if (all.empty()) return;
+  for (VertexId v : m.vertices())
+    if (!m.is_deleted(v)) normals.push_back(all[v.idx()]);
+}
+
+// Moves the model, and reports the transform, the residuals and the per-vertex residual field.
+void apply_and_report(Model& m, const RigidTransform& t, const IcpTarget& target, double diagonal,
+                      OpContext& ctx) {
+  transform_mesh(m.mesh, t);
+  std::vector<double> residual(m.mesh.vertices_size(), NAN);
+  double sum = 0;
+  size_t n = 0;
+  for (VertexId v : m.mesh.vertices()) {
+    if (m.mesh.is_deleted(v)) continue;
+    double d2;
+    target.tree.nearest(m.mesh.position(v), &d2);
+    residual[v.idx()] = std::sqrt(d2);
+    sum += d2;
+    ++n;
+  }
+  ctx.figures["rotation_degrees"] = t.rotation_angle_degrees();
+  ctx.figures["translation"] =
+      std::vector<double>{t.translation.x(), t.translation.y(), t.translation.z()};
+  ctx.figures["scale"] = t.scale;
+  ctx.figures["transform"] = t.matrix();
+  ctx.figures["nearest_rms_ratio"] = n ? std::sqrt(sum / double(n)) / diagonal : 0.0;
+  store_vertex_field(m, ctx, "residual", residual);
+}
+
+void report_icp(const IcpReport& r, double diagonal, OpContext& ctx) {
+  std::vector<double> rms;
+  for (double x : r.rms) rms.push_back(x / diagonal);
+  ctx.figures["iterations"] = r.iterations;
+  ctx.figures["converged"] = r.converged;
+  ctx.figures["pairs"] = r.pairs;
+  ctx.figures["rms_ratio"] = r.final_rms / diagonal;
+  ctx.figures["rms_per_iteration"] = rms;
+}
+
+// "x y z > x y z; ..." (commas also accepted between numbers).
+void parse_pairs(const std::string& text, std::vector<Vec3>& from, std::vector<Vec3>& to) {
+  std::string clean = text;
+  for (char& c : clean)
+    if (c == ',') c = ' ';
+  std::stringstream pairs(clean);
+  std::string pair;
+  int index = 0;
+  while (std::getline(pairs, pair, ';')) {
+    if (pair.find_first_not_of(" \t\n") == std::string::npos) continue;
+    ++index;
+    const size_t arrow = pair.find('>');
+    if (arrow == std::string::npos)
+      throw InputError("pair " + std::to_string(index) + " needs the form 'x y z > x y z'");
+    Vec3 sides[2];
+    for (int s = 0; s < 2; ++s) {
+      std::stringstream in(s == 0 ? pair.substr(0, arrow) : pair.substr(arrow + 1));
+      std::string extra;
+      if (!(in >> sides[s].x() >> sides[s].y() >> sides[s].z()) || (in >> extra) ||
+          !sides[s].allFinite())
+        throw InputError("pair " + std::to_string(index) +
+                         " needs three numbers on each side of '>'");
+    }
+    from.push_back(sides[0]);
+    to.push_back(sides[1]);
+  }
+}
+
+// This model's points and normals against the target's, ready for ICP.
+struct Alignment {
+  std::vector<Vec3> source, source_normals;
+  std::unique_ptr<IcpTarget> target;
+  double diagonal = 1;  // of the target; ratios are fractions of it
+};
+
+Alignment prepare_alignment(const HalfedgeMesh& moving, const HalfedgeMesh& fixed,
+                            bool target_normals_needed, Progress& progress, const char* what) {
+  Alignment a;
+  a.diagonal = bounding_box(fixed).diagonal();
+  std::vector<Vec3> points, normals;
+  points_and_normals(moving, a.source, a.source_normals, false, progress,
+                     (std::string(what) + " (this model)").c_str());
+  points_and_normals(fixed, points, normals, target_normals_needed, progress,
+                     (std::string(what) + " (the target)").c_str());
+  a.target = std::make_unique<IcpTarget>(std::move(points), std::move(normals));
+  return a;
+}
+
+IcpParams icp_params(const ParamValues& p, double diagonal) {
+  IcpParams params;
+  params.metric =
+      p.text("metric") == "point_to_point" ? IcpMetric::PointToPoint : IcpMetric::PointToPlane;
+  params.max_iterations = int(p.integer("max_iterations"));
+  params.trim_fraction = p.number("trim_fraction");
+  params.reject_distance = p.number("reject_distance_ratio") > 0
+                               ? p.number("reject_distance_ratio") * diagonal
+                               : INFINITY;
+  params.with_scale = p.boolean("scale");
+  return params;
+}
+
+}  // namespace
+
+void register_registration_operations(Registry& r) {
+  r.add(
+      {"register.icp",
+       "Align this model to a target by ICP (point-to-point or point-to-plane, trimmed for "
+       "partial overlap)",
+       InputKind::Any,
+       {target_param(),
+        ParamSpec::choice("metric", {"point_to_point", "point_to_plane"}, "point_to_plane",
+                          "point_to_plane converges in fewer iterations; needs normals (estimated "
+                          "for clouds without them)"),
+        ParamSpec::integer("max_iterations", 50, 1, 1000, "Iterations at most"),
+        ParamSpec::number("trim_fraction", 0.0, 0.0, 0.9,
+                          "Drop this fraction of the farthest pairs (about 1 - overlap)"),
+        ParamSpec::number("reject_distance_ratio", 0.0, 0.0, 1.0,
+                          "Drop pairs farther apart than this (0: keep all)",
+                          "fraction of the bbox diagonal"),
+        ParamSpec::boolean("scale", false, "Also fit a uniform scale (point-to-point)"),
+        ParamSpec::choice("init", {"none", "coarse"}, "none",
+                          "coarse: first match centroids and principal axes")},
+       [](Model& m, const ParamValues& p, OpContext& ctx) {
+         const Model& target_model = ctx.model_parameter(p.text("target"));
+         const double diagonal = bounding_box(target_model.mesh).diagonal();
+         const IcpParams params = icp_params(p, diagonal);
+         ctx.progress.set_range(0, 0.1);
+         const Alignment a =
+             prepare_alignment(m.mesh, target_model.mesh, params.metric == IcpMetric::PointToPlane,
+                               ctx.progress, "ICP");
+         RigidTransform start;
+         IcpReport coarse;
+         if (p.text("init") == "coarse") {
+           ctx.progress.set_range(0.1, 0.5);
+           start = coarse_alignment(a.source, a.source_normals, *a.target, params, ctx.progress,
+                                    &coarse);
+         }
+         ctx.progress.set_range(0.5, 1);
+         IcpReport report;
+         const RigidTransform t =
+             icp(a.source, a.source_normals, *a.target, start, params, ctx.progress, &report);
+         // The convergence the user sees runs through the coarse stage's refinement too.
+         report.rms.insert(report.rms.begin(), coarse.rms.begin(), coarse.rms.end());
+         report.iterations += coarse.iterations;
+         report_icp(report, a.diagonal, ctx);
+         apply_and_report(m, t, *a.target, a.diagonal, ctx);
+       }});
+
+  r.add({"register.coarse",
+         "Coarse alignment to a target: centroids and principal axes, the best of the axis sign "
+         "choices after a short ICP",
+         InputKind::Any,
+         {target_param()},
+         [](Model& m, const ParamValues& p, OpContext& ctx) {
+           const Model& target_model = ctx.model_parameter(p.text("target"));
+           const Alignment a = prepare_alignment(m.mesh, target_model.mesh, false, ctx.progress,
+                                                 "coarse alignment");
+           IcpParams params;
+           params.metric = IcpMetric::PointToPoint;
+           const RigidTransform t =
+               coarse_alignment(a.source, a.source_normals, *a.target, params, ctx.progress);
+           apply_and_report(m, t, *a.target, a.diagonal, ctx);
+         }});
+
+  r.add({"register.pairs",
+         "Align by three or more corresponding point pairs (closed-form absolute orientation)",
+         InputKind::Any,
+         {ParamSpec::text("pairs", "",
+                          "Pairs 'x y z > x y z' separated by ';': a point of this model, then "
+                          "where it belongs"),
+          ParamSpec::boolean("scale", false, "Also fit a uniform scale")},
+         [](Model& m, const ParamValues& p, OpContext& ctx) {
+           std::vector<Vec3> from, to;
+           parse_pairs(p.text("pairs"), from, to);
+           const RigidTransform t = absolute_orientation(from, to, p.boolean("scale"));
+           double worst = 0;
+           for (size_t i = 0; i < from.size(); ++i)
+             worst = std::max(worst, (t.apply(from[i]) - to[i]).norm());
+           transform_mesh(m.mesh, t);
+           ctx.figures["pairs"] = from.size();
+           ctx.figures["max_pair_error"] = worst;
+           ctx.figures["rotation_degrees"] = t.rotation_angle_degrees();
+           ctx.figures["scale"] = t.scale;
+           ctx.figures["transform"] = t.matrix();
+         }});
+
+  r.add({"points.merge",
+         "Merge another model's points into this cloud (aligned scans into one), optionally "
+         "voxel-downsampled",
+         InputKind::Any,
+         {ParamSpec::model("other", "The model whose points are added"),
+          ParamSpec::number("voxel_ratio", 0.0, 0.0, 0.5,
+                            "Downsample the union to this cell (0: keep all)",
+                            "fraction of the bbox diagonal")},
+         [](Model& m, const ParamValues& p, OpContext& ctx) {
+           const Model& other = ctx.model_parameter(p.text("other"));
+           const size_t before = m.mesh.n_vertices();
+           std::vector<Vec3> points, more, normals, more_normals;
+           Progress quiet;
+           points_and_normals(m.mesh, points, normals, false, quiet, "merging");
+           points_and_normals(other.mesh, more, more_normals, false, quiet, "merging");
+           HalfedgeMesh cloud;
+           const bool with_normals =
+               normals.size() == points.size() && more_normals.size() == more.size();
+           auto n =
+               with_normals ? cloud.add_vertex_property<Vec3>("v:normal") : VertexProperty<Vec3>();
+           for (size_t i = 0; i < points.size(); ++i) {
+             const VertexId v = cloud.new_vertex(points[i]);
+             if (n) n[v] = normals[i];
+           }
+           for (size_t i = 0; i < more.size(); ++i) {
+             const VertexId v = cloud.new_vertex(more[i]);
+             if (n) n[v] = more_normals[i];
+           }
+           if (p.number("voxel_ratio") > 0)
+             cloud = voxel_downsample(cloud,
+                                      {p.number("voxel_ratio") * bounding_box(cloud).diagonal()});
+           m.mesh = std::move(cloud);
+           m.repairs = {};
+           ctx.figures["points_before"] = before;
+           ctx.figures["points_added"] = more.size();
+           ctx.figures["points"] = m.mesh.n_vertices();
+         }});
+}
+
+}  // namespace polylab

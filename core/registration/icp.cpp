@@ -1,0 +1,193 @@
+#include "core/registration/icp.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "core/geometry/bbox.h"
+
+namespace polylab {
+
+namespace {
+
+struct Pair {
+  uint32_t source, target;
+  double distance2;
+};
+
+// The rotation exp([w]x) for a small rotation vector w (Rodrigues).
+Eigen::Matrix3d rotation_from_vector(const Vec3& w) {
+  const double angle = w.norm();
+  if (angle < 1e-300) return Eigen::Matrix3d::Identity();
+  return Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
+}
+
+// Centroid and principal axes (columns, largest variance first) of points.
+bool principal_frame(const std::vector<Vec3>& points, Vec3& centroid, Eigen::Matrix3d& axes) {
+  centroid = Vec3::Zero();
+  for (const Vec3& p : points) centroid += p;
+  centroid /= double(points.size());
+  Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
+  for (const Vec3& p : points) c += (p - centroid) * (p - centroid).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(c);
+  const Vec3 values = eigen.eigenvalues();  // ascending
+  if (!(values[1] > 1e-9 * values[2])) return false;
+  axes.col(0) = eigen.eigenvectors().col(2);
+  axes.col(1) = eigen.eigenvectors().col(1);
+  axes.col(2) = axes.col(0).cross(axes.col(1));
+  return true;
+}
+
+}  // namespace
+
+IcpTarget::IcpTarget(std::vector<Vec3> points, std::vector<Vec3> target_normals)
+    : tree(std::move(points)), normals(std::move(target_normals)) {}
+
+RigidTransform icp(const std::vector<Vec3>& source, const std::vector<Vec3>& source_normals,
+                   const IcpTarget& target, const RigidTransform& initial, const IcpParams& params,
+                   Progress& progress, IcpReport* report) {
+  if (source.size() < 3 || target.tree.size() < 3)
+    throw InputError("ICP needs at least 3 points in each model");
+  const bool plane = params.metric == IcpMetric::PointToPlane;
+  if (plane && target.normals.size() != target.tree.size())
+    throw InputError("point-to-plane ICP needs normals on the target (run points.normals)");
+  const bool check_normals = source_normals.size() == source.size() &&
+                             target.normals.size() == target.tree.size() &&
+                             params.max_normal_angle < 180;
+  const double min_cos = std::cos(params.max_normal_angle * M_PI / 180);
+  const double reject2 = params.reject_distance * params.reject_distance;
+  // An RMS this small (relative to the target's size) is exact alignment: converged.
+  BoundingBox box;
+  for (const Vec3& q : target.tree.points()) box.add(q);
+  const double exact = 1e-9 * box.diagonal();
+  RigidTransform t = initial;
+  IcpReport r;
+  std::vector<Pair> pairs;
+  std::vector<Vec3> moved(source.size());
+  double previous = INFINITY;
+  for (int it = 0;; ++it) {
+    progress.step(double(it) / std::max(1, params.max_iterations), "closest points");
+    // Correspondences from the current pose.
+    pairs.clear();
+    for (size_t i = 0; i < source.size(); ++i) {
+      moved[i] = t.apply(source[i]);
+      double d2;
+      const uint32_t j = target.tree.nearest(moved[i], &d2);
+      if (d2 > reject2) continue;
+      if (check_normals && (t.rotation * source_normals[i]).dot(target.normals[j]) < min_cos)
+        continue;
+      pairs.push_back({uint32_t(i), j, d2});
+    }
+    if (params.trim_fraction > 0 && !pairs.empty()) {
+      const size_t keep = std::max<size_t>(
+          3, size_t(std::llround((1 - params.trim_fraction) * double(pairs.size()))));
+      if (keep < pairs.size()) {
+        std::nth_element(pairs.begin(), pairs.begin() + long(keep), pairs.end(),
+                         [](const Pair& a, const Pair& b) { return a.distance2 < b.distance2; });
+        pairs.resize(keep);
+      }
+    }
+    if (pairs.size() < 3)
+      throw InputError(
+          "ICP found fewer than 3 corresponding pairs: the models do not overlap "
+          "(align them roughly first, or raise the rejection distance)");
+    double sum = 0;
+    for (const Pair& p : pairs)
+      sum += plane ? std::pow((moved[p.source] - target.tree.points()[p.target])
+                                  .dot(target.normals[p.target]),
+                              2)
+                   : p.distance2;
+    const double rms = std::sqrt(sum / double(pairs.size()));
+    r.rms.push_back(rms);
+    r.pairs = pairs.size();
+    r.final_rms = rms;
+    const bool small_change =
+        std::isfinite(previous) && std::abs(previous - rms) <= params.tolerance * previous;
+    if (rms <= exact || small_change || it >= params.max_iterations) {
+      r.converged = rms <= exact || small_change;
+      r.iterations = it;
+      break;
+    }
+    previous = rms;
+    // One update, composed onto the current transform.
+    RigidTransform step;
+    if (plane) {
+      // Minimize sum ((q - p') . n - (w x p') . n - u . n)^2 over the small rotation w and the
+      // translation u: a 6x6 normal system.
+      Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
+      Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
+      for (const Pair& p : pairs) {
+        const Vec3& q = target.tree.points()[p.target];
+        const Vec3& n = target.normals[p.target];
+        const Vec3& x = moved[p.source];
+        Eigen::Matrix<double, 6, 1> a;
+        a << x.cross(n), n;
+        A += a * a.transpose();
+        b += a * (q - x).dot(n);
+      }
+      const Eigen::Matrix<double, 6, 1> x = A.ldlt().solve(b);
+      if (!x.allFinite())
+        throw InputError("ICP: the pairs do not constrain the pose (a plane or a line?)");
+      step.rotation = rotation_from_vector(x.head<3>());
+      step.translation = x.tail<3>();
+    } else {
+      std::vector<Vec3> from, to;
+      from.reserve(pairs.size());
+      to.reserve(pairs.size());
+      for (const Pair& p : pairs) {
+        from.push_back(moved[p.source]);
+        to.push_back(target.tree.points()[p.target]);
+      }
+      step = absolute_orientation(from, to, params.with_scale);
+    }
+    t = step.after(t);
+  }
+  if (report) *report = r;
+  return t;
+}
+
+RigidTransform coarse_alignment(const std::vector<Vec3>& source,
+                                const std::vector<Vec3>& source_normals, const IcpTarget& target,
+                                const IcpParams& params, Progress& progress,
+                                IcpReport* best_report) {
+  Vec3 cs, ct;
+  Eigen::Matrix3d as, at;
+  if (source.size() < 3 || !principal_frame(source, cs, as) ||
+      !principal_frame(target.tree.points(), ct, at))
+    throw InputError(
+        "coarse alignment needs point sets that span a plane or a volume (these are "
+        "collinear or too small)");
+  IcpParams refine = params;
+  refine.max_iterations = std::min(params.max_iterations, 20);
+  RigidTransform best;
+  double best_rms = INFINITY;
+  const double signs[4][2] = {{1, 1}, {-1, 1}, {1, -1}, {-1, -1}};
+  for (int k = 0; k < 4; ++k) {
+    progress.set_range(0.25 * k, 0.25 * (k + 1));
+    Eigen::Matrix3d flipped = at;
+    flipped.col(0) *= signs[k][0];
+    flipped.col(1) *= signs[k][1];
+    flipped.col(2) = flipped.col(0).cross(flipped.col(1));
+    RigidTransform start;
+    start.rotation = flipped * as.transpose();
+    start.translation = ct - start.rotation * cs;
+    IcpReport report;
+    RigidTransform t;
+    try {
+      t = icp(source, source_normals, target, start, refine, progress, &report);
+    } catch (const InputError&) {
+      continue;  // this pose has no overlap; another will
+    }
+    if (report.final_rms < best_rms) {
+      best_rms = report.final_rms;
+      best = t;
+      if (best_report) *best_report = report;
+    }
+  }
+  if (!std::isfinite(best_rms))
+    throw InputError("coarse alignment found no pose where the models overlap");
+  progress.set_range(0, 1);
+  return best;
+}
+
+}  // namespace polylab

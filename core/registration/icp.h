@@ -1,0 +1,61 @@
+// Iterative closest point registration (Besl and McKay 1992; Chen and Medioni 1992):
+// correspondences by nearest neighbour in the target, pairs rejected beyond a distance, by
+// incompatible normals, or as the worst fraction (trimmed ICP, Chetverikov et al. 2002, for
+// partial overlap); each step solved in closed form (point-to-point: absolute orientation)
+// or as linearized least squares (point-to-plane, Low 2004).
+#pragma once
+
+#include <vector>
+
+#include "core/error.h"
+#include "core/registration/rigid_transform.h"
+#include "core/spatial/point_kdtree.h"
+
+namespace polylab {
+
+enum class IcpMetric { PointToPoint, PointToPlane };
+
+struct IcpParams {
+  IcpMetric metric = IcpMetric::PointToPlane;
+  int max_iterations = 50;
+  /// Fraction of the pairs, the farthest, dropped each iteration (0: none; about 1 - overlap).
+  double trim_fraction = 0;
+  double reject_distance = INFINITY;  // pairs farther apart are dropped (model units)
+  double max_normal_angle = 60;       // degrees; pairs whose normals differ more are dropped
+  double tolerance = 1e-7;  // stop when the RMS changes by less than this, relatively (or is
+                            // below 1e-9 of the target's size: exact)
+  bool with_scale = false;  // point-to-point only: a uniform scale too
+};
+
+struct IcpReport {
+  std::vector<double> rms;  // per iteration, over the kept pairs, before its update
+  int iterations = 0;
+  double final_rms = 0;  // over the kept pairs at the result
+  size_t pairs = 0;      // kept at the last iteration
+  bool converged = false;
+};
+
+/// The target side: points, optional normals (needed by point-to-plane), and their tree.
+struct IcpTarget {
+  explicit IcpTarget(std::vector<Vec3> points, std::vector<Vec3> normals = {});
+  PointKdTree tree;
+  std::vector<Vec3> normals;
+};
+
+/// The transform that aligns `source` to the target, starting from `initial`.
+/// InputError for fewer than 3 source or target points, point-to-plane without target
+/// normals, or no pairs left after rejection (no overlap). O(iterations n log m).
+RigidTransform icp(const std::vector<Vec3>& source, const std::vector<Vec3>& source_normals,
+                   const IcpTarget& target, const RigidTransform& initial, const IcpParams& params,
+                   Progress& progress, IcpReport* report = nullptr);
+
+/// A coarse alignment: centroids matched, principal axes aligned in each of the four proper
+/// sign combinations, each refined by a short ICP; the one with the lowest RMS wins.
+/// InputError when either set is collinear (no principal frame).
+/// `report` receives the winning candidate's ICP run.
+RigidTransform coarse_alignment(const std::vector<Vec3>& source,
+                                const std::vector<Vec3>& source_normals, const IcpTarget& target,
+                                const IcpParams& params, Progress& progress,
+                                IcpReport* report = nullptr);
+
+}  // namespace polylab
