@@ -18,7 +18,8 @@ namespace {
 
 ParamSpec target_param() {
   return ParamSpec::model("target",
-                          "The model to align to: original, previous, sample:NAME, or a file");
+                          "The model to align to: a scene model (scene:NAME), original, "
+                          "previous, sample:NAME, or a file");
 }
 
 // Points of a model with normals: its own v:normal, a mesh's vertex normals, or (only when

@@ -262,6 +262,33 @@ describe('registration', () => {
     expect(await page.locator('[data-testid="field-select"]').inputValue()).toBe('residual');
     await page.close();
   });
+
+  it('aligns to a model of the scene, and the link brings the scene back', async () => {
+    const page = await openPage(inject('baseUrl'));
+    await runFromPanel(page, 'register.pairs', { pairs: '0 0 0 > 1 0.5 0; 1 0 0 > 1.97 0.74 0; 0 1 0 > 0.76 1.47 0; 0 0 1 > 1 0.5 1' });
+    await page.selectOption('[data-testid="scene-add"]', 'points-bunny');
+    await expect.poll(() => page.locator('[data-testid="scene-list"] li').count()).toBe(1);
+    await page.selectOption('[data-testid="op-select"]', 'register.icp');
+    expect(await page.locator('[data-testid="param-target"]').inputValue()).toBe('scene:points-bunny');
+    await page.selectOption('[data-testid="param-init"]', 'coarse');
+    const before = await runs(page);
+    await page.click('[data-testid="op-run"]');
+    await page.waitForFunction((n) => window.polylabApp.runs > n, before, { timeout: 60_000 });
+    // The scene's cloud samples the surface between the mesh's vertices: a small residual.
+    const rms = Number(await page.locator('[data-testid="figures"] [data-figure="rms_ratio"]').textContent());
+    expect(rms).toBeLessThan(2e-3);
+    expect(Number(await page.locator('[data-testid="figures"] [data-figure="rotation_degrees"]').textContent())).toBeGreaterThan(10);
+    await page.locator('[data-testid="scene-visible"]').uncheck();
+    expect(page.url()).toContain('scene=sample:points-bunny;hidden');
+
+    const again = await openPage(page.url());
+    await again.waitForFunction(() => window.polylabApp.runs >= 2, null, { timeout: 60_000 });
+    expect(await again.locator('[data-testid="scene-list"] li').count()).toBe(1);
+    expect(await again.locator('[data-testid="scene-visible"]').isChecked()).toBe(false);
+    expect(Number(await again.locator('[data-testid="figures"] [data-figure="rms_ratio"]').textContent())).toBe(rms);
+    await again.close();
+    await page.close();
+  });
 });
 
 describe('cancel', () => {

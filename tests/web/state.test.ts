@@ -42,6 +42,20 @@ describe('links', () => {
     expect(decode(`#${hash}`)).toEqual(state);
   });
 
+  it('round-trip the scene models and refuse unknown scene settings', () => {
+    const state: LabState = {
+      model: { kind: 'sample', name: 'bunny' },
+      steps: [],
+      view: { ...DEFAULT_VIEW, camera: [] },
+      scene: [{ model: { kind: 'sample', name: 'points-bunny' }, visible: true }, { model: { kind: 'url', url: 'https://example.org/a.ply' }, visible: false }],
+    };
+    const hash = encodeState(state);
+    expect(hash).toContain('scene=sample:points-bunny&scene=url:');
+    expect(decode(`#${hash}`)).toEqual(state);
+    expect(() => decode('#model=sample:bunny&scene=sample:bunny;glowing')).toThrow(/hidden/);
+    expect(() => decode('#model=sample:bunny&scene=sample:teapot')).toThrow(/unknown sample/);
+  });
+
   it('encode URLs and odd characters so they survive', () => {
     const state: LabState = { model: { kind: 'url', url: 'https://example.org/models/a&b;c=d.ply?x=1#frag' }, steps: [], view: { ...DEFAULT_VIEW, camera: [] } };
     expect(decode(encodeState(state))?.model).toEqual(state.model);

@@ -22,7 +22,7 @@ import { UvView } from '../view/uv_view';
 import { Viewer } from '../view/viewer';
 import { History, type HistoryEntry } from './history';
 import { OperationPanel } from './op_panel';
-import { DEFAULT_VIEW, decodeState, encodeState, LinkError, type Colormap, type LabState, type ModelSource, type ViewState } from './state';
+import { DEFAULT_VIEW, decodeState, encodeState, LinkError, type Colormap, type LabState, type ModelSource, type SceneEntry, type ViewState } from './state';
 import { formatNumber, formatStats } from './stats_format';
 
 function element<T extends HTMLElement>(id: string): T {
@@ -48,6 +48,18 @@ function paramText(params: Record<string, ParamValue>): string {
     .map(([k, v]) => `${k}=${typeof v === 'number' ? formatNumber(v) : String(v)}`)
     .join(', ');
 }
+
+/** A model of the scene beside the edited one. */
+interface SceneModel {
+  key: string; // the name operations refer to it by, scene:NAME
+  source: ModelSource;
+  snapshot: Uint8Array;
+  arrays: MeshArrays;
+  visible: boolean;
+  color: number;
+}
+
+const SCENE_COLORS = [0xf0a35e, 0x6ad0a8, 0xd57ad6, 0xe8d25a, 0x7fb2ff];
 
 export class App {
   readonly viewer: Viewer;
@@ -75,6 +87,9 @@ export class App {
   private fieldCache = new Map<string, Float32Array>();
   private writtenHash = '';
   private uvView: UvView;
+  private baseModelChoices: string[] = [];
+  /** The scene's other models: shown, and offered as references (scene:NAME) to operations. */
+  private scene: SceneModel[] = [];
 
   constructor(private engine: Engine) {
     this.viewer = new Viewer(element('view'));
@@ -104,7 +119,16 @@ export class App {
       option.title = s.description;
       select.add(option);
     }
-    this.panel.modelChoices = ['original', 'previous', ...this.samples.filter((s) => !s.pointCloud).map((s) => `sample:${s.name}`)];
+    // Every sample can be a reference or a target (registration aligns to point clouds too).
+    this.baseModelChoices = ['original', 'previous', ...this.samples.map((s) => `sample:${s.name}`)];
+    this.panel.modelChoices = [...this.baseModelChoices];
+    const sceneAdd = element<HTMLSelectElement>('scene-add');
+    for (const sample of this.samples) sceneAdd.add(new Option(sample.name, sample.name));
+    sceneAdd.addEventListener('change', () => {
+      const name = sceneAdd.value;
+      sceneAdd.value = '';
+      if (name) void this.addSceneModel({ kind: 'sample', name });
+    });
     this.panel.setOperations(this.operations);
     window.addEventListener('hashchange', () => {
       if (location.hash !== this.writtenHash) void this.openLink(location.hash);
@@ -227,7 +251,9 @@ export class App {
     for (const p of op?.params ?? []) {
       if (p.type !== 'model') continue;
       const name = String(params[p.name] ?? '');
-      if (name === 'original') out.original = this.history.all[0].snapshot;
+      const member = this.scene.find((m) => m.key === name);
+      if (member) out[name] = member.snapshot;
+      else if (name === 'original') out.original = this.history.all[0].snapshot;
       else if (name === 'previous') {
         const before = this.history.all[this.history.position - 1];
         if (!before) throw new PolylabError(`${operation}: there is no previous step to compare with`, 'input');
@@ -273,10 +299,12 @@ export class App {
 
   // --- links
 
-  /** The state of the current history entry with the live view settings. */
+  /** The state of the current history entry with the live view settings and the scene. */
   get state(): LabState | null {
     const entry = this.history.current;
-    return entry ? { ...entry.state, view: { ...this.view } } : null;
+    if (!entry) return null;
+    const scene: SceneEntry[] = this.scene.map((m) => ({ model: m.source, visible: m.visible }));
+    return { ...entry.state, view: { ...this.view }, ...(scene.length > 0 ? { scene } : {}) };
   }
 
   /** Opens a link: validates all of it first, then loads the model and runs its steps. */
@@ -292,6 +320,8 @@ export class App {
     this.view = { ...state.view };
     this.applyViewSettings();
     if (!(await this.openSource(state.model))) return false;
+    this.clearScene();
+    for (const entry of state.scene ?? []) if (!(await this.addSceneModel(entry.model, entry.visible))) return false;
     for (const [i, step] of state.steps.entries()) {
       const label = `step ${i + 1} of ${state.steps.length}: ${step.op}`;
       if (!(await this.runOperation(step.op, step.params, label))) return false;
@@ -701,6 +731,74 @@ export class App {
       }
       if (key === 'u' && this.viewer.hasUvs) this.setView({ uv: !this.view.uv });
     });
+  }
+
+  // --- scene
+
+  /** Adds a model to the scene (a sample or a URL); it stays there until removed. */
+  async addSceneModel(source: ModelSource, visible = true): Promise<boolean> {
+    if (source.kind === 'file') return false;
+    const base = source.kind === 'sample' ? source.name : describeSource(source);
+    let key = `scene:${base}`;
+    for (let n = 2; this.scene.some((m) => m.key === key); ++n) key = `scene:${base}-${n}`;
+    return this.task(`adding ${base} to the scene…`, false, async () => {
+      const loaded = source.kind === 'sample'
+        ? await this.engine.loadSample(source.name, { snapshot: true })
+        : await (async () => {
+          const { bytes, name } = await fetchReader(source.url);
+          return this.engine.loadBytes(bytes, name, { snapshot: true });
+        })();
+      // The snapshot is all the scene keeps of it in the engine.
+      void this.engine.release(loaded.model).catch(() => undefined);
+      this.scene.push({ key, source, snapshot: loaded.snapshot!, arrays: loaded.arrays, visible, color: SCENE_COLORS[this.scene.length % SCENE_COLORS.length] });
+      this.updateScene();
+    });
+  }
+
+  removeSceneModel(key: string): void {
+    this.scene = this.scene.filter((m) => m.key !== key);
+    this.updateScene();
+  }
+
+  private clearScene(): void {
+    this.scene = [];
+    this.updateScene();
+  }
+
+  private updateScene(): void {
+    this.viewer.setScene(this.scene.map((m) => ({ arrays: m.arrays, color: m.color, visible: m.visible })));
+    const list = element('scene-list');
+    list.replaceChildren();
+    for (const m of this.scene) {
+      const item = document.createElement('li');
+      item.dataset.key = m.key;
+      const swatch = document.createElement('span');
+      swatch.className = 'swatch';
+      swatch.style.background = `#${m.color.toString(16).padStart(6, '0')}`;
+      const visible = document.createElement('input');
+      visible.type = 'checkbox';
+      visible.checked = m.visible;
+      visible.dataset.testid = 'scene-visible';
+      visible.title = 'Show this model';
+      visible.addEventListener('change', () => {
+        m.visible = visible.checked;
+        this.updateScene();
+      });
+      const name = document.createElement('span');
+      name.className = 'name';
+      name.textContent = m.key.slice('scene:'.length);
+      const remove = document.createElement('button');
+      remove.type = 'button';
+      remove.textContent = '×';
+      remove.title = 'Remove from the scene';
+      remove.dataset.testid = 'scene-remove';
+      remove.addEventListener('click', () => this.removeSceneModel(m.key));
+      item.append(visible, swatch, name, remove);
+      list.appendChild(item);
+    }
+    this.panel.modelChoices = [...this.scene.map((m) => m.key), ...this.baseModelChoices];
+    this.panel.refresh();
+    this.writeHash();
   }
 
   /** Fills the UV layout panel and enables the UV toggles when the model has UVs. */

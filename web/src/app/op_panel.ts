@@ -50,6 +50,14 @@ export class OperationPanel {
     for (const [k, v] of Object.entries(params)) this.writers.get(k)?.(v);
   }
 
+  /** Rebuilds the form (the model choices changed), keeping what the user entered. */
+  refresh(): void {
+    const kept = new Map<string, unknown>();
+    for (const [name, read] of this.readers) kept.set(name, read());
+    this.buildForm();
+    for (const [name, value] of kept) this.writers.get(name)?.(value as ParamValue);
+  }
+
   /** The form's values, checked against the schema (throws with a message naming the field). */
   values(): Record<string, ParamValue> {
     const op = this.selected;

@@ -39,11 +39,21 @@ export interface ViewState {
   camera: number[];
 }
 
+/** A model shown beside the edited one (a target to align to, a scan to merge). */
+export interface SceneEntry {
+  model: ModelSource;
+  visible: boolean;
+}
+
 export interface LabState {
   model: ModelSource;
   steps: Step[];
   view: ViewState;
+  /** The other models of the scene, in the order they were added (not part of the history). */
+  scene?: SceneEntry[];
 }
+
+const MAX_SCENE = 8;
 
 export const DEFAULT_VIEW: ViewState = {
   shading: 'smooth',
@@ -127,6 +137,12 @@ export function encodeState(state: LabState): string {
     const params = Object.entries(step.params).map(([k, v]) => `;${encodeURIComponent(k)}=${encodeValue(v)}`);
     parts.push(`step=${encodeURIComponent(step.op)}${params.join('')}`);
   }
+  for (const entry of state.scene ?? []) {
+    const m = entry.model;
+    if (m.kind === 'file') continue;  // a local file cannot be opened from a link
+    const where = m.kind === 'sample' ? `sample:${encodeURIComponent(m.name)}` : `url:${encodeURIComponent(m.url)}`;
+    parts.push(`scene=${where}${entry.visible ? '' : ';hidden'}`);
+  }
   const v = state.view;
   const view: string[] = [];
   if (v.shading !== DEFAULT_VIEW.shading) view.push(`shading:${v.shading}`);
@@ -162,6 +178,7 @@ export function decodeState(hash: string, operations: OperationInfo[], samples: 
   if (text.length > MAX_HASH) throw new LinkError('the link is too long');
   let model: ModelSource | null = null;
   const steps: Step[] = [];
+  const scene: SceneEntry[] = [];
   const view: ViewState = { ...DEFAULT_VIEW, camera: [] };
   for (const part of text.split('&')) {
     if (part === '') continue;
@@ -175,6 +192,12 @@ export function decodeState(hash: string, operations: OperationInfo[], samples: 
     } else if (key === 'step') {
       if (steps.length >= MAX_STEPS) throw new LinkError(`the link has more than ${MAX_STEPS} steps`);
       steps.push(parseStep(value, operations, steps.length + 1));
+    } else if (key === 'scene') {
+      if (scene.length >= MAX_SCENE) throw new LinkError(`the link has more than ${MAX_SCENE} scene models`);
+      const [where, ...flags] = value.split(';');
+      for (const f of flags)
+        if (f !== 'hidden') throw new LinkError(`a scene model's setting must be 'hidden', not '${decodeComponent(f, 'scene').slice(0, 40)}'`);
+      scene.push({ model: parseModel(where, samples), visible: !flags.includes('hidden') });
     } else if (key === 'view') {
       parseView(value, view);
     } else {
@@ -182,7 +205,7 @@ export function decodeState(hash: string, operations: OperationInfo[], samples: 
     }
   }
   if (!model) throw new LinkError('the link does not say which model to open');
-  return { model, steps, view };
+  return scene.length > 0 ? { model, steps, view, scene } : { model, steps, view };
 }
 
 function parseModel(value: string, samples: SampleInfo[]): ModelSource {

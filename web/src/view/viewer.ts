@@ -71,6 +71,7 @@ export class Viewer {
   private camera = new THREE.PerspectiveCamera(40, 1, 0.01, 100);
   private controls: OrbitControls;
   private model = new THREE.Group();
+  private sceneGroup = new THREE.Group(); // the other models of the scene
   private surfaceMaterial = createSurfaceMaterial();
   private wireMaterial = new THREE.LineBasicMaterial({ color: WIRE_COLOR, transparent: true, opacity: 0.55 });
   private pointMaterial = new THREE.PointsMaterial({ color: POINT_COLOR, size: 2, sizeAttenuation: false });
@@ -112,7 +113,7 @@ export class Viewer {
     rim.position.set(0.2, 0.4, -1);
     // A directional light shines from its position toward its target; keep both in camera space.
     for (const light of [key, fill, rim]) this.camera.add(light, light.target);
-    this.scene.add(this.camera, this.model);
+    this.scene.add(this.camera, this.model, this.sceneGroup);
 
     this.controls = new OrbitControls(this.camera, this.canvas);
     this.controls.enableDamping = false;
@@ -157,6 +158,36 @@ export class Viewer {
     this.showColors(null, 'vertex');
     geometry.computeBoundingSphere();
     if (!keepCamera) this.fitView();
+    this.requestRender();
+  }
+
+  /**
+   * Shows the scene's other models beside the edited one, each in one flat colour (points for
+   * clouds), semi-transparent surfaces so that the edited model shows through.
+   */
+  setScene(models: { arrays: MeshArrays; color: number; visible: boolean }[]): void {
+    for (const child of [...this.sceneGroup.children]) {
+      this.sceneGroup.remove(child);
+      const object = child as THREE.Mesh | THREE.Points;
+      object.geometry.dispose();
+      (object.material as THREE.Material).dispose();
+    }
+    for (const m of models) {
+      const geometry = new THREE.BufferGeometry();
+      geometry.setAttribute('position', new THREE.BufferAttribute(m.arrays.positions, 3));
+      let object: THREE.Mesh | THREE.Points;
+      if (m.arrays.triangles.length > 0) {
+        geometry.setAttribute('normal', new THREE.BufferAttribute(m.arrays.normals, 3));
+        geometry.setIndex(new THREE.BufferAttribute(m.arrays.triangles, 1));
+        object = new THREE.Mesh(geometry, new THREE.MeshStandardMaterial({
+          color: m.color, roughness: 0.6, transparent: true, opacity: 0.55, side: THREE.DoubleSide, depthWrite: false,
+        }));
+      } else {
+        object = new THREE.Points(geometry, new THREE.PointsMaterial({ color: m.color, size: this.settings.pointSize * this.renderer.getPixelRatio(), sizeAttenuation: false }));
+      }
+      object.visible = m.visible;
+      this.sceneGroup.add(object);
+    }
     this.requestRender();
   }
 
