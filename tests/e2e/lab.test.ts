@@ -263,6 +263,28 @@ describe('registration', () => {
     await page.close();
   });
 
+  it('picks point pairs by clicking the model and then the scene model, and aligns by them', async () => {
+    const page = await openPage(inject('baseUrl'));
+    await page.selectOption('[data-testid="scene-add"]', 'bunny');
+    await expect.poll(() => page.locator('[data-testid="scene-list"] li').count()).toBe(1);
+    await page.click('[data-testid="pick-pairs"]');
+    expect(await page.locator('[data-testid="pick-note"]').textContent()).toContain('click a point on the model');
+    // The same spots on the model and on its copy in the scene: three pairs.
+    const box = (await page.locator('[data-testid="viewport"]').boundingBox())!;
+    const spots = [[0.5, 0.55], [0.42, 0.45], [0.58, 0.62]];
+    for (const [fx, fy] of spots)
+      for (let twice = 0; twice < 2; ++twice) await page.mouse.click(box.x + fx * box.width, box.y + fy * box.height);
+    expect(await page.locator('[data-testid="pick-note"]').textContent()).toContain('3 pairs');
+    expect(await page.locator('[data-testid="op-select"]').inputValue()).toBe('register.pairs');
+    expect((await page.locator('[data-testid="param-pairs"]').inputValue()).split(';').length).toBe(3);
+    const before = await runs(page);
+    await page.click('[data-testid="op-run"]');
+    await page.waitForFunction((n) => window.polylabApp.runs > n, before, { timeout: 60_000 });
+    // Each spot picked on both copies: the alignment barely moves the model.
+    expect(Number(await page.locator('[data-testid="figures"] [data-figure="rotation_degrees"]').textContent())).toBeLessThan(3);
+    await page.close();
+  });
+
   it('aligns to a model of the scene, and the link brings the scene back', async () => {
     const page = await openPage(inject('baseUrl'));
     await runFromPanel(page, 'register.pairs', { pairs: '0 0 0 > 1 0.5 0; 1 0 0 > 1.97 0.74 0; 0 1 0 > 0.76 1.47 0; 0 0 1 > 1 0.5 1' });

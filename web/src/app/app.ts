@@ -88,6 +88,9 @@ export class App {
   private writtenHash = '';
   private uvView: UvView;
   private baseModelChoices: string[] = [];
+  /** Point pairs being picked in the view (model point, then its place on a scene model). */
+  private picking = false;
+  private pairs: { from: number[]; to?: number[] }[] = [];
   /** The scene's other models: shown, and offered as references (scene:NAME) to operations. */
   private scene: SceneModel[] = [];
 
@@ -122,6 +125,14 @@ export class App {
     // Every sample can be a reference or a target (registration aligns to point clouds too).
     this.baseModelChoices = ['original', 'previous', ...this.samples.map((s) => `sample:${s.name}`)];
     this.panel.modelChoices = [...this.baseModelChoices];
+    element('pick-pairs').addEventListener('click', () => this.setPicking(!this.picking));
+    // A click (not a drag) in the view picks a point while picking pairs.
+    let down: { x: number; y: number } | null = null;
+    this.viewer.canvas.addEventListener('pointerdown', (e) => (down = { x: e.clientX, y: e.clientY }));
+    this.viewer.canvas.addEventListener('pointerup', (e) => {
+      if (this.picking && down && Math.hypot(e.clientX - down.x, e.clientY - down.y) < 4) this.pickAt(e.clientX, e.clientY);
+      down = null;
+    });
     const sceneAdd = element<HTMLSelectElement>('scene-add');
     for (const sample of this.samples) sceneAdd.add(new Option(sample.name, sample.name));
     sceneAdd.addEventListener('change', () => {
@@ -760,6 +771,41 @@ export class App {
     this.updateScene();
   }
 
+  /** Starts or stops picking point pairs in the 3D view. */
+  setPicking(on: boolean): void {
+    this.picking = on && this.scene.some((m) => m.visible);
+    this.pairs = [];
+    const button = element('pick-pairs');
+    button.setAttribute('aria-pressed', String(this.picking));
+    button.classList.toggle('active', this.picking);
+    this.updatePairs();
+  }
+
+  private pickAt(clientX: number, clientY: number): void {
+    const open = this.pairs.length > 0 && !this.pairs[this.pairs.length - 1].to;
+    const point = this.viewer.pick(clientX, clientY, open ? 'scene' : 'model');
+    if (!point) return;
+    if (open) this.pairs[this.pairs.length - 1].to = point;
+    else this.pairs.push({ from: point });
+    this.updatePairs();
+  }
+
+  // The markers, the note, and (with three or more pairs) register.pairs ready to run.
+  private updatePairs(): void {
+    const size = 0.006 * (this.current?.stats.bbox.diagonal ?? 1);
+    this.viewer.setPairMarkers(this.picking ? this.pairs : [], size);
+    const complete = this.pairs.filter((p) => p.to);
+    const open = this.pairs.length > complete.length;
+    element('pick-note').textContent = !this.picking ? ''
+      : open ? 'now click where it belongs on a scene model'
+        : complete.length < 3 ? `click a point on the model (${complete.length} of 3 pairs)`
+          : `${complete.length} pairs: Run aligns them`;
+    if (this.picking && complete.length >= 3) {
+      const text = complete.map((p) => `${p.from.map((x) => x.toPrecision(7)).join(' ')} > ${p.to!.map((x) => x.toPrecision(7)).join(' ')}`).join('; ');
+      this.panel.show('register.pairs', { pairs: text });
+    }
+  }
+
   private clearScene(): void {
     this.scene = [];
     this.updateScene();
@@ -798,6 +844,8 @@ export class App {
     }
     this.panel.modelChoices = [...this.scene.map((m) => m.key), ...this.baseModelChoices];
     this.panel.refresh();
+    element('pick-row').hidden = this.scene.length === 0;
+    if (this.picking && !this.scene.some((m) => m.visible)) this.setPicking(false);
     this.writeHash();
   }
 

@@ -72,6 +72,8 @@ export class Viewer {
   private controls: OrbitControls;
   private model = new THREE.Group();
   private sceneGroup = new THREE.Group(); // the other models of the scene
+  private markers = new THREE.Group(); // picked point pairs
+  private raycaster = new THREE.Raycaster();
   private surfaceMaterial = createSurfaceMaterial();
   private wireMaterial = new THREE.LineBasicMaterial({ color: WIRE_COLOR, transparent: true, opacity: 0.55 });
   private pointMaterial = new THREE.PointsMaterial({ color: POINT_COLOR, size: 2, sizeAttenuation: false });
@@ -113,7 +115,7 @@ export class Viewer {
     rim.position.set(0.2, 0.4, -1);
     // A directional light shines from its position toward its target; keep both in camera space.
     for (const light of [key, fill, rim]) this.camera.add(light, light.target);
-    this.scene.add(this.camera, this.model, this.sceneGroup);
+    this.scene.add(this.camera, this.model, this.sceneGroup, this.markers);
 
     this.controls = new OrbitControls(this.camera, this.canvas);
     this.controls.enableDamping = false;
@@ -187,6 +189,48 @@ export class Viewer {
       }
       object.visible = m.visible;
       this.sceneGroup.add(object);
+    }
+    this.requestRender();
+  }
+
+  /**
+   * The point under a click on the edited model ('model') or on a visible scene model
+   * ('scene'), or null; point clouds are hit within a few pixels of a point.
+   */
+  pick(clientX: number, clientY: number, on: 'model' | 'scene'): number[] | null {
+    const rect = this.canvas.getBoundingClientRect();
+    const ndc = new THREE.Vector2(((clientX - rect.left) / rect.width) * 2 - 1, -((clientY - rect.top) / rect.height) * 2 + 1);
+    this.raycaster.setFromCamera(ndc, this.camera);
+    // A few pixels at the target's distance, for picking points.
+    const distance = this.camera.position.distanceTo(this.controls.target);
+    this.raycaster.params.Points = { threshold: (4 / rect.height) * 2 * distance * Math.tan(THREE.MathUtils.degToRad(this.camera.fov) / 2) };
+    const objects = on === 'model' ? (this.surface ? [this.surface] : []) : this.sceneGroup.children.filter((c) => c.visible);
+    const hit = this.raycaster.intersectObjects(objects, false)[0];
+    return hit ? [hit.point.x, hit.point.y, hit.point.z] : null;
+  }
+
+  /** Draws picked pairs: a dot on the model, a dot on the scene model, and a line between. */
+  setPairMarkers(pairs: { from: number[]; to?: number[] }[], size: number): void {
+    for (const child of [...this.markers.children]) {
+      this.markers.remove(child);
+      const object = child as THREE.Mesh | THREE.Line;
+      object.geometry.dispose();
+      (object.material as THREE.Material).dispose();
+    }
+    const dot = (p: number[], color: number) => {
+      const mesh = new THREE.Mesh(new THREE.SphereGeometry(size, 12, 8), new THREE.MeshBasicMaterial({ color, depthTest: false }));
+      mesh.position.set(p[0], p[1], p[2]);
+      mesh.renderOrder = 2;
+      this.markers.add(mesh);
+    };
+    for (const pair of pairs) {
+      dot(pair.from, 0x4fa8ff);
+      if (!pair.to) continue;
+      dot(pair.to, 0xf0a35e);
+      const line = new THREE.Line(new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(...pair.from), new THREE.Vector3(...pair.to)]),
+        new THREE.LineBasicMaterial({ color: 0xffffff, depthTest: false }));
+      line.renderOrder = 2;
+      this.markers.add(line);
     }
     this.requestRender();
   }
