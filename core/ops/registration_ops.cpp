@@ -226,6 +226,11 @@ void register_registration_operations(Registry& r) {
          "voxel-downsampled",
          InputKind::Any,
          {ParamSpec::model("other", "The model whose points are added"),
+          ParamSpec::choice("align", {"none", "icp", "coarse_icp"}, "none",
+                            "First align the other model to this one: trimmed point-to-plane ICP, "
+                            "after a coarse alignment for coarse_icp"),
+          ParamSpec::number("trim_fraction", 0.2, 0.0, 0.9,
+                            "For the alignment: drop this fraction of the farthest pairs"),
           ParamSpec::number("voxel_ratio", 0.0, 0.0, 0.5,
                             "Downsample the union to this cell (0: keep all)",
                             "fraction of the bbox diagonal")},
@@ -233,9 +238,31 @@ void register_registration_operations(Registry& r) {
            const Model& other = ctx.model_parameter(p.text("other"));
            const size_t before = m.mesh.n_vertices();
            std::vector<Vec3> points, more, normals, more_normals;
-           Progress quiet;
-           points_and_normals(m.mesh, points, normals, false, quiet, "merging");
-           points_and_normals(other.mesh, more, more_normals, false, quiet, "merging");
+           const std::string align = p.text("align");
+           ctx.progress.set_range(0, 0.1);
+           points_and_normals(m.mesh, points, normals, align != "none", ctx.progress, "merging");
+           points_and_normals(other.mesh, more, more_normals, false, ctx.progress, "merging");
+           if (align != "none") {
+             // Scans merged one after another onto a reference: each is aligned to this model.
+             const IcpTarget target(points, normals);
+             IcpParams params;
+             params.trim_fraction = p.number("trim_fraction");
+             RigidTransform start;
+             if (align == "coarse_icp") {
+               ctx.progress.set_range(0.1, 0.5);
+               start = coarse_alignment(more, more_normals, target, params, ctx.progress);
+             }
+             ctx.progress.set_range(0.5, 0.9);
+             IcpReport report;
+             const RigidTransform t =
+                 icp(more, more_normals, target, start, params, ctx.progress, &report);
+             for (Vec3& q : more) q = t.apply(q);
+             for (Vec3& q : more_normals) q = t.rotation * q;
+             const double diagonal = bounding_box(m.mesh).diagonal();
+             report_icp(report, diagonal, ctx);
+             ctx.figures["rotation_degrees"] = t.rotation_angle_degrees();
+             ctx.figures["transform"] = t.matrix();
+           }
            HalfedgeMesh cloud;
            const bool with_normals =
                normals.size() == points.size() && more_normals.size() == more.size();

@@ -251,6 +251,7 @@ describe('registration', () => {
     await runFromPanel(page, 'register.pairs', { pairs: '0 0 0 > 1 2 3; 1 0 0 > 1 3 3; 0 1 0 > 0 2 3; 0 0 1 > 1 2 4' });
     const figure = (name: string) => page.locator(`[data-testid="figures"] [data-figure="${name}"]`).textContent();
     expect(Number(await figure('rotation_degrees'))).toBeCloseTo(90, 6);
+    const moved = await stat(page, 'bbox');
     await page.selectOption('[data-testid="op-select"]', 'register.icp');
     await page.selectOption('[data-testid="param-target"]', 'original');
     await page.selectOption('[data-testid="param-init"]', 'coarse');
@@ -260,6 +261,11 @@ describe('registration', () => {
     expect(Number(await figure('rms_ratio'))).toBeLessThan(1e-6);
     expect(await page.locator('[data-testid="figure-plot"]').isVisible()).toBe(true);
     expect(await page.locator('[data-testid="field-select"]').inputValue()).toBe('residual');
+    // Discard puts the model back where the pairs had moved it (rotated: x and y swapped).
+    expect(await stat(page, 'bbox')).not.toBe(moved);
+    await page.click('[data-testid="result-discard"]');
+    await expect.poll(() => page.locator('[data-testid="history"] li.current').textContent()).toContain('register.pairs');
+    expect(await stat(page, 'bbox')).toBe(moved);
     await page.close();
   });
 
@@ -302,6 +308,10 @@ describe('registration', () => {
     expect(Number(await page.locator('[data-testid="figures"] [data-figure="rotation_degrees"]').textContent())).toBeGreaterThan(10);
     await page.locator('[data-testid="scene-visible"]').uncheck();
     expect(page.url()).toContain('scene=sample:points-bunny;hidden');
+    // A file joins the scene too, but a link cannot carry it.
+    await page.locator('[data-testid="scene-file"]').setInputFiles({ name: 'band.obj', mimeType: 'text/plain', buffer: Buffer.from(bandObj(12, 2)) });
+    await expect.poll(() => page.locator('[data-testid="scene-list"] li').count()).toBe(2);
+    expect(page.url()).not.toContain('band.obj');
 
     const again = await openPage(page.url());
     await again.waitForFunction(() => window.polylabApp.runs >= 2, null, { timeout: 60_000 });

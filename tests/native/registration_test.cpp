@@ -257,10 +257,18 @@ TEST(RegistrationOperations, AlignToATargetAndRefuseWhatCannotBeAligned) {
       }).find("three numbers"),
       std::string::npos);
 
-  // Merging two aligned halves gives one cloud.
+  // Merging: a scan displaced from the reference is aligned onto it first, then merged.
   const Operation& merge = registry().get("points.merge");
-  Model a{make_sample("points-sphere"), {}};
-  const OpResult m =
-      run_operation(a, merge, merge.parse(nlohmann::json{{"other", "x"}}), progress, &resolver);
+  Model reference = target;
+  const ModelResolver scans = [&](const std::string&) -> const Model& { return scan; };
+  transform_mesh(scan.mesh, random_motion(rng, 15, 0.3));
+  const OpResult m = run_operation(reference, merge,
+                                   merge.parse(nlohmann::json{{"other", "scan"}, {"align", "icp"}}),
+                                   progress, &scans);
   EXPECT_EQ(m.figures["points"], 40000);
+  EXPECT_LT(m.figures["rms_ratio"].get<double>(), 1e-6);
+  for (uint32_t i = 0; i < 20000; i += 997)  // the merged copy lies on the original
+    EXPECT_LT(
+        (reference.mesh.position(VertexId(20000 + i)) - target.mesh.position(VertexId(i))).norm(),
+        1e-5);
 }

@@ -125,6 +125,11 @@ export class App {
     // Every sample can be a reference or a target (registration aligns to point clouds too).
     this.baseModelChoices = ['original', 'previous', ...this.samples.map((s) => `sample:${s.name}`)];
     this.panel.modelChoices = [...this.baseModelChoices];
+    element('result-apply').addEventListener('click', () => (element('result-choice').hidden = true));
+    element('result-discard').addEventListener('click', () => {
+      element('result-choice').hidden = true;
+      void this.undo();
+    });
     element('pick-pairs').addEventListener('click', () => this.setPicking(!this.picking));
     // A click (not a drag) in the view picks a point while picking pairs.
     let down: { x: number; y: number } | null = null;
@@ -132,6 +137,12 @@ export class App {
     this.viewer.canvas.addEventListener('pointerup', (e) => {
       if (this.picking && down && Math.hypot(e.clientX - down.x, e.clientY - down.y) < 4) this.pickAt(e.clientX, e.clientY);
       down = null;
+    });
+    const sceneFile = element<HTMLInputElement>('scene-file');
+    sceneFile.addEventListener('change', () => {
+      const file = sceneFile.files?.[0];
+      if (file) void this.addSceneModel({ kind: 'file', name: file.name }, true, file);
+      sceneFile.value = '';
     });
     const sceneAdd = element<HTMLSelectElement>('scene-add');
     for (const sample of this.samples) sceneAdd.add(new Option(sample.name, sample.name));
@@ -560,6 +571,8 @@ export class App {
       } else dd.textContent = String(value);
       list.append(dt, dd);
     }
+    // An alignment is offered to keep or to throw away (the latter is an undo).
+    element('result-choice').hidden = !operation.startsWith('register.');
     // Per-iteration figures (ICP's RMS) are drawn as a convergence plot.
     const plot = element<HTMLCanvasElement>('figure-plot');
     const series = Object.entries(result.figures).find(([key, v]) => key.endsWith('_per_iteration') && Array.isArray(v) && v.length > 1);
@@ -746,19 +759,22 @@ export class App {
 
   // --- scene
 
-  /** Adds a model to the scene (a sample or a URL); it stays there until removed. */
-  async addSceneModel(source: ModelSource, visible = true): Promise<boolean> {
-    if (source.kind === 'file') return false;
+  /** Adds a model to the scene (a sample, a URL or a file); it stays there until removed. */
+  async addSceneModel(source: ModelSource, visible = true, file?: File): Promise<boolean> {
+    if (source.kind === 'file' && !file) return false;
     const base = source.kind === 'sample' ? source.name : describeSource(source);
     let key = `scene:${base}`;
     for (let n = 2; this.scene.some((m) => m.key === key); ++n) key = `scene:${base}-${n}`;
     return this.task(`adding ${base} to the scene…`, false, async () => {
-      const loaded = source.kind === 'sample'
-        ? await this.engine.loadSample(source.name, { snapshot: true })
-        : await (async () => {
-          const { bytes, name } = await fetchReader(source.url);
-          return this.engine.loadBytes(bytes, name, { snapshot: true });
-        })();
+      let loaded: LoadedModel;
+      if (source.kind === 'sample') {
+        loaded = await this.engine.loadSample(source.name, { snapshot: true });
+      } else if (source.kind === 'url') {
+        const { bytes, name } = await fetchReader(source.url);
+        loaded = await this.engine.loadBytes(bytes, name, { snapshot: true });
+      } else {
+        loaded = await this.engine.loadBytes(new Uint8Array(await file!.arrayBuffer()), file!.name, { snapshot: true });
+      }
       // The snapshot is all the scene keeps of it in the engine.
       void this.engine.release(loaded.model).catch(() => undefined);
       this.scene.push({ key, source, snapshot: loaded.snapshot!, arrays: loaded.arrays, visible, color: SCENE_COLORS[this.scene.length % SCENE_COLORS.length] });
