@@ -79,6 +79,40 @@ void register_mesh_operations(Registry& r) {
            ctx.figures["center"] = {report.center.x(), report.center.y(), report.center.z()};
          }});
 
+  r.add({"mesh.transform",
+         "Apply a 4x4 (or 3x4) matrix: the pose of a model, as register.* reports it",
+         InputKind::Any,
+         {ParamSpec::text("matrix", "1 0 0 0 0 1 0 0 0 0 1 0",
+                          "12 or 16 numbers, row-major (commas or spaces)")},
+         [](Model& m, const ParamValues& p, OpContext& ctx) {
+           std::string text = p.text("matrix");
+           for (char& c : text)
+             if (c == ',' || c == ';') c = ' ';
+           std::stringstream in(text);
+           std::vector<double> v;
+           for (double x; in >> x;) v.push_back(x);
+           if (!in.eof() || (v.size() != 12 && v.size() != 16))
+             throw InputError("the matrix needs 12 or 16 numbers, row-major");
+           if (v.size() == 16 && (v[12] != 0 || v[13] != 0 || v[14] != 0 || v[15] != 1))
+             throw InputError("the matrix's last row must be 0 0 0 1 (no projection)");
+           Eigen::Matrix3d linear;
+           Vec3 shift;
+           for (int r3 = 0; r3 < 3; ++r3) {
+             for (int c = 0; c < 3; ++c) linear(r3, c) = v[size_t(4 * r3 + c)];
+             shift[r3] = v[size_t(4 * r3 + 3)];
+           }
+           if (!linear.allFinite() || !shift.allFinite() ||
+               !(std::abs(linear.determinant()) > 1e-12))
+             throw InputError("the matrix is singular or not finite");
+           for (Vec3& q : m.mesh.positions()) q = linear * q + shift;
+           // Normals go by the inverse transpose; a reflection also reverses the faces' turn.
+           const Eigen::Matrix3d normal_map = linear.inverse().transpose();
+           if (auto n = m.mesh.get_vertex_property<Vec3>("v:normal"))
+             for (Vec3& q : n.vector()) q = (normal_map * q).normalized();
+           if (linear.determinant() < 0) flip_orientation(m.mesh);  // keep outward faces
+           ctx.figures["determinant"] = linear.determinant();
+         }});
+
   r.add({"mesh.fill_holes",
          "Close boundary loops with refined, faired patches (Liepa 2003)",
          InputKind::Mesh,

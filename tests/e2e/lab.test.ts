@@ -269,6 +269,32 @@ describe('registration', () => {
     await page.close();
   });
 
+  it('aligns a scene model onto the edited one, and the link keeps its pose', async () => {
+    const page = await openPage(inject('baseUrl'));
+    await runFromPanel(page, 'register.pairs', { pairs: '0 0 0 > 1 0.5 0; 1 0 0 > 1.97 0.74 0; 0 1 0 > 0.76 1.47 0; 0 0 1 > 1 0.5 1' });
+    await page.selectOption('[data-testid="scene-add"]', 'points-bunny');
+    await expect.poll(() => page.locator('[data-testid="scene-list"] li').count()).toBe(1);
+    await page.click('[data-testid="scene-align"]');
+    await expect.poll(() => page.url()).toContain(';matrix:');
+    // The scene cloud now sits on the moved bunny: aligning the bunny to it barely moves it.
+    const check = async (p: Page) => {
+      await p.selectOption('[data-testid="op-select"]', 'register.icp');
+      await p.selectOption('[data-testid="param-target"]', 'scene:points-bunny');
+      const before = await runs(p);
+      await p.click('[data-testid="op-run"]');
+      await p.waitForFunction((n) => window.polylabApp.runs > n, before, { timeout: 60_000 });
+      return Number(await p.locator('[data-testid="figures"] [data-figure="rotation_degrees"]').textContent());
+    };
+    const link = page.url();
+    expect(await check(page)).toBeLessThan(0.5);
+    const again = await openPage(link);
+    await again.waitForFunction(() => window.polylabApp.runs >= 1, null, { timeout: 60_000 });
+    expect(await again.locator('[data-testid="scene-list"] li').count()).toBe(1);
+    expect(await check(again)).toBeLessThan(0.5);
+    await again.close();
+    await page.close();
+  });
+
   it('picks point pairs by clicking the model and then the scene model, and aligns by them', async () => {
     const page = await openPage(inject('baseUrl'));
     await page.selectOption('[data-testid="scene-add"]', 'bunny');

@@ -204,3 +204,25 @@ TEST(RunOperation, EveryOperationRunsWithItsDefaults) {
     EXPECT_NO_THROW(run_operation(model, op, op.parse(params), progress, &resolver)) << op.name;
   }
 }
+
+TEST(RunOperation, TransformAppliesAMatrixAndKeepsFacesOutward) {
+  Progress progress;
+  const Operation& op = registry().get("mesh.transform");
+  Model cube{make_icosphere(1.0, 2), {}};
+  run_operation(cube, op, op.parse(nlohmann::json{{"matrix", "0 -1 0 1, 1 0 0 2, 0 0 1 3"}}),
+                progress);
+  EXPECT_NEAR(bounding_box(cube.mesh).center().x(), 1.0, 1e-12);
+  run_operation(cube, op, op.parse(nlohmann::json{{"matrix", "-2 0 0 0 0 2 0 0 0 0 2 0 0 0 0 1"}}),
+                progress);
+  EXPECT_GT(enclosed_volume(cube.mesh), 0) << "a mirror turns the faces too";
+  EXPECT_NE(error_of([&] {
+              run_operation(cube, op, op.parse(nlohmann::json{{"matrix", "1 2 3"}}), progress);
+            }).find("12 or 16"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] {
+              run_operation(cube, op,
+                            op.parse(nlohmann::json{{"matrix", "0 0 0 0 0 0 0 0 0 0 0 0"}}),
+                            progress);
+            }).find("singular"),
+            std::string::npos);
+}

@@ -47,12 +47,16 @@ describe('links', () => {
       model: { kind: 'sample', name: 'bunny' },
       steps: [],
       view: { ...DEFAULT_VIEW, camera: [] },
-      scene: [{ model: { kind: 'sample', name: 'points-bunny' }, visible: true }, { model: { kind: 'url', url: 'https://example.org/a.ply' }, visible: false }],
+      scene: [
+        { model: { kind: 'sample', name: 'points-bunny' }, visible: true, matrix: [0.1 + 0.2, -1, 0, 1e-17, 1, 0, 0, 2, 0, 0, 1, -3.25, 0, 0, 0, 1] },
+        { model: { kind: 'url', url: 'https://example.org/a.ply' }, visible: false },
+      ],
     };
     const hash = encodeState(state);
-    expect(hash).toContain('scene=sample:points-bunny&scene=url:');
+    expect(hash).toContain('scene=sample:points-bunny;matrix:');
     expect(decode(`#${hash}`)).toEqual(state);
     expect(() => decode('#model=sample:bunny&scene=sample:bunny;glowing')).toThrow(/hidden/);
+    expect(() => decode('#model=sample:bunny&scene=sample:bunny;matrix:1,2,3')).toThrow(/16 numbers/);
     expect(() => decode('#model=sample:bunny&scene=sample:teapot')).toThrow(/unknown sample/);
   });
 

@@ -57,6 +57,14 @@ interface SceneModel {
   arrays: MeshArrays;
   visible: boolean;
   color: number;
+  matrix: number[] | null; // its pose relative to the source (row-major 4x4)
+}
+
+/** The product a * b of row-major 4x4 matrices. */
+function multiply4(a: number[], b: number[]): number[] {
+  const out = new Array<number>(16).fill(0);
+  for (let r = 0; r < 4; ++r) for (let c = 0; c < 4; ++c) for (let k = 0; k < 4; ++k) out[4 * r + c] += a[4 * r + k] * b[4 * k + c];
+  return out;
 }
 
 const SCENE_COLORS = [0xf0a35e, 0x6ad0a8, 0xd57ad6, 0xe8d25a, 0x7fb2ff];
@@ -325,7 +333,7 @@ export class App {
   get state(): LabState | null {
     const entry = this.history.current;
     if (!entry) return null;
-    const scene: SceneEntry[] = this.scene.map((m) => ({ model: m.source, visible: m.visible }));
+    const scene: SceneEntry[] = this.scene.map((m) => ({ model: m.source, visible: m.visible, ...(m.matrix ? { matrix: m.matrix } : {}) }));
     return { ...entry.state, view: { ...this.view }, ...(scene.length > 0 ? { scene } : {}) };
   }
 
@@ -343,7 +351,7 @@ export class App {
     this.applyViewSettings();
     if (!(await this.openSource(state.model))) return false;
     this.clearScene();
-    for (const entry of state.scene ?? []) if (!(await this.addSceneModel(entry.model, entry.visible))) return false;
+    for (const entry of state.scene ?? []) if (!(await this.addSceneModel(entry.model, entry.visible, undefined, entry.matrix))) return false;
     for (const [i, step] of state.steps.entries()) {
       const label = `step ${i + 1} of ${state.steps.length}: ${step.op}`;
       if (!(await this.runOperation(step.op, step.params, label))) return false;
@@ -760,7 +768,7 @@ export class App {
   // --- scene
 
   /** Adds a model to the scene (a sample, a URL or a file); it stays there until removed. */
-  async addSceneModel(source: ModelSource, visible = true, file?: File): Promise<boolean> {
+  async addSceneModel(source: ModelSource, visible = true, file?: File, matrix?: number[]): Promise<boolean> {
     if (source.kind === 'file' && !file) return false;
     const base = source.kind === 'sample' ? source.name : describeSource(source);
     let key = `scene:${base}`;
@@ -775,9 +783,38 @@ export class App {
       } else {
         loaded = await this.engine.loadBytes(new Uint8Array(await file!.arrayBuffer()), file!.name, { snapshot: true });
       }
+      if (matrix) {  // a pose from a link
+        const placed = await this.engine.run(loaded.model, 'mesh.transform', { matrix: matrix.join(' ') }, { snapshot: true });
+        loaded = { ...loaded, arrays: placed.arrays, snapshot: placed.snapshot, stats: placed.stats };
+      }
       // The snapshot is all the scene keeps of it in the engine.
       void this.engine.release(loaded.model).catch(() => undefined);
-      this.scene.push({ key, source, snapshot: loaded.snapshot!, arrays: loaded.arrays, visible, color: SCENE_COLORS[this.scene.length % SCENE_COLORS.length] });
+      this.scene.push({ key, source, snapshot: loaded.snapshot!, arrays: loaded.arrays, visible, color: SCENE_COLORS[this.scene.length % SCENE_COLORS.length], matrix: matrix ?? null });
+      this.updateScene();
+    });
+  }
+
+  /** Moves a scene model onto the edited one (coarse alignment, then point-to-plane ICP). */
+  async alignSceneModel(key: string): Promise<boolean> {
+    const member = this.scene.find((m) => m.key === key);
+    const current = this.history.current;
+    if (!member || !current) return false;
+    return this.task(`aligning ${key} to the model…`, true, async (signal) => {
+      const loaded = await this.engine.loadSnapshot(member.snapshot);
+      try {
+        const result = await this.engine.run(loaded.model, 'register.icp', { target: 'current', init: 'coarse' }, {
+          signal, snapshot: true, references: { current: current.snapshot },
+          onProgress: (fraction, stage) => this.progress(fraction, `aligning ${key}: ${stage}`),
+        });
+        const t = result.figures.transform as number[];
+        member.matrix = multiply4(t, member.matrix ?? [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+        member.snapshot = result.snapshot!;
+        member.arrays = result.arrays;
+        this.showFigures(`register.icp of ${key}`, result);
+        element('result-choice').hidden = true;  // undo does not reach the scene: no discard
+      } finally {
+        void this.engine.release(loaded.model).catch(() => undefined);
+      }
       this.updateScene();
     });
   }
@@ -855,7 +892,13 @@ export class App {
       remove.title = 'Remove from the scene';
       remove.dataset.testid = 'scene-remove';
       remove.addEventListener('click', () => this.removeSceneModel(m.key));
-      item.append(visible, swatch, name, remove);
+      const align = document.createElement('button');
+      align.type = 'button';
+      align.textContent = 'Align';
+      align.title = 'Move this model onto the edited one (coarse alignment, then ICP)';
+      align.dataset.testid = 'scene-align';
+      align.addEventListener('click', () => void this.alignSceneModel(m.key));
+      item.append(visible, swatch, name, align, remove);
       list.appendChild(item);
     }
     this.panel.modelChoices = [...this.scene.map((m) => m.key), ...this.baseModelChoices];

@@ -43,6 +43,8 @@ export interface ViewState {
 export interface SceneEntry {
   model: ModelSource;
   visible: boolean;
+  /** Its pose: a 4x4 row-major matrix applied after loading (absent: as loaded). */
+  matrix?: number[];
 }
 
 export interface LabState {
@@ -141,7 +143,8 @@ export function encodeState(state: LabState): string {
     const m = entry.model;
     if (m.kind === 'file') continue;  // a local file cannot be opened from a link
     const where = m.kind === 'sample' ? `sample:${encodeURIComponent(m.name)}` : `url:${encodeURIComponent(m.url)}`;
-    parts.push(`scene=${where}${entry.visible ? '' : ';hidden'}`);
+    const matrix = entry.matrix ? `;matrix:${entry.matrix.map((x) => String(x)).join(',')}` : '';
+    parts.push(`scene=${where}${entry.visible ? '' : ';hidden'}${matrix}`);
   }
   const v = state.view;
   const view: string[] = [];
@@ -195,9 +198,16 @@ export function decodeState(hash: string, operations: OperationInfo[], samples: 
     } else if (key === 'scene') {
       if (scene.length >= MAX_SCENE) throw new LinkError(`the link has more than ${MAX_SCENE} scene models`);
       const [where, ...flags] = value.split(';');
-      for (const f of flags)
-        if (f !== 'hidden') throw new LinkError(`a scene model's setting must be 'hidden', not '${decodeComponent(f, 'scene').slice(0, 40)}'`);
-      scene.push({ model: parseModel(where, samples), visible: !flags.includes('hidden') });
+      const entry: SceneEntry = { model: parseModel(where, samples), visible: true };
+      for (const f of flags) {
+        if (f === 'hidden') entry.visible = false;
+        else if (f.startsWith('matrix:')) {
+          const m = f.slice(7).split(',').map((x) => (x.trim() === '' ? NaN : Number(x)));
+          if (m.length !== 16 || !m.every(Number.isFinite)) throw new LinkError("a scene model's matrix needs 16 numbers");
+          entry.matrix = m;
+        } else throw new LinkError(`a scene model's setting must be 'hidden' or 'matrix:...', not '${decodeComponent(f, 'scene').slice(0, 40)}'`);
+      }
+      scene.push(entry);
     } else if (key === 'view') {
       parseView(value, view);
     } else {
