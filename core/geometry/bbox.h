@@ -23,6 +23,13 @@ struct BoundingBox {
   Eigen::Vector3d size() const {
     return is_empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(max - min);
   }
+  /// The box of a set of points.
+  template <class Points>
+  static BoundingBox of(const Points& points) {
+    BoundingBox b;
+    for (const auto& p : points) b.add(p);
+    return b;
+  }
   /// Length of the diagonal; 0 for an empty box. Ratios in parameters are fractions of it.
   double diagonal() const { return is_empty() ? 0.0 : (max - min).norm(); }
 };

@@ -1,6 +1,7 @@
 // Registration of the mesh.* operations: clean-up and repair (OPERATIONS.md).
 #include "core/mesh/measures.h"
 #include "core/mesh/triangulate.h"
+#include "core/ops/op_support.h"
 #include "core/ops/registry.h"
 #include "core/repair/clean.h"
 #include "core/repair/components.h"
@@ -85,13 +86,8 @@ void register_mesh_operations(Registry& r) {
          {ParamSpec::text("matrix", "1 0 0 0 0 1 0 0 0 0 1 0",
                           "12 or 16 numbers, row-major (commas or spaces)")},
          [](Model& m, const ParamValues& p, OpContext& ctx) {
-           std::string text = p.text("matrix");
-           for (char& c : text)
-             if (c == ',' || c == ';') c = ' ';
-           std::stringstream in(text);
            std::vector<double> v;
-           for (double x; in >> x;) v.push_back(x);
-           if (!in.eof() || (v.size() != 12 && v.size() != 16))
+           if (!parse_numbers(p.text("matrix"), v) || (v.size() != 12 && v.size() != 16))
              throw InputError("the matrix needs 12 or 16 numbers, row-major");
            if (v.size() == 16 && (v[12] != 0 || v[13] != 0 || v[14] != 0 || v[15] != 1))
              throw InputError("the matrix's last row must be 0 0 0 1 (no projection)");

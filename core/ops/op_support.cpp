@@ -1,10 +1,13 @@
 #include "core/ops/op_support.h"
 
 #include <cmath>
+#include <sstream>
 
 #include "core/mesh/measures.h"
 #include "core/mesh/topology.h"
 #include "core/mesh/triangulate.h"
+#include "core/pointcloud/normals.h"
+#include "core/pointcloud/point_cloud.h"
 
 namespace polylab {
 
@@ -47,6 +50,47 @@ void store_vertex_field(Model& model, OpContext& ctx, const std::string& name,
   p.vector() = values;
   p.vector().resize(model.mesh.vertices_size(), std::nan(""));
   ctx.add_field(name, FieldLocation::Vertex);
+}
+
+void store_face_field(Model& model, OpContext& ctx, const std::string& name,
+                      const std::vector<double>& values) {
+  auto p = model.mesh.face_property<double>("f:" + name, 0.0);
+  p.vector() = values;
+  p.vector().resize(model.mesh.faces_size(), std::nan(""));
+  ctx.add_field(name, FieldLocation::Face);
+}
+
+void model_points(const HalfedgeMesh& mesh, size_t min_points, bool estimate, Progress& progress,
+                  const std::string& what, std::vector<Vec3>& points, std::vector<Vec3>& normals,
+                  bool* estimated) {
+  points = checked_points(mesh, min_points, what.c_str());
+  if (estimated) *estimated = false;
+  std::vector<Vec3> all;
+  if (auto stored = mesh.get_vertex_property<Vec3>("v:normal")) {
+    all = stored.vector();
+  } else if (mesh.n_faces() > 0) {
+    all = vertex_normals(mesh);
+  } else if (estimate) {
+    all = estimate_normals(mesh, {}, progress);
+    if (estimated) *estimated = true;
+  }
+  normals.clear();
+  if (all.empty()) return;
+  for (VertexId v : mesh.vertices())
+    if (!mesh.is_deleted(v)) normals.push_back(all[v.idx()].normalized());
+}
+
+bool parse_numbers(const std::string& text, std::vector<double>& out) {
+  std::string clean = text;
+  for (char& c : clean)
+    if (c == ',') c = ' ';
+  std::stringstream in(clean);
+  out.clear();
+  for (double x; in >> x;) {
+    if (!std::isfinite(x)) return false;
+    out.push_back(x);
+  }
+  return in.eof();
 }
 
 void report_displacement(const HalfedgeMesh& before, const HalfedgeMesh& after, OpContext& ctx) {

@@ -25,6 +25,22 @@ std::vector<uint8_t> selection_from_field(const HalfedgeMesh& mesh, const std::s
 void store_vertex_field(Model& model, OpContext& ctx, const std::string& name,
                         const std::vector<double>& values);
 
+/// Writes values (indexed by FaceId) into the double property f:NAME and declares the field.
+void store_face_field(Model& model, OpContext& ctx, const std::string& name,
+                      const std::vector<double>& values);
+
+/// The live vertices of a model and their unit normals: its own v:normal, else a mesh's vertex
+/// normals, else, when `estimate` is set, normals estimated for a cloud (PCA with MST
+/// orientation; `*estimated` tells). Otherwise `normals` stays empty. InputError for fewer than
+/// `min_points` points or a coordinate that is not finite, naming `what`.
+void model_points(const HalfedgeMesh& mesh, size_t min_points, bool estimate, Progress& progress,
+                  const std::string& what, std::vector<Vec3>& points, std::vector<Vec3>& normals,
+                  bool* estimated = nullptr);
+
+/// The numbers of a text parameter, separated by spaces or commas; false if some word is not a
+/// finite number.
+bool parse_numbers(const std::string& text, std::vector<double>& out);
+
 /// Figures comparing positions before and after a filter: the largest and RMS displacement as
 /// fractions of the bounding-box diagonal, and for closed meshes the relative volume change.
 void report_displacement(const HalfedgeMesh& before, const HalfedgeMesh& after, OpContext& ctx);

@@ -1,5 +1,6 @@
 // Registration of param.* (OPERATIONS.md): each flattens the mesh (cut into discs first where
 // needed), writes UVs, and reports the distortion as figures and per-face fields.
+#include "core/ops/op_support.h"
 #include "core/ops/registry.h"
 #include "core/parametrization/arap.h"
 #include "core/parametrization/atlas.h"
@@ -36,12 +37,9 @@ void parametrize_and_measure(Model& m, OpContext& ctx, const ChartFlattener& fla
   ctx.figures["area_distortion_mean"] = d.area_mean;
   ctx.figures["area_distortion_max"] = d.area_max;
   ctx.figures["stretch_l2"] = d.stretch_l2;
-  m.mesh.face_property<double>("f:angle_distortion").vector() = d.face_angle;
-  m.mesh.face_property<double>("f:area_distortion").vector() = d.face_area;
-  m.mesh.face_property<double>("f:stretch").vector() = d.face_stretch;
-  ctx.add_field("angle_distortion", FieldLocation::Face);
-  ctx.add_field("area_distortion", FieldLocation::Face);
-  ctx.add_field("stretch", FieldLocation::Face);
+  store_face_field(m, ctx, "angle_distortion", d.face_angle);
+  store_face_field(m, ctx, "area_distortion", d.face_area);
+  store_face_field(m, ctx, "stretch", d.face_stretch);
 }
 
 void add_fixed_boundary(Registry& r, const char* name, const char* description,

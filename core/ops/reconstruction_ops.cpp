@@ -6,6 +6,7 @@
 #include "core/isosurface/marching_cubes.h"
 #include "core/mesh/measures.h"
 #include "core/mesh/topology.h"
+#include "core/ops/op_support.h"
 #include "core/ops/registry.h"
 #include "core/pointcloud/normals.h"
 #include "core/pointcloud/point_cloud.h"
@@ -17,23 +18,12 @@ namespace polylab {
 
 namespace {
 
-// The points and normals of a cloud (or a mesh's vertices); normals estimated (PCA and MST
-// orientation) when it has none.
+// The points with unit normals, estimated for a cloud without them (reported as a figure).
 void oriented_points(const HalfedgeMesh& m, std::vector<Vec3>& points, std::vector<Vec3>& normals,
                      OpContext& ctx, const char* what) {
-  points = checked_points(m, 10, what);
-  const auto stored = m.get_vertex_property<Vec3>("v:normal");
-  std::vector<Vec3> all;
-  if (stored) {
-    all = stored.vector();
-    ctx.figures["normals_estimated"] = false;
-  } else {
-    all = estimate_normals(m, {}, ctx.progress);
-    ctx.figures["normals_estimated"] = true;
-  }
-  normals.clear();
-  for (VertexId v : m.vertices())
-    if (!m.is_deleted(v)) normals.push_back(all[v.idx()].normalized());
+  bool estimated;
+  model_points(m, 10, true, ctx.progress, what, points, normals, &estimated);
+  ctx.figures["normals_estimated"] = estimated;
 }
 
 void report_mesh(const HalfedgeMesh& mesh, OpContext& ctx) {
@@ -78,10 +68,8 @@ ScalarGrid field_grid(Model& m, const ParamValues& p, OpContext& ctx) {
   ctx.progress.set_range(0, 0.3);
   oriented_points(m.mesh, points, normals, ctx, "the points' distance field");
   ctx.progress.set_range(0.3, 0.8);
-  BoundingBox box;
-  for (const Vec3& q : points) box.add(q);
-  ScalarGrid grid = grid_over(box, resolution, 3);
-  const double band = distance_band(points, grid.cell);
+  ScalarGrid grid = grid_over(BoundingBox::of(points), resolution, 3);
+  const double band = distance_band(mean_point_spacing(points), grid.cell);
   signed_distance_from_points(points, normals, grid, {6, band, 0}, ctx.progress);
   ctx.progress.set_range(0.8, 1);
   return grid;

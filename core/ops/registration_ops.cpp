@@ -22,25 +22,6 @@ ParamSpec target_param() {
                           "previous, sample:NAME, or a file");
 }
 
-// Points of a model with normals: its own v:normal, a mesh's vertex normals, or (only when
-// `needed`) normals estimated for a cloud.
-void points_and_normals(const HalfedgeMesh& m, std::vector<Vec3>& points,
-                        std::vector<Vec3>& normals, bool needed, Progress& progress,
-                        const char* what) {
-  points = checked_points(m, 3, what);
-  std::vector<Vec3> all;
-  if (auto stored = m.get_vertex_property<Vec3>("v:normal"))
-    all = stored.vector();
-  else if (m.n_faces() > 0)
-    all = vertex_normals(m);
-  else if (needed)
-    all = estimate_normals(m, {}, progress);
-  normals.clear();
-  if (all.empty()) return;
-  for (VertexId v : m.vertices())
-    if (!m.is_deleted(v)) normals.push_back(all[v.idx()]);
-}
-
 // Moves the model, and reports the transform, the residuals and the per-vertex residual field.
 void apply_and_report(Model& m, const RigidTransform& t, const IcpTarget& target, double diagonal,
                       OpContext& ctx) {
@@ -77,10 +58,7 @@ void report_icp(const IcpReport& r, double diagonal, OpContext& ctx) {
 
 // "x y z > x y z; ..." (commas also accepted between numbers).
 void parse_pairs(const std::string& text, std::vector<Vec3>& from, std::vector<Vec3>& to) {
-  std::string clean = text;
-  for (char& c : clean)
-    if (c == ',') c = ' ';
-  std::stringstream pairs(clean);
+  std::stringstream pairs(text);
   std::string pair;
   int index = 0;
   while (std::getline(pairs, pair, ';')) {
@@ -90,13 +68,13 @@ void parse_pairs(const std::string& text, std::vector<Vec3>& from, std::vector<V
     if (arrow == std::string::npos)
       throw InputError("pair " + std::to_string(index) + " needs the form 'x y z > x y z'");
     Vec3 sides[2];
+    std::vector<double> v;
     for (int s = 0; s < 2; ++s) {
-      std::stringstream in(s == 0 ? pair.substr(0, arrow) : pair.substr(arrow + 1));
-      std::string extra;
-      if (!(in >> sides[s].x() >> sides[s].y() >> sides[s].z()) || (in >> extra) ||
-          !sides[s].allFinite())
+      if (!parse_numbers(s == 0 ? pair.substr(0, arrow) : pair.substr(arrow + 1), v) ||
+          v.size() != 3)
         throw InputError("pair " + std::to_string(index) +
                          " needs three numbers on each side of '>'");
+      sides[s] = Vec3(v[0], v[1], v[2]);
     }
     from.push_back(sides[0]);
     to.push_back(sides[1]);
@@ -115,10 +93,10 @@ Alignment prepare_alignment(const HalfedgeMesh& moving, const HalfedgeMesh& fixe
   Alignment a;
   a.diagonal = bounding_box(fixed).diagonal();
   std::vector<Vec3> points, normals;
-  points_and_normals(moving, a.source, a.source_normals, false, progress,
-                     (std::string(what) + " (this model)").c_str());
-  points_and_normals(fixed, points, normals, target_normals_needed, progress,
-                     (std::string(what) + " (the target)").c_str());
+  model_points(moving, 3, false, progress, std::string(what) + " (this model)", a.source,
+               a.source_normals);
+  model_points(fixed, 3, target_normals_needed, progress, std::string(what) + " (the target)",
+               points, normals);
   a.target = std::make_unique<IcpTarget>(std::move(points), std::move(normals));
   return a;
 }
@@ -240,8 +218,8 @@ void register_registration_operations(Registry& r) {
            std::vector<Vec3> points, more, normals, more_normals;
            const std::string align = p.text("align");
            ctx.progress.set_range(0, 0.1);
-           points_and_normals(m.mesh, points, normals, align != "none", ctx.progress, "merging");
-           points_and_normals(other.mesh, more, more_normals, false, ctx.progress, "merging");
+           model_points(m.mesh, 1, align != "none", ctx.progress, "merging", points, normals);
+           model_points(other.mesh, 1, false, ctx.progress, "merging", more, more_normals);
            if (align != "none") {
              // Scans merged one after another onto a reference: each is aligned to this model.
              const IcpTarget target(points, normals);

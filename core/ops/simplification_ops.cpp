@@ -146,10 +146,8 @@ void register_simplification_operations(Registry& r) {
            ctx.figures["interior_valence6"] = q.interior_valence6;
            ctx.figures["min_angle_histogram"] = q.min_angle_histogram;
            ctx.figures["valence_histogram"] = q.valence_histogram;
-           m.mesh.face_property<double>("f:triangle_min_angle").vector() = q.face_min_angle;
-           m.mesh.face_property<double>("f:triangle_aspect_ratio").vector() = q.face_aspect_ratio;
-           ctx.add_field("triangle_min_angle", FieldLocation::Face);
-           ctx.add_field("triangle_aspect_ratio", FieldLocation::Face);
+           store_face_field(m, ctx, "triangle_min_angle", q.face_min_angle);
+           store_face_field(m, ctx, "triangle_aspect_ratio", q.face_aspect_ratio);
          }});
 }
 

@@ -1,6 +1,7 @@
 #include "core/pointcloud/normals.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <queue>
 
@@ -41,25 +42,27 @@ std::vector<Vec3> estimate_normals(const HalfedgeMesh& cloud, const NormalParams
   const PointKdTree tree(points);
   std::vector<Vec3> normal(n);
   // The neighbour graph: k nearest of each point (also used for orientation).
-  std::vector<uint32_t> graph(n * k);
+  std::vector<uint32_t> graph;
   {
+    const double begin = progress.range_begin(), end = progress.range_end();
+    progress.set_range(begin, begin + 0.3 * (end - begin));
+    graph = self_knn(tree, k, &progress);
+    progress.set_range(begin, end);
     std::vector<uint32_t> index(k + 1), within;
-    std::vector<double> d(k + 1);
     size_t degenerate = 0, first_degenerate = 0;
     for (size_t step = 0; step < n; ++step) {
       const size_t i = tree.leaf_order()[step];  // neighbours after each other
-      if ((step & 0xFFF) == 0) progress.step(0.5 * double(step) / double(n), "fitting planes");
-      const size_t m = tree.knn(points[i], k + 1, index.data(), d.data());
-      size_t w = 0;
-      for (size_t j = 0; j < m && w < k; ++j)
-        if (index[j] != i) graph[i * k + w++] = index[j];
-      for (; w < k; ++w) graph[i * k + w] = graph[i * k + w - 1];
+      if ((step & 0xFFF) == 0)
+        progress.step(0.3 + 0.2 * double(step) / double(n), "fitting planes");
       bool ok;
       if (params.radius > 0) {
         tree.radius(points[i], params.radius, within);
         ok = within.size() >= 3 && pca_normal(points, within.data(), within.size(), normal[i]);
-      } else {
-        ok = pca_normal(points, index.data(), m, normal[i]);
+      } else {  // the point and its k neighbours
+        index[0] = uint32_t(i);
+        std::copy(graph.begin() + long(i * k), graph.begin() + long((i + 1) * k),
+                  index.begin() + 1);
+        ok = pca_normal(points, index.data(), k + 1, normal[i]);
       }
       if (!ok && degenerate++ == 0) first_degenerate = i;
     }

@@ -33,8 +33,12 @@ HalfedgeMesh keep_points(const HalfedgeMesh& cloud, const std::vector<char>& kee
 }
 
 double mean_point_spacing(const std::vector<Vec3>& points) {
+  return points.size() < 2 ? 0.0 : mean_point_spacing(PointKdTree(points));
+}
+
+double mean_point_spacing(const PointKdTree& tree) {
+  const std::vector<Vec3>& points = tree.points();
   if (points.size() < 2) return 0;
-  const PointKdTree tree(points);
   const size_t step = std::max<size_t>(1, points.size() / 2000);
   double sum = 0;
   size_t n = 0;

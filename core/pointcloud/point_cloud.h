@@ -9,6 +9,8 @@
 
 namespace polylab {
 
+class PointKdTree;
+
 /// The positions of the live vertices, after checking there are at least `min_points` and that
 /// every coordinate is finite (InputError naming `what` otherwise).
 std::vector<Vec3> checked_points(const HalfedgeMesh& cloud, size_t min_points, const char* what);
@@ -29,7 +31,9 @@ std::vector<T> by_vertex(const HalfedgeMesh& cloud, const std::vector<T>& dense,
 HalfedgeMesh keep_points(const HalfedgeMesh& cloud, const std::vector<char>& keep);
 
 /// The average spacing of the points: the mean distance to the nearest other point, from at
-/// most 2000 evenly spread points. 0 for fewer than 2 points.
+/// most 2000 evenly spread points. 0 for fewer than 2 points. With a tree already built over
+/// the points, pass it instead.
 double mean_point_spacing(const std::vector<Vec3>& points);
+double mean_point_spacing(const PointKdTree& tree);
 
 }  // namespace polylab

@@ -26,12 +26,12 @@ std::vector<char> random_subset(size_t n, size_t count, uint64_t seed) {
 
 // Yuksel (2015), section 3: weights (1 - d / 2r)^8 between points closer than 2r, r the
 // radius of `count` disks packed on the area; eliminate the heaviest point until `count` stay.
-std::vector<char> eliminate(const std::vector<Vec3>& points, size_t count, double area,
+std::vector<char> eliminate(const PointKdTree& tree, size_t count, double area,
                             Progress& progress) {
+  const std::vector<Vec3>& points = tree.points();
   const size_t n = points.size();
   const double r_max = std::sqrt(area / (2 * std::sqrt(3.0) * double(count)));
   const double reach = 2 * r_max;
-  const PointKdTree tree(points);
   std::vector<std::vector<std::pair<uint32_t, float>>> neighbours(n);
   std::vector<double> weight(n, 0);
   std::vector<uint32_t> found;
@@ -83,12 +83,13 @@ std::vector<char> subsample(const HalfedgeMesh& cloud, const SubsampleParams& pa
   } else if (params.method == SubsampleMethod::Random) {
     dense = random_subset(n, count, params.seed);
   } else {
+    const PointKdTree tree(points);
     double area = params.surface_area;
     if (!(area > 0)) {  // a triangular lattice of the points' spacing covers this much
-      const double s = mean_point_spacing(points);
+      const double s = mean_point_spacing(tree);
       area = 0.5 * std::sqrt(3.0) * s * s * double(n);
     }
-    dense = eliminate(points, count, area, progress);
+    dense = eliminate(tree, count, area, progress);
   }
   return by_vertex<char>(cloud, dense, 0);
 }

@@ -12,12 +12,6 @@ namespace polylab {
 
 namespace {
 
-BoundingBox box_of(const std::vector<Vec3>& points) {
-  BoundingBox box;
-  for (const Vec3& p : points) box.add(p);
-  return box;
-}
-
 // Sets phi to the signed distance to its own zero level set (the crossings on grid edges,
 // linearly interpolated) at every node nearer than `band`; farther nodes get +-band.
 void reinitialize(ScalarGrid& phi, float band) {
@@ -59,10 +53,10 @@ HalfedgeMesh reconstruct_level_set(const std::vector<Vec3>& points,
                                    const std::vector<Vec3>& normals, const LevelSetParams& params,
                                    Progress& progress, LevelSetReport* report) {
   if (points.size() < 10) throw InputError("level-set reconstruction needs at least 10 points");
-  ScalarGrid phi = grid_over(box_of(points), params.resolution, 4);
+  ScalarGrid phi = grid_over(BoundingBox::of(points), params.resolution, 4);
   const double h = phi.cell;
   // The band must bridge the gaps between samples, or inside and outside meet.
-  const float band = float(distance_band(points, h));
+  const float band = float(distance_band(mean_point_spacing(points), h));
   progress.set_range(0.0, 0.3);
   signed_distance_from_points(points, normals, phi, {6, band, 0}, progress);
   const Classification classes = classify_unknown_nodes(phi, band);
@@ -70,8 +64,9 @@ HalfedgeMesh reconstruct_level_set(const std::vector<Vec3>& points,
   // A few inside nodes may touch the outside in narrow crevices, where the tangent planes of
   // both walls mix; an open surface lets a large part of its inside side do so.
   if (enclosed == 0 || 50 * classes.leaks > classes.inside_band)
-    throw InputError("the points do not enclose a volume at this resolution: the band around "
-                     "them has holes; lower the resolution, or check the normals point outward");
+    throw InputError(
+        "the points do not enclose a volume at this resolution: the band around "
+        "them has holes; lower the resolution, or check the normals point outward");
   LevelSetReport r;
   r.cell = h;
   r.enclosed_nodes = enclosed;
@@ -87,7 +82,8 @@ HalfedgeMesh reconstruct_level_set(const std::vector<Vec3>& points,
   const float active_band = float(std::min(double(band), 3 * h));
   std::vector<float> next = phi.values;
   for (int it = 0; it < params.iterations; ++it) {
-    progress.set_range(0.3 + 0.6 * it / params.iterations, 0.3 + 0.6 * (it + 1) / params.iterations);
+    progress.set_range(0.3 + 0.6 * it / params.iterations,
+                       0.3 + 0.6 * (it + 1) / params.iterations);
     progress.step(0, "level-set evolution");
     std::vector<size_t> active;
     double largest = 0;
@@ -102,7 +98,8 @@ HalfedgeMesh reconstruct_level_set(const std::vector<Vec3>& points,
         }
     r.band_nodes = active.size();
     // Stable explicit steps: h^2/6 over the diffusion coefficient, 1/2 over the data weight.
-    const double dt = std::min(0.5 / std::max(weight, 1e-30), h * h / (6 * std::max(largest, 1e-30)));
+    const double dt =
+        std::min(0.5 / std::max(weight, 1e-30), h * h / (6 * std::max(largest, 1e-30)));
     const float* f = phi.values.data();
     const double inv2h = 1 / (2 * h), invh2 = 1 / (h * h);
     for (size_t n : active) {
@@ -116,11 +113,16 @@ HalfedgeMesh reconstruct_level_set(const std::vector<Vec3>& points,
       if (g2 > 1e-12) {
         const double pxx = (xp - 2 * c + xm) * invh2, pyy = (yp - 2 * c + ym) * invh2,
                      pzz = (zp - 2 * c + zm) * invh2;
-        const double pxy = (f[n + 1 + sy] - f[n + 1 - sy] - f[n - 1 + sy] + f[n - 1 - sy]) * 0.25 * invh2;
-        const double pxz = (f[n + 1 + sz] - f[n + 1 - sz] - f[n - 1 + sz] + f[n - 1 - sz]) * 0.25 * invh2;
-        const double pyz = (f[n + sy + sz] - f[n + sy - sz] - f[n - sy + sz] + f[n - sy - sz]) * 0.25 * invh2;
-        curvature = (pxx * (py * py + pz * pz) + pyy * (px * px + pz * pz) + pzz * (px * px + py * py) -
-                     2 * (px * py * pxy + px * pz * pxz + py * pz * pyz)) / g2;
+        const double pxy =
+            (f[n + 1 + sy] - f[n + 1 - sy] - f[n - 1 + sy] + f[n - 1 - sy]) * 0.25 * invh2;
+        const double pxz =
+            (f[n + 1 + sz] - f[n + 1 - sz] - f[n - 1 + sz] + f[n - 1 - sz]) * 0.25 * invh2;
+        const double pyz =
+            (f[n + sy + sz] - f[n + sy - sz] - f[n - sy + sz] + f[n - sy - sz]) * 0.25 * invh2;
+        curvature =
+            (pxx * (py * py + pz * pz) + pyy * (px * px + pz * pz) + pzz * (px * px + py * py) -
+             2 * (px * py * pxy + px * pz * pxz + py * pz * pyz)) /
+            g2;
       }
       const double fidelity = has_data[n] ? weight * (data[n] - c) : 0.0;
       next[n] = float(c + dt * (fidelity + lambda * curvature));

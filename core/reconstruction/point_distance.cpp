@@ -7,8 +7,8 @@
 
 namespace polylab {
 
-double distance_band(const std::vector<Vec3>& points, double cell) {
-  return std::max(3 * cell, 4 * mean_point_spacing(points));
+double distance_band(double spacing, double cell) {
+  return std::max(3 * cell, 4 * spacing);
 }
 
 std::vector<char> nodes_near_points(const std::vector<Vec3>& points, const ScalarGrid& grid,
@@ -18,7 +18,8 @@ std::vector<char> nodes_near_points(const std::vector<Vec3>& points, const Scala
   const double band2 = band * band;
   for (const Vec3& p : points) {
     const Vec3 c = (p - grid.origin) / grid.cell;
-    const int ci = int(std::lround(c.x())), cj = int(std::lround(c.y())), ck = int(std::lround(c.z()));
+    const int ci = int(std::lround(c.x())), cj = int(std::lround(c.y())),
+              ck = int(std::lround(c.z()));
     for (int k = std::max(0, ck - reach); k <= std::min(grid.nz - 1, ck + reach); ++k)
       for (int j = std::max(0, cj - reach); j <= std::min(grid.ny - 1, cj + reach); ++j)
         for (int i = std::max(0, ci - reach); i <= std::min(grid.nx - 1, ci + reach); ++i)
@@ -53,7 +54,8 @@ void signed_distance_from_points(const std::vector<Vec3>& points, const std::vec
         const size_t m = tree.knn(x, k, index.data(), d2.data());
         double sum = 0, weight = 0;
         for (size_t q = 0; q < m; ++q) {
-          const double w = std::exp(-(d2[q] - d2[0]) * inv);  // relative to the nearest: no underflow
+          const double w =
+              std::exp(-(d2[q] - d2[0]) * inv);  // relative to the nearest: no underflow
           sum += w * (x - points[index[q]]).dot(normals[index[q]]);
           weight += w;
         }
@@ -137,8 +139,10 @@ Classification classify_unknown_nodes(ScalarGrid& grid, float value) {
     if (border) out.leaks = negative;  // inside nodes that touch the outside
   }
   for (size_t n = 0; n < grid.size(); ++n) {
-    if (region[n] != kNone) grid.values[n] = value * sign[region[n]];
-    else out.inside_band += grid.values[n] < 0;
+    if (region[n] != kNone)
+      grid.values[n] = value * sign[region[n]];
+    else
+      out.inside_band += grid.values[n] < 0;
   }
   return out;
 }

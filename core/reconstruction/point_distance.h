@@ -24,8 +24,8 @@ void signed_distance_from_points(const std::vector<Vec3>& points, const std::vec
                                  Progress& progress);
 
 struct Classification {
-  size_t enclosed = 0;  // unknown nodes the band encloses (now inside)
-  size_t leaks = 0;     // known inside (negative) nodes next to the outside: the band is open
+  size_t enclosed = 0;     // unknown nodes the band encloses (now inside)
+  size_t leaks = 0;        // known inside (negative) nodes next to the outside: the band is open
   size_t inside_band = 0;  // known inside (negative) nodes
 };
 
@@ -38,7 +38,8 @@ Classification classify_unknown_nodes(ScalarGrid& grid, float value);
 /// The width of the band around the points where their distance is computed: 3 cells, or
 /// 4 point spacings where the samples are sparser, so that the band has no holes between
 /// randomly spread samples.
-double distance_band(const std::vector<Vec3>& points, double cell);
+/// `spacing` is the points' mean_point_spacing().
+double distance_band(double spacing, double cell);
 
 /// Marks the nodes within `band` of any point (index per node, 1 = near). O(points * band^3).
 std::vector<char> nodes_near_points(const std::vector<Vec3>& points, const ScalarGrid& grid,

@@ -25,7 +25,8 @@ struct Fit {
   double operator()(const Vec3& x) const {
     double f = weights[Eigen::Index(centres.size())];
     for (int d = 0; d < 3; ++d) f += weights[Eigen::Index(centres.size()) + 1 + d] * x[d];
-    for (size_t i = 0; i < centres.size(); ++i) f += weights[Eigen::Index(i)] * kernel((x - centres[i]).norm());
+    for (size_t i = 0; i < centres.size(); ++i)
+      f += weights[Eigen::Index(i)] * kernel((x - centres[i]).norm());
     return f;
   }
 };
@@ -47,12 +48,6 @@ Fit solve(const std::vector<Vec3>& x, const std::vector<double>& value,
   }
   fit.weights = A.partialPivLu().solve(b);
   return fit;
-}
-
-BoundingBox box_of(const std::vector<Vec3>& points) {
-  BoundingBox box;
-  for (const Vec3& p : points) box.add(p);
-  return box;
 }
 
 // A partition of unity of local fits (Ohtake et al. 2003; Tobor, Reuter and Schlick 2004):
@@ -85,11 +80,10 @@ struct Partition {
   }
 };
 
-Partition fit_partition(const std::vector<Vec3>& points, const std::vector<Vec3>& x,
+Partition fit_partition(const std::vector<Vec3>& points, double spacing, const std::vector<Vec3>& x,
                         const std::vector<double>& value, const PointKdTree& tree,
                         const BoundingBox& box, double band, bool cubic, Progress& progress) {
   constexpr size_t kPointsPerCell = 15, kMinPoints = 12, kMaxPoints = 60;
-  const double spacing = mean_point_spacing(points);
   const double cell = std::sqrt(double(kPointsPerCell) * 0.5 * std::sqrt(3.0)) * spacing;
   std::vector<Vec3> centres;
   {
@@ -136,7 +130,7 @@ HalfedgeMesh reconstruct_rbf(const std::vector<Vec3>& points, const std::vector<
                              const RbfParams& params, Progress& progress, RbfReport* report) {
   if (points.size() < 10) throw InputError("RBF reconstruction needs at least 10 points");
   if (normals.size() != points.size()) throw InputError("RBF reconstruction needs normals");
-  const BoundingBox box = box_of(points);
+  const BoundingBox box = BoundingBox::of(points);
   const double diagonal = box.diagonal();
   const double tolerance = params.tolerance > 0 ? params.tolerance : 1e-3 * diagonal;
   const bool cubic = params.kernel == RbfKernel::Cubic;
@@ -163,7 +157,8 @@ HalfedgeMesh reconstruct_rbf(const std::vector<Vec3>& points, const std::vector<
   RbfReport r;
   r.constraints = total;
   ScalarGrid grid = grid_over(box, params.resolution, 3);
-  const double band = distance_band(points, grid.cell);
+  const double spacing = mean_point_spacing(tree);
+  const double band = distance_band(spacing, grid.cell);
   const std::vector<char> near = nodes_near_points(points, grid, band);
   // The function near the points; elsewhere the sign of the region (outside, enclosed inside,
   // or a small pocket between samples) so that the surface is closed even where the band is
@@ -182,7 +177,8 @@ HalfedgeMesh reconstruct_rbf(const std::vector<Vec3>& points, const std::vector<
     classify_unknown_nodes(grid, float(band));
   };
   if (points.size() > size_t(params.max_points_global)) {
-    const Partition partition = fit_partition(points, x, value, tree, box, band, cubic, progress);
+    const Partition partition =
+        fit_partition(points, spacing, x, value, tree, box, band, cubic, progress);
     std::vector<uint32_t> scratch;
     r.centres = 0;
     for (const LocalFit& local : partition.fits) r.centres += local.fit.centres.size();
@@ -203,7 +199,8 @@ HalfedgeMesh reconstruct_rbf(const std::vector<Vec3>& points, const std::vector<
   std::vector<uint32_t> order(total);
   std::iota(order.begin(), order.end(), 0u);
   Random rng(7);
-  for (size_t i = 0; i + 1 < total; ++i) std::swap(order[i], order[i + size_t(rng.below(total - i))]);
+  for (size_t i = 0; i + 1 < total; ++i)
+    std::swap(order[i], order[i + size_t(rng.below(total - i))]);
   std::vector<uint32_t> chosen(order.begin(), order.begin() + long(std::min(budget, size_t(300))));
   std::vector<char> is_centre(total, 0);
   for (uint32_t c : chosen) is_centre[c] = 1;
@@ -215,7 +212,8 @@ HalfedgeMesh reconstruct_rbf(const std::vector<Vec3>& points, const std::vector<
     ++r.fits;
     double worst = 0;
     for (size_t i = 0; i < total; ++i) {
-      if ((i & 0x3FF) == 0) progress.step(0.6 * double(chosen.size()) / double(budget), "residuals");
+      if ((i & 0x3FF) == 0)
+        progress.step(0.6 * double(chosen.size()) / double(budget), "residuals");
       residual[i] = std::abs(fit(x[i]) - value[i]);
       worst = std::max(worst, residual[i]);
     }

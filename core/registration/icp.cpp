@@ -41,7 +41,9 @@ bool principal_frame(const std::vector<Vec3>& points, Vec3& centroid, Eigen::Mat
 }  // namespace
 
 IcpTarget::IcpTarget(std::vector<Vec3> points, std::vector<Vec3> target_normals)
-    : tree(std::move(points)), normals(std::move(target_normals)) {}
+    : tree(std::move(points)),
+      normals(std::move(target_normals)),
+      size(BoundingBox::of(tree.points()).diagonal()) {}
 
 RigidTransform icp(const std::vector<Vec3>& source, const std::vector<Vec3>& source_normals,
                    const IcpTarget& target, const RigidTransform& initial, const IcpParams& params,
@@ -57,9 +59,7 @@ RigidTransform icp(const std::vector<Vec3>& source, const std::vector<Vec3>& sou
   const double min_cos = std::cos(params.max_normal_angle * M_PI / 180);
   const double reject2 = params.reject_distance * params.reject_distance;
   // An RMS this small (relative to the target's size) is exact alignment: converged.
-  BoundingBox box;
-  for (const Vec3& q : target.tree.points()) box.add(q);
-  const double exact = 1e-9 * box.diagonal();
+  const double exact = 1e-9 * target.size;
   RigidTransform t = initial;
   IcpReport r;
   std::vector<Pair> pairs;

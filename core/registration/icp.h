@@ -40,6 +40,7 @@ struct IcpTarget {
   explicit IcpTarget(std::vector<Vec3> points, std::vector<Vec3> normals = {});
   PointKdTree tree;
   std::vector<Vec3> normals;
+  double size = 0;  // the diagonal of its bounding box
 };
 
 /// The transform that aligns `source` to the target, starting from `initial`.

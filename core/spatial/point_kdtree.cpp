@@ -91,12 +91,14 @@ void PointKdTree::radius(const Vec3& q, double radius, std::vector<uint32_t>& in
   }
 }
 
-std::vector<uint32_t> self_knn(const PointKdTree& tree, size_t k) {
+std::vector<uint32_t> self_knn(const PointKdTree& tree, size_t k, Progress* progress) {
   const size_t n = tree.size();
   std::vector<uint32_t> out(n * k);
   std::vector<uint32_t> found(k + 1);
   std::vector<double> d(k + 1);
+  size_t done = 0;
   for (size_t i : tree.leaf_order()) {  // neighbouring queries after each other: cache friendly
+    if (progress && (done++ & 0xFFF) == 0) progress->step(double(done) / double(n), "neighbours");
     const size_t m = tree.knn(tree.points()[i], k + 1, found.data(), d.data());
     size_t w = 0;
     for (size_t j = 0; j < m && w < k; ++j)

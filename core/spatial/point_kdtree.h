@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/error.h"
 #include "core/mesh/halfedge_mesh.h"
 
 namespace polylab {
@@ -45,7 +46,7 @@ class PointKdTree {
 
 /// The k nearest neighbours of every point of the set itself (excluding the point), k per
 /// point in one flat array (fewer points than k+1: padded by repeating the last neighbour).
-/// O(n k log n).
-std::vector<uint32_t> self_knn(const PointKdTree& tree, size_t k);
+/// O(n k log n). Reports to `progress` (and can be cancelled there) when one is given.
+std::vector<uint32_t> self_knn(const PointKdTree& tree, size_t k, Progress* progress = nullptr);
 
 }  // namespace polylab

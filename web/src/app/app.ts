@@ -177,19 +177,25 @@ export class App {
   // --- opening models
 
   async openSample(name: string): Promise<boolean> {
-    return this.open({ kind: 'sample', name }, () => this.engine.loadSample(name, { snapshot: true }));
+    return this.open({ kind: 'sample', name }, () => this.load({ kind: 'sample', name }));
   }
 
   async openFile(file: File): Promise<boolean> {
-    return this.open({ kind: 'file', name: file.name }, async () =>
-      this.engine.loadBytes(new Uint8Array(await file.arrayBuffer()), file.name, { snapshot: true }));
+    return this.open({ kind: 'file', name: file.name }, () => this.load({ kind: 'file', name: file.name }, file));
   }
 
   async openUrl(url: string): Promise<boolean> {
-    return this.open({ kind: 'url', url }, async () => {
-      const { bytes, name } = await fetchReader(url);
+    return this.open({ kind: 'url', url }, () => this.load({ kind: 'url', url }));
+  }
+
+  /** Loads a sample, a URL or a file (given as `file` for the file kind) with its snapshot. */
+  private async load(source: ModelSource, file?: File): Promise<LoadedModel> {
+    if (source.kind === 'sample') return this.engine.loadSample(source.name, { snapshot: true });
+    if (source.kind === 'url') {
+      const { bytes, name } = await fetchReader(source.url);
       return this.engine.loadBytes(bytes, name, { snapshot: true });
-    });
+    }
+    return this.engine.loadBytes(new Uint8Array(await file!.arrayBuffer()), file!.name, { snapshot: true });
   }
 
   private openSource(source: ModelSource): Promise<boolean> {
@@ -774,15 +780,7 @@ export class App {
     let key = `scene:${base}`;
     for (let n = 2; this.scene.some((m) => m.key === key); ++n) key = `scene:${base}-${n}`;
     return this.task(`adding ${base} to the scene…`, false, async () => {
-      let loaded: LoadedModel;
-      if (source.kind === 'sample') {
-        loaded = await this.engine.loadSample(source.name, { snapshot: true });
-      } else if (source.kind === 'url') {
-        const { bytes, name } = await fetchReader(source.url);
-        loaded = await this.engine.loadBytes(bytes, name, { snapshot: true });
-      } else {
-        loaded = await this.engine.loadBytes(new Uint8Array(await file!.arrayBuffer()), file!.name, { snapshot: true });
-      }
+      let loaded = await this.load(source, file);
       if (matrix) {  // a pose from a link
         const placed = await this.engine.run(loaded.model, 'mesh.transform', { matrix: matrix.join(' ') }, { snapshot: true });
         loaded = { ...loaded, arrays: placed.arrays, snapshot: placed.snapshot, stats: placed.stats };
