@@ -11,6 +11,7 @@
 namespace polylab::bench {
 
 const HalfedgeMesh& bumpy_sphere();  // simplification_bench.cpp
+const HalfedgeMesh& bunny_mesh();    // simplification_bench.cpp
 
 namespace {
 
@@ -54,6 +55,7 @@ int write_inputs(const std::string& folder) {
   write_file_bytes(folder + "/torus_1M.ply", ply_bytes());
   write_file_bytes(folder + "/torus_1M.obj", obj_bytes());
   write_file_bytes(folder + "/bumpy_1.3M.ply", write_ply(to_soup(bumpy_sphere()), true));
+  write_file_bytes(folder + "/bunny.ply", write_ply(to_soup(bunny_mesh()), true));
   return 0;
 }
 

@@ -30,38 +30,78 @@ namespace {
 
 Progress quiet;
 HalfedgeMesh result;
+const HalfedgeMesh* input = nullptr;
 
 // The copy of the input is made untimed (setup), as the peers' timings exclude theirs.
-void copy_input() {
-  result = bumpy_sphere();
+void copy(const HalfedgeMesh& mesh) {
+  input = &mesh;
+  result = mesh;
 }
 
-void simplify_to(double ratio) {
+void simplify_to(double ratio, DistanceTracking tracking) {
   QemParams params;
   params.target_faces = size_t(ratio * double(result.n_faces()));
+  params.track_distance = tracking;
   simplify_qem(result, params, quiet);
   result.garbage_collection();
 }
 
 void measure() {
-  const DistanceReport d = mesh_distance(result, bumpy_sphere(), {200000, 1}, quiet);
+  const DistanceReport d = mesh_distance(result, *input, {200000, 1}, quiet);
   report_figure("faces", double(result.n_faces()));
   report_figure("hausdorff_ratio", d.hausdorff / d.diagonal);
   report_figure("rms_ratio", d.rms / d.diagonal);
 }
 
-const Registrar ten({"simplify.qem_10pct_1.3M", "input triangles",
-                     [] {
-                       simplify_to(0.1);
-                       return double(bumpy_sphere().n_faces());
-                     },
-                     3, measure, copy_input});
-const Registrar one({"simplify.qem_1pct_1.3M", "input triangles",
-                     [] {
-                       simplify_to(0.01);
-                       return double(bumpy_sphere().n_faces());
-                     },
-                     3, measure, copy_input});
+// A case: `mesh` simplified to `ratio` of its faces, timed, then measured against it.
+Case simplify_case(const char* name, const HalfedgeMesh& (*mesh)(), double ratio,
+                   DistanceTracking tracking, int repeats) {
+  return {name,
+          "input triangles",
+          [=] {
+            simplify_to(ratio, tracking);
+            return double(mesh().n_faces());
+          },
+          repeats,
+          measure,
+          [=] { copy(mesh()); }};
+}
+
+// The default (tracking is off at this size) on the 1M-class input.
+const Registrar ten(simplify_case("simplify.qem_10pct_1.3M", bumpy_sphere, 0.1,
+                                  DistanceTracking::Auto, 3));
+const Registrar one(simplify_case("simplify.qem_1pct_1.3M", bumpy_sphere, 0.01,
+                                  DistanceTracking::Auto, 3));
+
+// The bunny at 10%, with the distance tracked (the default at its size) and without.
+const HalfedgeMesh& bunny() {
+  static const HalfedgeMesh mesh = make_bunny();
+  return mesh;
+}
+const Registrar bunny_tracked(simplify_case("simplify.qem_bunny_10pct_tracked", bunny, 0.1,
+                                            DistanceTracking::Auto, 5));
+const Registrar bunny_quadric(simplify_case("simplify.qem_bunny_10pct_quadric", bunny, 0.1,
+                                            DistanceTracking::Off, 5));
+
+// What tracking costs at the largest size where it is on by default: a 25,000-face bumpy torus
+// to 10%, tracked and not.
+const HalfedgeMesh& torus_25k() {
+  static const HalfedgeMesh mesh = [] {
+    HalfedgeMesh m = make_torus(1.0, 0.4, 125, 100);
+    for (Vec3& p : m.positions()) p *= 1 + 0.03 * std::sin(9 * p.x()) * std::sin(7 * p.y());
+    return m;
+  }();
+  return mesh;
+}
+const Registrar torus_tracked(simplify_case("simplify.qem_25k_10pct_tracked", torus_25k, 0.1,
+                                            DistanceTracking::Auto, 3));
+const Registrar torus_quadric(simplify_case("simplify.qem_25k_10pct_quadric", torus_25k, 0.1,
+                                            DistanceTracking::Off, 3));
 
 }  // namespace
+
+const HalfedgeMesh& bunny_mesh() {
+  return bunny();
+}
+
 }  // namespace polylab::bench

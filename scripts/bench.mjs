@@ -112,6 +112,7 @@ if ('io.read_ply_binary_1M'.includes(filter) || filter === '') browser = await b
 if ('simplify.qem'.includes(filter) || filter.startsWith('simplify') || filter === '') {
   // The same input file as polylab_bench's simplify cases, errors measured by the same code.
   peers = await meshoptimizerSimplify(join(inputs, 'bumpy_1.3M.ply'), [0.1, 0.01], join(nativeDir, 'polylab'), inputs);
+  peers.push(...(await meshoptimizerSimplify(join(inputs, 'bunny.ply'), [0.1], join(nativeDir, 'polylab'), inputs, 'bunny_')));
 }
 rmSync(inputs, { recursive: true, force: true });
 
@@ -125,7 +126,7 @@ const lines = [
 ];
 if (peers.length > 0) {
   const pct = (v) => (v === undefined ? '–' : v.toExponential(2));
-  lines.push('', 'Simplification of the 1.3M-triangle bumpy sphere, side by side (error: fraction of the bbox diagonal, symmetric):', '',
+  lines.push('', 'Simplification side by side: the 1.3M-triangle bumpy sphere (1pct, 10pct), the bunny, a 25k-face torus (error: fraction of the bbox diagonal, symmetric):', '',
     '| method | faces | ms | Hausdorff | RMS |', '|---|---:|---:|---:|---:|');
   for (const r of rows.filter((x) => x.case.startsWith('simplify.qem'))) {
     for (const [where, ms, f] of [['native', r.native_ms, r.figures.native], ['wasm', r.wasm_ms, r.figures.wasm]]) {

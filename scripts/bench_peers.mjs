@@ -5,21 +5,22 @@ import { readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { performance } from 'node:perf_hooks';
 
-// Reads the binary PLY that `polylab_bench --write` makes (double x y z; uchar-int triangles).
+// Reads the binary PLY that `polylab_bench --write` makes (x y z; uchar-int triangles).
 export function readTrianglePly(file) {
   const bytes = readFileSync(file);
   const end = bytes.indexOf('end_header\n') + 'end_header\n'.length;
   const header = bytes.subarray(0, end).toString('latin1');
   const vertices = Number(/element vertex (\d+)/.exec(header)[1]);
   const faces = Number(/element face (\d+)/.exec(header)[1]);
-  if (!/property double x\nproperty double y\nproperty double z\nelement face/.test(header)) {
-    throw new Error(`${file}: not the layout polylab_bench writes`);
-  }
+  // Coordinates are doubles, or floats where that loses nothing (the writer's choice).
+  const type = /property (float|double) x\nproperty \1 y\nproperty \1 z\nelement face/.exec(header)?.[1];
+  if (type === undefined) throw new Error(`${file}: not the layout polylab_bench writes`);
+  const size = type === 'double' ? 8 : 4;
   const view = new DataView(bytes.buffer, bytes.byteOffset + end);
   const positions = new Float32Array(3 * vertices);
-  for (let i = 0; i < 3 * vertices; ++i) positions[i] = view.getFloat64(8 * i, true);
+  for (let i = 0; i < 3 * vertices; ++i) positions[i] = size === 8 ? view.getFloat64(8 * i, true) : view.getFloat32(4 * i, true);
   const indices = new Uint32Array(3 * faces);
-  let at = 24 * vertices;
+  let at = 3 * size * vertices;
   for (let f = 0; f < faces; ++f, at += 13) {
     if (view.getUint8(at) !== 3) throw new Error(`${file}: face ${f} is not a triangle`);
     for (let k = 0; k < 3; ++k) indices[3 * f + k] = view.getInt32(at + 1 + 4 * k, true);
@@ -45,7 +46,7 @@ export function measureDistance(cli, file, reference, samples = 200000) {
 // meshoptimizer's simplifier (npm, WebAssembly) on the benchmark mesh to each ratio: `simplify`
 // keeps vertices where they are (what three.js's SimplifyModifier runs), `simplifyWithUpdate`
 // also moves them to better places.
-export async function meshoptimizerSimplify(input, ratios, cli, scratch) {
+export async function meshoptimizerSimplify(input, ratios, cli, scratch, label = '') {
   const { MeshoptSimplifier } = await import('meshoptimizer');
   await MeshoptSimplifier.ready;
   const mesh = readTrianglePly(input);
@@ -68,9 +69,9 @@ export async function meshoptimizerSimplify(input, ratios, cli, scratch) {
         times.push(performance.now() - t0);
       }
       times.sort((a, b) => a - b);
-      const out = join(scratch, `meshopt_${method}_${ratio}.obj`);
+      const out = join(scratch, `meshopt_${label}${method}_${ratio}.obj`);
       writeObj(out, result.positions, result.indices);
-      rows.push({ case: `meshoptimizer.${method}_${ratio * 100}pct`, ms: times[1], faces: result.indices.length / 3, ...measureDistance(cli, out, input) });
+      rows.push({ case: `meshoptimizer.${method}_${label}${ratio * 100}pct`, ms: times[1], faces: result.indices.length / 3, ...measureDistance(cli, out, input) });
     }
   }
   return rows;

@@ -38,7 +38,11 @@ void register_simplification_operations(Registry& r) {
                             "Keep edges sharper than this as features (0: none)", "degrees"),
           ParamSpec::number("max_aspect_ratio", 0.0, 0.0, 1000.0,
                             "Refuse collapses that make triangles thinner than this (0: no cap; 1 "
-                            "is equilateral)")},
+                            "is equilateral)"),
+          ParamSpec::choice("track_distance", {"auto", "on", "off"}, "auto",
+                            "Order collapses by the measured distance to the input, not only the "
+                            "quadric: closer results, 40 to 60 times slower (auto: on up to "
+                            "25,000 faces)")},
          [](Model& m, const ParamValues& p, OpContext& ctx) {
            if (!m.mesh.is_triangle_mesh())
              throw InputError("simplify.qem needs triangles; run mesh.triangulate first");
@@ -54,12 +58,17 @@ void register_simplification_operations(Registry& r) {
            params.preserve_boundary = p.boolean("preserve_boundary");
            params.feature_angle = p.number("feature_angle");
            params.max_aspect_ratio = p.number("max_aspect_ratio");
+           const std::string& track = p.text("track_distance");
+           params.track_distance = track == "on"    ? DistanceTracking::On
+                                   : track == "off" ? DistanceTracking::Off
+                                                    : DistanceTracking::Auto;
            const QemReport report = simplify_qem(m.mesh, params, ctx.progress);
            ctx.figures["faces_before"] = report.faces_before;
            ctx.figures["faces_after"] = report.faces_after;
            ctx.figures["collapses"] = report.collapses;
            ctx.figures["max_error_ratio"] = diagonal > 0 ? report.max_error / diagonal : 0.0;
            ctx.figures["stopped_by_error"] = report.stopped_by_error;
+           ctx.figures["distance_tracked"] = report.tracked;
          }});
 
   r.add({"optimize.flips",

@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <cstring>
+#include <memory>
 
 #include "core/measures/quality.h"
 #include "core/mesh/measures.h"
 #include "core/mesh/operators.h"
+#include "core/simplification/distance_tracking.h"
 
 namespace polylab {
 
@@ -184,11 +186,19 @@ class Simplifier {
     vtex_ = m_.get_vertex_property<Vec2>("v:texcoord");
     htex_ = m_.get_halfedge_property<Vec2>("h:texcoord");
     initialize_quadrics();
+    const bool track =
+        p_.track_distance == DistanceTracking::On ||
+        (p_.track_distance == DistanceTracking::Auto && m_.n_faces() <= kAutoTrackingFaces);
+    if (track) {
+      tracker_ = std::make_unique<DistanceTracker>(m_);
+      tracked_key_.assign(m_.edges_size(), 0.f);
+    }
   }
 
   QemReport run(Progress& progress) {
     QemReport report;
     report.faces_before = m_.n_faces();
+    report.tracked = tracker_ != nullptr;
     size_t faces = report.faces_before;
     const size_t target = std::min(p_.target_faces, faces);
     {
@@ -204,7 +214,9 @@ class Simplifier {
       const EdgeId e(heap_.top());
       const float cost = heap_.top_key();
       heap_.remove(e.idx());
-      if (cost > max_squared_error) {
+      // With tracking, the key also holds the weighted distance: it no longer bounds the
+      // quadric error, so the bound is checked collapse by collapse below.
+      if (!tracker_ && cost > max_squared_error) {
         report.stopped_by_error = true;
         break;
       }
@@ -222,9 +234,18 @@ class Simplifier {
                                0.5 * (m_.position(a) + m_.position(b))};
       int chosen = -1;
       double chosen_error = INFINITY;
+      bool refused_by_error = false;
+      // The tracker measures distances to the surface, not along boundaries and features:
+      // there the quadric's bound (of its heavily weighted constraint planes) still holds.
+      const double option_bound =
+          tracker_ && !locked(a) && !locked(b) ? INFINITY : max_squared_error;
       for (int i = 0; i < 4; ++i) {
         const double error = i == 0 ? best_error : q.eval(options[i]);
-        if (error >= chosen_error || error > max_squared_error) continue;
+        if (error >= chosen_error) continue;
+        if (error > option_bound) {
+          refused_by_error = true;
+          continue;
+        }
         // Prefer removing the vertex that is not on the boundary or a feature.
         HalfedgeId g = locked(a) && !locked(b) ? m_.opposite(first) : first;
         if (can_collapse(g, options[i]) || can_collapse(g = m_.opposite(g), options[i])) {
@@ -236,20 +257,52 @@ class Simplifier {
       }
       // Refused now, an edge gets another chance when a collapse nearby changes it.
       if (chosen < 0) {
+        report.stopped_by_error |= tracker_ && refused_by_error;
         has_refused_edge_[a.idx()] = has_refused_edge_[b.idx()] = 1;
         continue;
       }
-      if (chosen > 0 && !heap_.precedes_all(e.idx(), float(chosen_error))) {
+      double error_bound = std::sqrt(chosen_error);
+      if (tracker_) {
+        // The real key adds the tracked distance. The heap holds the quadric part plus the
+        // distance last measured for the edge, which a collapse nearby may have made smaller
+        // than the truth: if the measured key falls behind the next edge, it goes back in.
+        const double next = heap_.empty() ? INFINITY : kKeyBin * heap_.top_key();
+        const double limit =
+            std::sqrt(std::max(0.0, next - chosen_error) / kDistanceWeight);  // not first beyond
+        tracker_->prepare(m_, h, options[chosen]);
+        auto measure = [this](double bound) {
+          const double d = tracker_->from_original(bound);
+          return d > bound ? d : tracker_->to_original(d, bound);
+        };
+        double distance = measure(limit);
+        auto real_key = [&] { return float(chosen_error + kDistanceWeight * distance * distance); };
+        // A lower bound that still comes first (keys tie in bins) needs the whole measure.
+        if (distance > limit && heap_.precedes_all(e.idx(), real_key()))
+          distance = measure(INFINITY);
+        tracked_key_[e.idx()] = float(kDistanceWeight * distance * distance);
+        if (!heap_.precedes_all(e.idx(), real_key())) {
+          heap_.set(e.idx(), real_key());
+          continue;
+        }
+        if (distance > p_.max_error) {
+          report.stopped_by_error = true;  // when the target is not reached in the end
+          has_refused_edge_[a.idx()] = has_refused_edge_[b.idx()] = 1;
+          continue;
+        }
+        error_bound = distance;
+      } else if (chosen > 0 && !heap_.precedes_all(e.idx(), float(chosen_error))) {
         heap_.set(e.idx(), float(chosen_error));
         continue;
       }
       const size_t removed = (m_.is_boundary(h) || m_.is_boundary(m_.opposite(h))) ? 1 : 2;
       collapse_to(h, options[chosen], q);
+      if (tracker_) tracker_->commit();
       faces -= removed;
       ++report.collapses;
-      report.max_error = std::max(report.max_error, std::sqrt(chosen_error));
+      report.max_error = std::max(report.max_error, error_bound);
     }
     report.faces_after = faces;
+    if (tracker_ && faces <= target) report.stopped_by_error = false;
     return report;
   }
 
@@ -322,7 +375,7 @@ class Simplifier {
     best_position(quadric_[a.idx()] + quadric_[b.idx()], m_.position(a), m_.position(b), error);
     return float(error);
   }
-  void update(EdgeId e) { heap_.set(e.idx(), key(e)); }
+  void update(EdgeId e) { heap_.set(e.idx(), tracker_ ? key(e) + tracked_key_[e.idx()] : key(e)); }
 
   // Topology (link condition), no flipped or degenerate faces, the aspect-ratio cap, and
   // texture seams that stay consistent.
@@ -452,6 +505,17 @@ class Simplifier {
   VertexProperty<Vec2> vtex_;
   HalfedgeProperty<Vec2> htex_;
   std::vector<Corner> corners_;
+  // With tracking: the distance tracker, and per edge the weighted squared distance last
+  // measured for it (the part of its key beyond the quadric).
+  std::unique_ptr<DistanceTracker> tracker_;
+  std::vector<float> tracked_key_;
+  // The weight of the squared tracked distance against the quadric error, which sums squared
+  // distances over all the planes merged into a vertex: large enough that the distance
+  // decides the order, while the quadric still orders collapses where it is zero (flat
+  // regions). 100 gave the bunny's lowest Hausdorff error of the weights from 1 to 10^6.
+  static constexpr double kDistanceWeight = 100;
+  // Keys within this factor tie in the heap (it keeps 3 mantissa bits).
+  static constexpr double kKeyBin = 1.125;
 };
 
 }  // namespace

@@ -9,11 +9,19 @@
 
 namespace polylab {
 
+enum class DistanceTracking {
+  Off,
+  On,
+  Auto  // on for inputs of at most kAutoTrackingFaces faces
+};
+constexpr size_t kAutoTrackingFaces = 25000;
+
 struct QemParams {
   size_t target_faces = 0;  // stop at this many faces (0: only the error bound stops)
-  /// Stop before the first collapse whose vertex would be farther than this (model units)
-  /// from the planes of the original faces merged into it. The bound is conservative: it is
-  /// the root of the sum of squared plane distances, which no single distance exceeds.
+  /// Without tracking (below): stop before the first collapse whose vertex would be farther
+  /// than this (model units) from the planes of the original faces merged into it. The bound
+  /// is conservative: it is the root of the sum of squared plane distances, which no single
+  /// distance exceeds. With tracking: refuse every collapse whose tracked distance exceeds it.
   double max_error = std::numeric_limits<double>::infinity();
   /// Constraint quadrics (planes through each boundary edge, perpendicular to its face) keep
   /// boundaries where they are; boundary vertices then only slide along their boundary.
@@ -24,12 +32,24 @@ struct QemParams {
   /// Refuse collapses that leave a triangle with circumradius / (2 inradius) above this
   /// (0: no cap). 1 is equilateral; a cap of about 10-20 keeps slivers out.
   double max_aspect_ratio = 0;
+  /// Track the distance between the result and the input (Klein, Liebich and Strasser 1996)
+  /// and put it first in the order of collapses, the quadric error second. The quadric alone
+  /// misses faces that cut off a thin part or bridge a groove between well placed vertices,
+  /// which matters most in coarse results: the bunny at 10% has a symmetric Hausdorff error of
+  /// 1.37% of its diagonal without, 0.83% with. It costs 40 to 60 times the plain quadric's
+  /// time (the bunny: 0.1 s against 2 ms), hence Auto. With tracking, max_error bounds the
+  /// tracked distance, not the quadric's far larger sum, except along boundaries and
+  /// features, whose constraint quadrics keep their bound.
+  DistanceTracking track_distance = DistanceTracking::Auto;
 };
 
 struct QemReport {
   size_t faces_before = 0, faces_after = 0;
   size_t collapses = 0;
-  double max_error = 0;  // the largest error bound of a collapse that was made (model units)
+  /// The largest error bound of a collapse that was made (model units): the tracked distance
+  /// when tracking, else the root of the quadric error.
+  double max_error = 0;
+  bool tracked = false;  // whether the distance was tracked
   bool stopped_by_error = false;
 };
 

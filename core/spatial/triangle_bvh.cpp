@@ -138,6 +138,33 @@ TriangleBvh::Hit TriangleBvh::closest_within(const Vec3& p, double max_distance)
   return best;
 }
 
+bool TriangleBvh::any_within(const Vec3& p, double distance, uint32_t& hint) const {
+  const double bound2 = distance * distance;
+  auto near = [&](uint32_t i) {
+    const Triangle& t = triangles_[i];
+    return (closest_point_on_triangle(p, t.a, t.b, t.c) - p).squaredNorm() < bound2;
+  };
+  if (hint < triangles_.size() && near(hint)) return true;
+  uint32_t stack[128];
+  int top = 0;
+  if (!triangles_.empty()) stack[top++] = 0;
+  while (top > 0) {
+    const Node& n = nodes_[stack[--top]];
+    if (box_distance2(p, n.min, n.max) >= bound2) continue;
+    if (n.count > 0) {
+      for (uint32_t i = n.left_or_first; i < n.left_or_first + n.count; ++i)
+        if (near(i)) {
+          hint = i;
+          return true;
+        }
+    } else {
+      stack[top++] = n.left_or_first + 1;
+      stack[top++] = n.left_or_first;
+    }
+  }
+  return false;
+}
+
 Vec3 TriangleBvh::barycentric(uint32_t triangle, const Vec3& p) const {
   const Triangle& t = triangles_[triangle];
   const Vec3 v0 = t.b - t.a, v1 = t.c - t.a, v2 = p - t.a;

@@ -31,6 +31,10 @@ class TriangleBvh {
   /// The closest point, searching only within `max_distance` (faster when the answer is near);
   /// distance = infinity when nothing is that close.
   Hit closest_within(const Vec3& p, double max_distance) const;
+  /// Whether any triangle is within `distance` of p (strictly): stops at the first one.
+  /// `hint` is a triangle tried first, and becomes the one found (nearby queries in a row
+  /// then often settle with one test).
+  bool any_within(const Vec3& p, double distance, uint32_t& hint) const;
 
   size_t size() const { return triangles_.size(); }
   FaceId face(uint32_t triangle) const { return FaceId(face_of_[triangle]); }

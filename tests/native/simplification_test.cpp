@@ -52,14 +52,15 @@ double boundary_distance(const HalfedgeMesh& from, const HalfedgeMesh& to) {
 
 }  // namespace
 
-// The npm bunny has 3,674 triangles, so 10% leaves 367: the aim of 1% of the diagonal
-// is not reached at this resolution (we measure 1.37%; meshoptimizer's simplifier gives 1.97%
-// on the same input), so the bound here is 1.5%.
+// The npm bunny has 3,674 triangles, so 10% leaves 367. The default tracks the distance to
+// the input at this size: we measure 0.81% of the diagonal (the quadric alone: 1.37%;
+// meshoptimizer's simplifier: 1.97%).
 TEST(Qem, BunnyToTenPercentStaysClose) {
   const HalfedgeMesh bunny = make_bunny();
   HalfedgeMesh m = bunny;
   const size_t target = bunny.n_faces() / 10;
   const QemReport r = simplify(m, target);
+  EXPECT_TRUE(r.tracked);
   // Interior collapses remove two faces: an odd target is missed by one.
   EXPECT_LE(target - m.n_faces(), 1u);
   EXPECT_EQ(r.faces_after, m.n_faces());
@@ -67,8 +68,59 @@ TEST(Qem, BunnyToTenPercentStaysClose) {
   EXPECT_EQ(boundary_loops(m).size(), boundary_loops(bunny).size());
   EXPECT_EQ(genus(m), genus(bunny));
   const DistanceReport d = mesh_distance(m, bunny, {200000, 1}, quiet);
-  EXPECT_LT(d.hausdorff / d.diagonal, 0.015);
-  EXPECT_LT(d.rms / d.diagonal, 0.003);
+  EXPECT_LT(d.hausdorff / d.diagonal, 0.01);
+  EXPECT_LT(d.rms / d.diagonal, 0.0025);
+}
+
+// Tracking the distance lowers the largest error at every coarse target, and the distance it
+// reports is close to the one measured afterwards (it samples the faces; Metro-style sampling
+// with 100,000 points finds at most a fifth more). Without tracking, the reported bound is the
+// quadric's, a sum over planes, several times the real distance.
+TEST(Qem, DistanceTrackingLowersTheErrorAndReportsIt) {
+  Progress quiet_progress;
+  for (const HalfedgeMesh& input : {make_bunny(), make_torus(1.0, 0.4, 96, 48)}) {
+    for (double ratio : {0.05, 0.1, 0.2}) {
+      DistanceReport d[2];
+      QemReport r[2];
+      for (int tracked = 0; tracked < 2; ++tracked) {
+        HalfedgeMesh m = input;
+        QemParams p;
+        p.target_faces = size_t(ratio * double(input.n_faces()));
+        p.track_distance = tracked ? DistanceTracking::On : DistanceTracking::Off;
+        r[tracked] = simplify_qem(m, p, quiet_progress);
+        m.garbage_collection();
+        EXPECT_MESH_VALID(m);
+        EXPECT_EQ(r[tracked].tracked, bool(tracked));
+        d[tracked] = mesh_distance(m, input, {100000, 1}, quiet_progress);
+      }
+      EXPECT_LT(d[1].hausdorff, d[0].hausdorff) << ratio;
+      EXPECT_LT(d[1].rms, 1.05 * d[0].rms) << ratio;  // it minimizes the largest distance
+      EXPECT_LT(d[1].hausdorff, 1.2 * r[1].max_error) << ratio;
+      EXPECT_GT(r[0].max_error, 2 * d[0].hausdorff) << ratio;
+    }
+  }
+}
+
+// With tracking, the error bound applies to the distance itself, not to the quadric's far
+// larger sum: the result is much coarser than the quadric's bound allows, and its measured
+// distance stays within a fifth of the bound (the tracker samples the surfaces).
+TEST(Qem, TrackedErrorBoundHolds) {
+  const HalfedgeMesh bunny = make_bunny();
+  HalfedgeMesh m = bunny;
+  const double diagonal = bounding_box(bunny).diagonal();
+  const QemReport r = simplify(m, 0, 0.005 * diagonal);
+  EXPECT_TRUE(r.tracked);
+  EXPECT_TRUE(r.stopped_by_error);
+  EXPECT_LE(r.max_error, 0.005 * diagonal);
+  HalfedgeMesh by_quadric = bunny;
+  QemParams p;
+  p.max_error = 0.005 * diagonal;
+  p.track_distance = DistanceTracking::Off;
+  simplify_qem(by_quadric, p, quiet);
+  by_quadric.garbage_collection();
+  EXPECT_LT(3 * m.n_faces(), by_quadric.n_faces());  // we measure 502 against 1854
+  const DistanceReport d = mesh_distance(m, bunny, {200000, 1}, quiet);
+  EXPECT_LT(d.hausdorff, 1.2 * 0.005 * diagonal);
 }
 
 TEST(Qem, ClosedMeshesKeepTopologyAtOnePercent) {
