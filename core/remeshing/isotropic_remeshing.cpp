@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "core/measures/quality.h"
 #include "core/mesh/measures.h"
 #include "core/mesh/operators.h"
 #include "core/remeshing/edge_flips.h"
@@ -62,6 +63,7 @@ class Remesher {
       tangential_relaxation(progress);
       adapt_length_bounds();
     }
+    if (p_.iterations > 0) remove_thin_triangles(progress);
     progress.set_range(0, 1);
     m_.garbage_collection();
   }
@@ -233,6 +235,31 @@ class Remesher {
     flips.locked_edges = &efeature_.vector();
     // Without garbage collection the mesh may hold deleted edges; flips skip them.
     r_.flips += optimize_flips(m_, flips, progress).flips;
+  }
+
+  // Valence flips and collapses can leave a few thin triangles that the last relaxation does
+  // not open up (14.5 degrees after 5 iterations on the benchmark's bumpy sphere). The edges of
+  // triangles below kThinAngle get Lawson's min-angle flips, within a small bound on how far a
+  // flip may move the surface, and a last relaxation evens them out. Valences barely change.
+  void remove_thin_triangles(Progress& progress) {
+    constexpr double kThinAngle = 25;  // degrees
+    std::vector<uint8_t> locked(m_.edges_size(), 1);
+    size_t thin = 0;
+    for (FaceId f : m_.faces()) {
+      const HalfedgeId h = m_.halfedge(f);
+      if (!(triangle_min_angle(m_.position(m_.from_vertex(h)), m_.position(m_.to_vertex(h)),
+                               m_.position(m_.to_vertex(m_.next(h)))) < kThinAngle))
+        continue;
+      ++thin;
+      for (HalfedgeId g : m_.halfedges(f)) locked[m_.edge(g).idx()] = efeature_[m_.edge(g)];
+    }
+    if (thin == 0) return;
+    FlipParams flips;
+    flips.energy = FlipEnergy::MinAngle;
+    flips.locked_edges = &locked;
+    flips.max_deviation = 0.05 * p_.target_edge_length;
+    r_.flips += optimize_flips(m_, flips, progress).flips;
+    tangential_relaxation(progress);
   }
 
   // Uniform Laplacian relaxation restricted to the tangent plane (Botsch and Kobbelt), then

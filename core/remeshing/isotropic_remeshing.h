@@ -30,8 +30,9 @@ struct IsotropicRemeshReport {
 /// shorter than 4/5 of it (unless that makes an edge longer than 4/3, breaks the link
 /// condition or flips a face), flip edges toward valence 6 (4 on boundaries), move vertices
 /// toward the centroid of their neighbours within the tangent plane (feature vertices along
-/// their feature line), and project onto the input through a BVH. Boundaries and features
-/// keep their place. Triangle meshes only (InputError otherwise). O(n log n) per iteration.
+/// their feature line), and project onto the input through a BVH. After the last iteration,
+/// min-angle flips on the edges of triangles below 25 degrees and one more relaxation remove
+/// the thin triangles that few iterations leave. Boundaries and features keep their place. Triangle meshes only (InputError otherwise). O(n log n) per iteration.
 /// Vertex normals are recomputed if the mesh had them; other attributes (colours, UVs) do not
 /// survive new vertices and are removed.
 IsotropicRemeshReport remesh_isotropic(HalfedgeMesh& mesh, const IsotropicRemeshParams& params,

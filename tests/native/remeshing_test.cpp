@@ -201,6 +201,27 @@ TEST(Remesh, ClosedSurfacesReachTargetValenceAndAngles) {
   }
 }
 
+// After few iterations, valence flips and collapses leave thin triangles that relaxation has
+// not opened up yet; the last pass of min-angle flips removes them. On this bumpy sphere the
+// smallest angle was 24.2 degrees (3 iterations) and 23.5 (5) without it; with it, 30.6 and
+// 28.7.
+TEST(Remesh, FewIterationsLeaveNoThinTriangles) {
+  HalfedgeMesh input = make_icosphere(1.0, 5);
+  for (Vec3& p : input.positions())
+    p *= 1 + 0.08 * std::sin(6 * p.x()) * std::sin(5 * p.y()) * std::sin(4 * p.z());
+  for (int iterations : {3, 5}) {
+    HalfedgeMesh m = input;
+    IsotropicRemeshParams p;
+    p.target_edge_length = 1.2 * edge_length_stats(input).mean;
+    p.iterations = iterations;
+    remesh_isotropic(m, p, quiet);
+    EXPECT_MESH_VALID(m);
+    const QualityReport q = mesh_quality(m);
+    EXPECT_GT(q.min_angle, 25.0) << iterations;
+    EXPECT_GT(q.interior_valence6, 0.75) << iterations;
+  }
+}
+
 TEST(Remesh, KeepsFeaturesAndBoundaries) {
   // A cube: corners fixed, edges along the cube's edges, the volume exact.
   HalfedgeMesh cube = make_cube(2.0, 8);
