@@ -39,6 +39,7 @@ class FlipOptimizer {
  public:
   FlipOptimizer(HalfedgeMesh& mesh, const FlipParams& params) : m_(mesh), p_(params) {
     if (std::isfinite(p_.max_deviation)) reference_ = std::make_unique<TriangleBvh>(mesh);
+    if (p_.energy == FlipEnergy::Valence) valences_ = std::make_unique<Valences>(mesh);
   }
 
   size_t run(Progress& progress) {
@@ -59,6 +60,7 @@ class FlipOptimizer {
       queued[e.idx()] = 0;
       if (!improves(e)) continue;
       const Quad q = quad_of(m_, e);
+      if (valences_) valences_->flip(m_, e);
       flip(m_, e);
       ++flips;
       auto push = [&](EdgeId x) {
@@ -81,12 +83,12 @@ class FlipOptimizer {
 
  private:
   bool improves(EdgeId e) const {
-    if (m_.is_boundary(e) || (p_.locked_edges && (*p_.locked_edges)[e.idx()])) return false;
-    if (!is_flip_ok(m_, e)) return false;
+    if (m_.is_deleted(e) || m_.is_boundary(e) || (p_.locked_edges && (*p_.locked_edges)[e.idx()]))
+      return false;
     const Quad q = quad_of(m_, e);
     const Vec3 &a = m_.position(q.a), &b = m_.position(q.b), &c = m_.position(q.c),
                &d = m_.position(q.d);
-    if (!better(e, q, a, b, c, d)) return false;
+    if (!better(e, a, b, c, d)) return false;
     // Geometry: no degenerate new triangle, no fold against either old one.
     const Vec3 old0 = (b - a).cross(c - a), old1 = (a - b).cross(d - b);
     const Vec3 new0 = (d - a).cross(c - a), new1 = (b - d).cross(c - d);
@@ -94,6 +96,8 @@ class FlipOptimizer {
     if (!(new0.norm() > 1e-12 * scale) || !(new1.norm() > 1e-12 * scale)) return false;
     for (const Vec3& n : {new0, new1})
       if (!(n.dot(old0) > 0) || !(n.dot(old1) > 0)) return false;
+    // Topology after the cheap tests: it searches a ring for the new edge.
+    if (!is_flip_ok(m_, e)) return false;
     if (reference_) {
       const double bound = p_.max_deviation;
       for (const Vec3& x :
@@ -105,21 +109,15 @@ class FlipOptimizer {
   }
 
   // Whether flipping e lowers the energy: strictly, so that the optimization terminates.
-  bool better(EdgeId e, const Quad& q, const Vec3& a, const Vec3& b, const Vec3& c,
-              const Vec3& d) const {
+  bool better(EdgeId e, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) const {
     switch (p_.energy) {
       case FlipEnergy::MinAngle: {
         const double before = std::min(triangle_min_angle(a, b, c), triangle_min_angle(b, a, d));
         const double after = std::min(triangle_min_angle(a, d, c), triangle_min_angle(d, b, c));
         return after > before + 1e-9;
       }
-      case FlipEnergy::Valence: {
-        const double before = valence_deviation(m_, q.a, 0) + valence_deviation(m_, q.b, 0) +
-                              valence_deviation(m_, q.c, 0) + valence_deviation(m_, q.d, 0);
-        const double after = valence_deviation(m_, q.a, -1) + valence_deviation(m_, q.b, -1) +
-                             valence_deviation(m_, q.c, 1) + valence_deviation(m_, q.d, 1);
-        return after < before;
-      }
+      case FlipEnergy::Valence:
+        return valences_->flip_gain(m_, e) > 0;
       case FlipEnergy::Dihedral: {
         // The flipped edge and the four around the quad; the faces outside do not change.
         const HalfedgeId h0 = m_.halfedge(e, 0), h1 = m_.halfedge(e, 1);
@@ -143,12 +141,32 @@ class FlipOptimizer {
   HalfedgeMesh& m_;
   const FlipParams& p_;
   std::unique_ptr<TriangleBvh> reference_;
+  std::unique_ptr<Valences> valences_;  // for the valence energy
 };
 
 }  // namespace
 
 int valence_deviation(const HalfedgeMesh& mesh, VertexId v, int change) {
   return std::abs(int(mesh.valence(v)) + change - (mesh.is_boundary(v) ? 4 : 6));
+}
+
+Valences::Valences(const HalfedgeMesh& mesh) : count_(mesh.vertices_size(), 0) {
+  for (VertexId v : mesh.vertices()) count_[v.idx()] = int(mesh.valence(v));
+}
+
+int Valences::flip_gain(const HalfedgeMesh& mesh, EdgeId e) const {
+  const Quad q = quad_of(mesh, e);
+  int gain = 0;
+  for (const auto& [v, change] : {std::pair{q.a, -1}, {q.b, -1}, {q.c, 1}, {q.d, 1}}) {
+    const int deviation = count_[v.idx()] - (mesh.is_boundary(v) ? 4 : 6);
+    gain += std::abs(deviation) - std::abs(deviation + change);
+  }
+  return gain;
+}
+
+void Valences::flip(const HalfedgeMesh& mesh, EdgeId e) {
+  const Quad q = quad_of(mesh, e);
+  --count_[q.a.idx()], --count_[q.b.idx()], ++count_[q.c.idx()], ++count_[q.d.idx()];
 }
 
 double flip_energy(const HalfedgeMesh& mesh, FlipEnergy energy) {

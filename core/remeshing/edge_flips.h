@@ -49,6 +49,21 @@ FlipReport optimize_flips(HalfedgeMesh& mesh, const FlipParams& params, Progress
 /// |valence + change - target| of a vertex, the target being 6 inside and 4 on the boundary.
 int valence_deviation(const HalfedgeMesh& mesh, VertexId v, int change = 0);
 
+/// The valence of every vertex, kept up to date through flips: counting by a walk around the
+/// vertex is what valence flips spent most of their time on.
+class Valences {
+ public:
+  explicit Valences(const HalfedgeMesh& mesh);
+  /// How much flipping interior edge e lowers the sum of |valence - target| over its four
+  /// corners (the ends of e lose an edge, the apexes of its triangles gain one).
+  int flip_gain(const HalfedgeMesh& mesh, EdgeId e) const;
+  /// Call before flip(mesh, e): moves the counts with it.
+  void flip(const HalfedgeMesh& mesh, EdgeId e);
+
+ private:
+  std::vector<int> count_;
+};
+
 /// The energy the flips optimize, over the whole mesh (what FlipReport reports).
 double flip_energy(const HalfedgeMesh& mesh, FlipEnergy energy);
 

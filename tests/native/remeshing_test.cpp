@@ -161,8 +161,9 @@ TEST(Flips, RefusesPolygons) {
 }
 
 TEST(Remesh, ClosedSurfacesReachTargetValenceAndAngles) {
-  // The aim of 90% valence 6 is reached on the torus (91%); on the sphere and the
-  // bunny, 5-7 dislocations that no local flip or collapse removes leave about 82% and 81%.
+  // The aim of 90% valence 6: greedy flips alone stop at 91% on the torus, 82% on the
+  // sphere and 81% on the bunny (5-7 dislocations no greedy flip moves); with the rounds of
+  // random neutral flips that let them meet, 95.9%, 91.6% and 91.2%.
   struct Case {
     const char* name;
     HalfedgeMesh mesh;
@@ -170,8 +171,8 @@ TEST(Remesh, ClosedSurfacesReachTargetValenceAndAngles) {
     double valence6;
   };
   Case cases[] = {{"torus", make_torus(1.0, 0.4, 96, 24), 0.03, 0.9},
-                  {"bunny", make_bunny(), 0.0, 0.78},
-                  {"sphere", scrambled_sphere(), 0.05, 0.78}};
+                  {"bunny", make_bunny(), 0.0, 0.9},
+                  {"sphere", scrambled_sphere(), 0.05, 0.9}};
   for (Case& c : cases) {
     SCOPED_TRACE(c.name);
     const HalfedgeMesh input = c.mesh;
