@@ -262,6 +262,7 @@ class Remesher {
         if (gain > 0 || (gain == 0 && random.uniform() < 0.5)) {
           valences.flip(m_, e);
           flip(m_, e);
+          ++r_.flips;
         }
       }
       equalize_valences(progress);
