@@ -26,6 +26,12 @@ const HalfedgeMesh& bumpy_sphere() {
   return mesh;
 }
 
+// The bunny sample; `polylab_bench --write` also writes it for the npm peers.
+const HalfedgeMesh& bunny_mesh() {
+  static const HalfedgeMesh mesh = make_bunny();
+  return mesh;
+}
+
 namespace {
 
 Progress quiet;
@@ -74,13 +80,9 @@ const Registrar one(simplify_case("simplify.qem_1pct_1.3M", bumpy_sphere, 0.01,
                                   DistanceTracking::Auto, 3));
 
 // The bunny at 10%, with the distance tracked (the default at its size) and without.
-const HalfedgeMesh& bunny() {
-  static const HalfedgeMesh mesh = make_bunny();
-  return mesh;
-}
-const Registrar bunny_tracked(simplify_case("simplify.qem_bunny_10pct_tracked", bunny, 0.1,
+const Registrar bunny_tracked(simplify_case("simplify.qem_bunny_10pct_tracked", bunny_mesh, 0.1,
                                             DistanceTracking::Auto, 5));
-const Registrar bunny_quadric(simplify_case("simplify.qem_bunny_10pct_quadric", bunny, 0.1,
+const Registrar bunny_quadric(simplify_case("simplify.qem_bunny_10pct_quadric", bunny_mesh, 0.1,
                                             DistanceTracking::Off, 5));
 
 // What tracking costs at the largest size where it is on by default: a 25,000-face bumpy torus
@@ -99,9 +101,5 @@ const Registrar torus_quadric(simplify_case("simplify.qem_25k_10pct_quadric", to
                                             DistanceTracking::Off, 3));
 
 }  // namespace
-
-const HalfedgeMesh& bunny_mesh() {
-  return bunny();
-}
 
 }  // namespace polylab::bench

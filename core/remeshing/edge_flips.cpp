@@ -89,13 +89,7 @@ class FlipOptimizer {
     const Vec3 &a = m_.position(q.a), &b = m_.position(q.b), &c = m_.position(q.c),
                &d = m_.position(q.d);
     if (!better(e, a, b, c, d)) return false;
-    // Geometry: no degenerate new triangle, no fold against either old one.
-    const Vec3 old0 = (b - a).cross(c - a), old1 = (a - b).cross(d - b);
-    const Vec3 new0 = (d - a).cross(c - a), new1 = (b - d).cross(c - d);
-    const double scale = std::max({(a - b).squaredNorm(), (c - d).squaredNorm()});
-    if (!(new0.norm() > 1e-12 * scale) || !(new1.norm() > 1e-12 * scale)) return false;
-    for (const Vec3& n : {new0, new1})
-      if (!(n.dot(old0) > 0) || !(n.dot(old1) > 0)) return false;
+    if (!flip_keeps_orientation(a, b, c, d)) return false;
     // Topology after the cheap tests: it searches a ring for the new edge.
     if (!is_flip_ok(m_, e)) return false;
     if (reference_) {
@@ -148,6 +142,16 @@ class FlipOptimizer {
 
 int valence_deviation(const HalfedgeMesh& mesh, VertexId v, int change) {
   return std::abs(int(mesh.valence(v)) + change - (mesh.is_boundary(v) ? 4 : 6));
+}
+
+bool flip_keeps_orientation(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  const Vec3 old0 = (b - a).cross(c - a), old1 = (a - b).cross(d - b);
+  const Vec3 new0 = (d - a).cross(c - a), new1 = (b - d).cross(c - d);
+  const double scale = std::max({(a - b).squaredNorm(), (c - d).squaredNorm()});
+  if (!(new0.norm() > 1e-12 * scale) || !(new1.norm() > 1e-12 * scale)) return false;
+  for (const Vec3& n : {new0, new1})
+    if (!(n.dot(old0) > 0) || !(n.dot(old1) > 0)) return false;
+  return true;
 }
 
 Valences::Valences(const HalfedgeMesh& mesh) : count_(mesh.vertices_size(), 0) {

@@ -49,6 +49,10 @@ FlipReport optimize_flips(HalfedgeMesh& mesh, const FlipParams& params, Progress
 /// |valence + change - target| of a vertex, the target being 6 inside and 4 on the boundary.
 int valence_deviation(const HalfedgeMesh& mesh, VertexId v, int change = 0);
 
+/// Whether flipping edge a-b of the triangles (a, b, c) and (b, a, d) gives two triangles that
+/// are not degenerate and whose normals stay within 90 degrees of both old ones (no fold).
+bool flip_keeps_orientation(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+
 /// The valence of every vertex, kept up to date through flips: counting by a walk around the
 /// vertex is what valence flips spent most of their time on.
 class Valences {

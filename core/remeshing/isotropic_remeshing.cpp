@@ -288,10 +288,9 @@ class Remesher {
                &pd = m_.position(d);
     if (std::min(triangle_min_angle(pa, pd, pc), triangle_min_angle(pd, pb, pc)) < kGlideAngle)
       return -1;
-    const Vec3 o0 = (pb - pa).cross(pc - pa), o1 = (pa - pb).cross(pd - pb),
-               n0 = (pd - pa).cross(pc - pa), n1 = (pb - pd).cross(pc - pd);
-    if (!(n0.dot(o0) > 0 && n0.dot(o1) > 0 && n1.dot(o0) > 0 && n1.dot(o1) > 0)) return -1;
-    if (o0.dot(o1) < cos_flat * o0.norm() * o1.norm()) return -1;
+    if (!flip_keeps_orientation(pa, pb, pc, pd)) return -1;
+    const Vec3 n0 = (pb - pa).cross(pc - pa), n1 = (pa - pb).cross(pd - pb);
+    if (n0.dot(n1) < cos_flat * n0.norm() * n1.norm()) return -1;
     if (!is_flip_ok(m_, e)) return -1;  // last: it searches c's ring for d
     return gain;
   }

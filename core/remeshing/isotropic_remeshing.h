@@ -38,8 +38,8 @@ struct IsotropicRemeshReport {
 /// remove the thin triangles that few iterations leave. The random flips use a fixed seed:
 /// the same input and parameters give the same mesh. Boundaries and features keep their place.
 /// Triangle meshes only (InputError otherwise). O(n log n) per iteration. Vertex normals are
-/// recomputed if the mesh had them; other attributes (colours, UVs) do not survive new vertices and
-/// are removed.
+/// recomputed if the mesh had them; other attributes (colours, UVs) do not survive new
+/// vertices and are removed.
 IsotropicRemeshReport remesh_isotropic(HalfedgeMesh& mesh, const IsotropicRemeshParams& params,
                                        Progress& progress);
 

@@ -42,14 +42,17 @@ void DistanceTracker::prepare(const HalfedgeMesh& mesh, HalfedgeId h, const Vec3
   new_triangles_.clear();
   const VertexId v0 = mesh.from_vertex(h), v1 = mesh.to_vertex(h);
   const FaceId fl = mesh.face(h), fr = mesh.face(mesh.opposite(h));
+  // The two faces on h go away; they come up around both ends, and are taken at v0. Every
+  // other face around v0 or v1 holds only one of them (the link condition, checked before).
   for (VertexId v : {v0, v1})
     for (HalfedgeId g : mesh.halfedges(v)) {
       const FaceId f = mesh.face(g);
-      if (!f.is_valid() || std::find(changed_.begin(), changed_.end(), f) != changed_.end())
-        continue;
+      if (!f.is_valid()) continue;
+      const bool deleted = f == fl || f == fr;
+      if (deleted && v == v1) continue;
       changed_.push_back(f);
-      new_of_changed_.push_back(f == fl || f == fr ? kNoFace : new_faces_.size());
-      if (f == fl || f == fr) continue;
+      new_of_changed_.push_back(deleted ? kNoFace : new_faces_.size());
+      if (deleted) continue;
       // g leaves v, so the face after the collapse is x, then the two corners after v.
       const HalfedgeId after = mesh.next(g);
       new_faces_.push_back(f);

@@ -20,7 +20,8 @@ class DistanceTracker {
   explicit DistanceTracker(const HalfedgeMesh& original);
 
   /// Sets up the candidate collapse of h with its remaining vertex moved to x: the faces it
-  /// changes (with the two it deletes) and their new corners.
+  /// changes (with the two it deletes) and their new corners. The collapse must pass the link
+  /// condition.
   void prepare(const HalfedgeMesh& mesh, HalfedgeId h, const Vec3& x);
   /// From the original to the candidate: every original vertex, edge midpoint and face
   /// centroid belongs to one face of the current mesh; those of the changed faces are
@@ -28,8 +29,8 @@ class DistanceTracker {
   /// `limit`, a value above it.
   double from_original(double limit);
   /// From the candidate to the original: 13 samples on each new face, through a BVH of the
-  /// original. Returns the largest distance, at least
-  /// `at_least`, or as soon as it exceeds `limit`, a value above it.
+  /// original. Returns the largest distance (at least `at_least`), or as soon as it exceeds
+  /// `limit`, a value above it.
   double to_original(double at_least, double limit) const;
   /// Gives the points of the changed faces to their nearest new faces. Call right after the
   /// collapse of the candidate, when from_original measured it to the end (not stopped by its

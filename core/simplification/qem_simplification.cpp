@@ -78,6 +78,9 @@ struct Quadric {
 class EdgeHeap {
  public:
   explicit EdgeHeap(size_t edges) : position_(edges, kAbsent) {}
+  static constexpr int kMantissaBits = 3;  // of the keys' floats that order the heap
+  /// Keys within this factor of the top key's lower end (top_key) tie with it.
+  static constexpr double kTieRatio = 1.0 + 1.0 / (1 << kMantissaBits);
   bool empty() const { return heap_.empty(); }
   uint32_t top() const { return uint32_t(heap_.front()); }
   float top_key() const {
@@ -139,7 +142,8 @@ class EdgeHeap {
     return (uint64_t(bits) << 32) | e;
   }
   static constexpr uint32_t kAbsent = UINT32_MAX;
-  static constexpr uint32_t kKeyMask = 0xFFF00000u;  // sign, exponent and 3 mantissa bits
+  // Sign, exponent and kMantissaBits mantissa bits (0xFFF00000).
+  static constexpr uint32_t kKeyMask = ~((1u << (23 - kMantissaBits)) - 1);
   // Four children per node: half the depth of a binary heap, and siblings share a cache line.
   static constexpr uint32_t kArity = 4;
   void place(uint32_t i, uint64_t x) {
@@ -266,7 +270,7 @@ class Simplifier {
         // The real key adds the tracked distance. The heap holds the quadric part plus the
         // distance last measured for the edge, which a collapse nearby may have made smaller
         // than the truth: if the measured key falls behind the next edge, it goes back in.
-        const double next = heap_.empty() ? INFINITY : kKeyBin * heap_.top_key();
+        const double next = heap_.empty() ? INFINITY : EdgeHeap::kTieRatio * heap_.top_key();
         const double limit =
             std::sqrt(std::max(0.0, next - chosen_error) / kDistanceWeight);  // not first beyond
         tracker_->prepare(m_, h, options[chosen]);
@@ -514,8 +518,6 @@ class Simplifier {
   // decides the order, while the quadric still orders collapses where it is zero (flat
   // regions). 100 gave the bunny's lowest Hausdorff error of the weights from 1 to 10^6.
   static constexpr double kDistanceWeight = 100;
-  // Keys within this factor tie in the heap (it keeps 3 mantissa bits).
-  static constexpr double kKeyBin = 1.125;
 };
 
 }  // namespace

@@ -98,53 +98,10 @@ TriangleBvh::Hit TriangleBvh::closest(const Vec3& p) const {
   return closest_within(p, std::numeric_limits<double>::infinity());
 }
 
-TriangleBvh::Hit TriangleBvh::closest_within(const Vec3& p, double max_distance) const {
-  if (triangles_.empty()) throw InputError("there is no surface to find a closest point on");
-  Hit best;
-  best.distance = std::numeric_limits<double>::infinity();
-  double best2 = max_distance * max_distance;
-  uint32_t stack[128];
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const Node& n = nodes_[stack[--top]];
-    if (box_distance2(p, n.min, n.max) >= best2) continue;
-    if (n.count > 0) {
-      for (uint32_t i = n.left_or_first; i < n.left_or_first + n.count; ++i) {
-        const Triangle& t = triangles_[i];
-        const Vec3 q = closest_point_on_triangle(p, t.a, t.b, t.c);
-        const double d2 = (q - p).squaredNorm();
-        if (d2 < best2) {
-          best2 = d2;
-          best.point = q;
-          best.triangle = i;
-        }
-      }
-    } else {
-      // Visit the nearer child first so the bound tightens early.
-      const uint32_t l = n.left_or_first, r = l + 1;
-      const double dl = box_distance2(p, nodes_[l].min, nodes_[l].max);
-      const double dr = box_distance2(p, nodes_[r].min, nodes_[r].max);
-      if (dl < dr) {
-        stack[top++] = r;
-        stack[top++] = l;
-      } else {
-        stack[top++] = l;
-        stack[top++] = r;
-      }
-    }
-  }
-  if (best.triangle != UINT32_MAX) best.distance = std::sqrt(best2);
-  return best;
-}
-
-bool TriangleBvh::any_within(const Vec3& p, double distance, uint32_t& hint) const {
-  const double bound2 = distance * distance;
-  auto near = [&](uint32_t i) {
-    const Triangle& t = triangles_[i];
-    return (closest_point_on_triangle(p, t.a, t.b, t.c) - p).squaredNorm() < bound2;
-  };
-  if (hint < triangles_.size() && near(hint)) return true;
+// Visits the triangles in leaves nearer to p than sqrt(bound2), nearer children first;
+// `visit(i)` may lower bound2 (a closest-point search) or return true to stop (a test).
+template <class Visit>
+void TriangleBvh::visit_near(const Vec3& p, const double& bound2, Visit&& visit) const {
   uint32_t stack[128];
   int top = 0;
   if (!triangles_.empty()) stack[top++] = 0;
@@ -153,16 +110,49 @@ bool TriangleBvh::any_within(const Vec3& p, double distance, uint32_t& hint) con
     if (box_distance2(p, n.min, n.max) >= bound2) continue;
     if (n.count > 0) {
       for (uint32_t i = n.left_or_first; i < n.left_or_first + n.count; ++i)
-        if (near(i)) {
-          hint = i;
-          return true;
-        }
+        if (visit(i)) return;
     } else {
-      stack[top++] = n.left_or_first + 1;
-      stack[top++] = n.left_or_first;
+      // The nearer child last on the stack, so it is visited first and the bound tightens early.
+      const uint32_t l = n.left_or_first, r = l + 1;
+      const bool left_nearer = box_distance2(p, nodes_[l].min, nodes_[l].max) <
+                               box_distance2(p, nodes_[r].min, nodes_[r].max);
+      stack[top++] = left_nearer ? r : l;
+      stack[top++] = left_nearer ? l : r;
     }
   }
-  return false;
+}
+
+double TriangleBvh::distance2(uint32_t triangle, const Vec3& p, Vec3* closest) const {
+  const Triangle& t = triangles_[triangle];
+  const Vec3 q = closest_point_on_triangle(p, t.a, t.b, t.c);
+  if (closest) *closest = q;
+  return (q - p).squaredNorm();
+}
+
+TriangleBvh::Hit TriangleBvh::closest_within(const Vec3& p, double max_distance) const {
+  if (triangles_.empty()) throw InputError("there is no surface to find a closest point on");
+  Hit best;
+  best.distance = std::numeric_limits<double>::infinity();
+  double best2 = max_distance * max_distance;
+  visit_near(p, best2, [&](uint32_t i) {
+    Vec3 q;
+    const double d2 = distance2(i, p, &q);
+    if (d2 < best2) best2 = d2, best.point = q, best.triangle = i;
+    return false;
+  });
+  if (best.triangle != UINT32_MAX) best.distance = std::sqrt(best2);
+  return best;
+}
+
+bool TriangleBvh::any_within(const Vec3& p, double distance, uint32_t& hint) const {
+  const double bound2 = distance * distance;
+  if (hint < triangles_.size() && distance2(hint, p) < bound2) return true;
+  bool found = false;
+  visit_near(p, bound2, [&](uint32_t i) {
+    if (distance2(i, p) < bound2) hint = i, found = true;
+    return found;
+  });
+  return found;
 }
 
 Vec3 TriangleBvh::barycentric(uint32_t triangle, const Vec3& p) const {

@@ -52,6 +52,10 @@ class TriangleBvh {
   };
   void build_nodes();
   void build(uint32_t node, uint32_t first, uint32_t count, int depth);
+  template <class Visit>
+  void visit_near(const Vec3& p, const double& bound2, Visit&& visit) const;
+  // Squared distance from p to a triangle, and optionally the closest point on it.
+  double distance2(uint32_t triangle, const Vec3& p, Vec3* closest = nullptr) const;
 
   std::vector<Triangle> triangles_;
   std::vector<uint32_t> face_of_;
