@@ -26,16 +26,21 @@ void oriented_points(const HalfedgeMesh& m, std::vector<Vec3>& points, std::vect
   ctx.figures["normals_estimated"] = estimated;
 }
 
-void report_mesh(const HalfedgeMesh& mesh, OpContext& ctx) {
-  const Components c = connected_components(mesh);
+// The model becomes the extracted surface, with its topology as figures. An empty surface is
+// refused with `empty_message` before anything changes.
+void adopt_surface(Model& m, HalfedgeMesh&& mesh, OpContext& ctx, const char* empty_message) {
+  if (mesh.n_faces() == 0) throw InputError(empty_message);
+  m.mesh = std::move(mesh);
+  m.repairs = {};
+  const Components c = connected_components(m.mesh);
   long genus = 0;
   size_t loops = 0;
   for (const auto& info : c.info) {
     genus += info.genus();
     loops += info.boundary_loops;
   }
-  ctx.figures["vertices"] = mesh.n_vertices();
-  ctx.figures["faces"] = mesh.n_faces();
+  ctx.figures["vertices"] = m.mesh.n_vertices();
+  ctx.figures["faces"] = m.mesh.n_faces();
   ctx.figures["components"] = c.count;
   ctx.figures["genus"] = genus;
   ctx.figures["boundary_loops"] = loops;
@@ -101,15 +106,12 @@ void register_reconstruction_operations(Registry& r) {
            params.max_centres = int(p.integer("max_centres"));
            RbfReport report;
            ctx.progress.set_range(0.1, 1);
-           HalfedgeMesh mesh = reconstruct_rbf(points, normals, params, ctx.progress, &report);
-           if (mesh.n_faces() == 0) throw InputError("the RBF has no zero set near the points");
-           m.mesh = std::move(mesh);
-           m.repairs = {};
+           adopt_surface(m, reconstruct_rbf(points, normals, params, ctx.progress, &report), ctx,
+                         "the RBF has no zero set near the points");
            ctx.figures["centres"] = report.centres;
            ctx.figures["constraints"] = report.constraints;
            ctx.figures["fits"] = report.fits;
            ctx.figures["max_residual_ratio"] = report.max_residual / diagonal;
-           report_mesh(m.mesh, ctx);
          }});
 
   r.add({"recon.level_set",
@@ -129,11 +131,10 @@ void register_reconstruction_operations(Registry& r) {
            params.smoothness = p.number("smoothness");
            LevelSetReport report;
            ctx.progress.set_range(0.1, 1);
-           m.mesh = reconstruct_level_set(points, normals, params, ctx.progress, &report);
-           m.repairs = {};
+           adopt_surface(m, reconstruct_level_set(points, normals, params, ctx.progress, &report),
+                         ctx, "the level set has no zero set: no surface is left");
            ctx.figures["cell"] = report.cell;
            ctx.figures["band_nodes"] = report.band_nodes;
-           report_mesh(m.mesh, ctx);
          }});
 
   r.add({"iso.marching_cubes",
@@ -143,13 +144,10 @@ void register_reconstruction_operations(Registry& r) {
          {resolution_param(96), field_param()},
          [](Model& m, const ParamValues& p, OpContext& ctx) {
            const ScalarGrid grid = field_grid(m, p, ctx);
-           HalfedgeMesh mesh = marching_cubes(grid, {0.0}, ctx.progress);
-           if (mesh.n_faces() == 0) throw InputError("the field has no zero set in the grid");
-           m.mesh = std::move(mesh);
-           m.repairs = {};
+           adopt_surface(m, marching_cubes(grid, {0.0}, ctx.progress), ctx,
+                         "the field has no zero set in the grid");
            ctx.figures["grid"] = std::to_string(grid.nx) + "x" + std::to_string(grid.ny) + "x" +
                                  std::to_string(grid.nz);
-           report_mesh(m.mesh, ctx);
          }});
 
   r.add({"iso.dual_contouring",
@@ -160,12 +158,9 @@ void register_reconstruction_operations(Registry& r) {
          [](Model& m, const ParamValues& p, OpContext& ctx) {
            const ScalarGrid grid = field_grid(m, p, ctx);
            DualContouringReport report;
-           HalfedgeMesh mesh = dual_contouring(grid, {}, ctx.progress, &report);
-           if (mesh.n_faces() == 0) throw InputError("the field has no zero set in the grid");
-           m.mesh = std::move(mesh);
-           m.repairs = {};
+           adopt_surface(m, dual_contouring(grid, {}, ctx.progress, &report), ctx,
+                         "the field has no zero set in the grid");
            ctx.figures["non_manifold_repairs"] = report.non_manifold_repairs;
-           report_mesh(m.mesh, ctx);
          }});
 }
 

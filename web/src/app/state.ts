@@ -276,19 +276,11 @@ function parseView(value: string, view: ViewState): void {
         view.shading = raw;
         break;
       case 'wireframe':
-        view.wireframe = raw === '1' || raw === 'true';
-        break;
       case 'directions':
-        view.directions = raw === '1' || raw === 'true';
-        break;
       case 'normals':
-        view.normals = raw === '1' || raw === 'true';
-        break;
       case 'checker':
-        view.checker = raw === '1' || raw === 'true';
-        break;
       case 'uv':
-        view.uv = raw === '1' || raw === 'true';
+        view[key] = raw === '1' || raw === 'true';
         break;
       case 'points':
         view.pointSize = number(1, 20);
