@@ -45,6 +45,7 @@ Loaded load_input(const std::string& arg) {
   const size_t slash = arg.find_last_of('/');
   if (slash != std::string::npos) base_dir = arg.substr(0, slash);
   BuildResult r = read_mesh(read_file_bytes(arg), arg, {base_dir});
+  for (const std::string& w : r.report.warnings) std::cerr << arg << ": warning: " << w << "\n";
   return {std::move(r.mesh), r.report};
 }
 

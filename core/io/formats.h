@@ -1,7 +1,8 @@
 // One reader/writer pair per file format. Readers turn bytes into a polygon soup and throw
 // IoError with a line number or byte offset for anything malformed; they never read out of
-// bounds and allocate at most in proportion to the input size. Writers keep vertex and face
-// order.
+// bounds and allocate at most in proportion to the input size. What they skip, and a file that
+// ends early (whose whole entries they keep), goes into the soup's warnings. Writers keep
+// vertex and face order.
 #pragma once
 
 #include <string>
@@ -13,8 +14,9 @@
 namespace polylab {
 
 /// Wavefront OBJ: v (with optional r g b), vt, vn, polygon faces with slashed and negative
-/// indices; groups, materials and curves are ignored. Corner vt become corner_texcoords, vn
-/// are averaged per vertex.
+/// indices; groups are ignored, and materials, lines and curves skipped with a warning. Corner
+/// vt become corner_texcoords, vn are averaged per vertex. A last line cut off half way is
+/// dropped with a warning, as is a file shorter than the counts its header comment declares.
 PolygonSoup read_obj(ByteView bytes);
 std::vector<uint8_t> write_obj(const PolygonSoup& soup);
 
@@ -23,9 +25,10 @@ PolygonSoup read_off(ByteView bytes);
 std::vector<uint8_t> write_off(const PolygonSoup& soup);
 
 /// PLY, ASCII or binary in either byte order. Vertex x y z, nx ny nz, red green blue,
-/// texture coordinates (u v, s t, texture_u texture_v) and the face vertex_indices and
-/// texcoord lists are understood; other scalar properties become scalar fields; other elements
-/// and list properties are skipped.
+/// texture coordinates (u v, s t, texture_u texture_v), the face vertex_indices and texcoord
+/// lists, and tristrips (vertex_indices with -1 restarting a strip) are understood; other
+/// scalar properties become scalar fields; other elements and list properties are skipped
+/// with a warning. A body that ends early keeps its whole entries and says so in a warning.
 PolygonSoup read_ply(ByteView bytes);
 std::vector<uint8_t> write_ply(const PolygonSoup& soup, bool binary = true);
 

@@ -1,4 +1,5 @@
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -6,6 +7,7 @@
 #include <sstream>
 
 #include "core/io/formats.h"
+#include "core/io/reader_notes.h"
 #include "core/io/tinygltf_config.h"
 #include "core/mesh/weld.h"
 
@@ -175,14 +177,17 @@ struct GltfReader {
   bool any_normals = false, any_texcoords = false, any_colors = false;
   std::vector<uint8_t> has_normal, has_texcoord, has_color;  // per soup vertex
   std::vector<uint8_t> visiting;
+  size_t skipped_line_primitives = 0;
 
   void add_primitive(const tinygltf::Primitive& prim, const Eigen::Matrix4d& world,
                      size_t mesh_index) {
     const std::string where = "mesh " + std::to_string(mesh_index);
     const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
     if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
-        mode != TINYGLTF_MODE_TRIANGLE_FAN && mode != TINYGLTF_MODE_POINTS)
-      return;  // lines carry no surface
+        mode != TINYGLTF_MODE_TRIANGLE_FAN && mode != TINYGLTF_MODE_POINTS) {
+      ++skipped_line_primitives;  // lines carry no surface
+      return;
+    }
     auto attr = [&](const char* name) {
       auto it = prim.attributes.find(name);
       return it == prim.attributes.end() ? -1 : it->second;
@@ -263,12 +268,14 @@ struct GltfReader {
     if (mode == TINYGLTF_MODE_TRIANGLES) {
       for (size_t k = 0; k + 2 < idx.size(); k += 3) add(idx[k], idx[k + 1], idx[k + 2]);
     } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
-      for (size_t k = 0; k + 2 < idx.size(); ++k) {
-        if (k % 2 == 0)
-          add(idx[k], idx[k + 1], idx[k + 2]);
-        else
-          add(idx[k + 1], idx[k], idx[k + 2]);
-      }
+      std::vector<int64_t> strip(idx.begin(), idx.end());
+      for (int64_t& v : strip) v += base;
+      const size_t first = soup.num_faces();
+      append_triangle_strip(soup, strip.data(), strip.size(), false);
+      if (mirrored)
+        for (size_t f = first; f < soup.num_faces(); ++f)
+          std::reverse(soup.face_vertices.begin() + soup.face_offsets[f],
+                       soup.face_vertices.begin() + soup.face_offsets[f + 1]);
     } else {
       for (size_t k = 1; k + 1 < idx.size(); ++k) add(idx[0], idx[k], idx[k + 1]);
     }
@@ -328,6 +335,12 @@ PolygonSoup read_gltf(ByteView bytes, bool binary, const std::string& base_dir) 
   }
   PolygonSoup& soup = reader.soup;
   if (soup.positions.empty()) throw IoError("glTF: the file holds no triangle or point geometry");
+  if (reader.skipped_line_primitives > 0)
+    soup.warnings.push_back("glTF: " + count_with_separators(reader.skipped_line_primitives) +
+                            " line primitives are not read (they carry no surface)");
+  if (!model.textures.empty())
+    soup.warnings.push_back("glTF: the " + count_with_separators(model.textures.size()) +
+                            " textures are not loaded (texture coordinates are)");
   if (!reader.any_normals) soup.normals.clear();
   if (!reader.any_texcoords) soup.texcoords.clear();
   if (!reader.any_colors) soup.colors.clear();

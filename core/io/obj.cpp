@@ -1,8 +1,12 @@
+#include <algorithm>
+#include <cctype>
+#include <map>
 #include <string_view>
 #include <unordered_map>
 
 #include "core/io/formats.h"
 #include "core/io/number_format.h"
+#include "core/io/reader_notes.h"
 #include "core/io/text_scanner.h"
 
 namespace polylab {
@@ -27,6 +31,62 @@ int64_t resolve_index(TextScanner& s, std::string_view text, size_t count, const
   return i - 1;
 }
 
+// The counts some exporters write in a header comment ("# Vertices: 35947" from MeshLab,
+// "# 8 vertices" from others, "# 1839 vertices, 3674 faces" from Polylab): with them a file
+// cut off at a line break can still be told from a complete one.
+struct DeclaredCounts {
+  uint64_t vertices = 0, faces = 0;
+};
+
+void read_declared_counts(const std::string& comment, DeclaredCounts& out) {
+  std::vector<std::string> words;
+  std::string word;
+  for (char c : comment + " ") {
+    if (std::isalnum(static_cast<unsigned char>(c))) {
+      word += char(std::tolower(static_cast<unsigned char>(c)));
+    } else {
+      if (!word.empty()) words.push_back(word);
+      word.clear();
+      if (c == ':') words.push_back(":");
+    }
+  }
+  auto number_at = [&](size_t i, uint64_t& n) {
+    if (i >= words.size() || words[i].empty() ||
+        !std::isdigit(static_cast<unsigned char>(words[i][0])))
+      return false;
+    int64_t v;
+    if (!parse_int64(words[i].data(), words[i].data() + words[i].size(), v) || v < 0) return false;
+    n = uint64_t(v);
+    return true;
+  };
+  for (size_t i = 0; i < words.size(); ++i) {
+    uint64_t* slot = nullptr;
+    if (words[i] == "vertices" || words[i] == "verts")
+      slot = &out.vertices;
+    else if (words[i] == "faces" || words[i] == "triangles" || words[i] == "polygons")
+      slot = &out.faces;
+    if (!slot) continue;
+    uint64_t n = 0;
+    const bool after = i + 1 < words.size() && words[i + 1] == ":";
+    if ((after && number_at(i + 2, n)) || (i > 0 && number_at(i - 1, n))) *slot = n;
+  }
+}
+
+// Statements that carry no surface geometry: groups, objects, smoothing groups, materials.
+bool is_ignorable_statement(std::string_view key) {
+  return key == "o" || key == "g" || key == "s" || key == "usemtl" || key == "mg";
+}
+
+const char* statement_meaning(const std::string& key) {
+  if (key == "l") return "polylines are not read";
+  if (key == "p") return "point elements are not read";
+  if (key == "vp" || key == "cstype" || key == "deg" || key == "curv" || key == "curv2" ||
+      key == "surf" || key == "parm" || key == "trim" || key == "hole" || key == "end" ||
+      key == "bmat" || key == "step" || key == "sp" || key == "con")
+    return "free-form curves and surfaces are not read";
+  return "not understood";
+}
+
 struct PendingCheck {
   int64_t index = -1;
   size_t line = 0;
@@ -43,71 +103,130 @@ PolygonSoup read_obj(ByteView bytes) {
   bool any_vt = false, any_vn = false;
   size_t colored_vertices = 0;
   PendingCheck max_v, max_vt, max_vn;
+  DeclaredCounts declared;
+  std::map<std::string, size_t, std::less<>> skipped;  // statement -> lines
+  std::string material_library;
+  bool cut = false;  // the last line is unterminated and holds half a statement or a vertex
+  size_t cut_line = 0;
 
   while (s.next_line()) {
-    if (s.at_line_end()) continue;
+    if (s.at_line_end(false)) continue;
     const std::string_view key = s.token();
-    if (key == "v") {
-      Eigen::Vector3d p;
-      p.x() = s.number("an x coordinate");
-      p.y() = s.number("a y coordinate");
-      p.z() = s.number("a z coordinate");
-      soup.positions.push_back(p);
-      if (!s.at_line_end()) {
-        // Either a homogeneous w (ignored) or the common r g b extension.
-        const double a = s.number("a vertex colour or w");
-        if (!s.at_line_end()) {
-          const double g = s.number("a green value"), b = s.number("a blue value");
-          soup.colors.resize(soup.positions.size(), Eigen::Vector3f(1, 1, 1));
-          soup.colors.back() = Eigen::Vector3f(float(a), float(g), float(b));
-          ++colored_vertices;
-        }
-      }
-    } else if (key == "vt") {
-      Eigen::Vector2d t(s.number("a u texture coordinate"), 0.0);
-      if (!s.at_line_end()) t.y() = s.number("a v texture coordinate");
-      vt.push_back(t);
-    } else if (key == "vn") {
-      Eigen::Vector3d n;
-      n.x() = s.number("a normal x");
-      n.y() = s.number("a normal y");
-      n.z() = s.number("a normal z");
-      vn.push_back(n);
-    } else if (key == "f" || key == "fo") {
-      size_t corners = 0;
-      while (!s.at_line_end()) {
-        const std::string_view t = s.token();
-        const size_t slash1 = t.find('/');
-        const std::string_view vpart = t.substr(0, slash1);
-        const int64_t v = resolve_index(s, vpart, soup.positions.size(), "vertex");
-        if (v > max_v.index) max_v = {v, s.line_number()};
-        int64_t ti = -1, ni = -1;
-        if (slash1 != std::string_view::npos) {
-          const std::string_view rest = t.substr(slash1 + 1);
-          const size_t slash2 = rest.find('/');
-          const std::string_view tpart = rest.substr(0, slash2);
-          if (!tpart.empty()) {
-            ti = resolve_index(s, tpart, vt.size(), "texture coordinate");
-            if (ti > max_vt.index) max_vt = {ti, s.line_number()};
-            any_vt = true;
-          }
-          if (slash2 != std::string_view::npos) {
-            ni = resolve_index(s, rest.substr(slash2 + 1), vn.size(), "normal");
-            if (ni > max_vn.index) max_vn = {ni, s.line_number()};
-            any_vn = true;
-          }
-        }
-        soup.face_vertices.push_back(uint32_t(v));
-        corner_vt.push_back(ti);
-        corner_vn.push_back(ni);
-        ++corners;
-      }
-      if (corners < 3)
-        s.fail("a face needs at least 3 vertices, this one has " + std::to_string(corners));
-      soup.face_offsets.push_back(uint32_t(soup.face_vertices.size()));
+    if (key[0] == '#') {
+      read_declared_counts(std::string(key.substr(1)) + " " + std::string(s.rest()), declared);
+      continue;
     }
-    // Other statements (o, g, s, usemtl, mtllib, l, p, curves) carry no surface geometry.
+    // The last line of a file that was cut off may hold half a statement: it is dropped (and
+    // the load says so) instead of failing the whole file.
+    const bool last_line = s.line_is_cut();
+    const size_t n_positions = soup.positions.size(), n_colors = soup.colors.size(),
+                 n_vt = vt.size(), n_vn = vn.size(), n_corners = soup.face_vertices.size();
+    const PendingCheck checks[3] = {max_v, max_vt, max_vn};
+    try {
+      if (key == "v") {
+        Eigen::Vector3d p;
+        p.x() = s.number("an x coordinate");
+        p.y() = s.number("a y coordinate");
+        p.z() = s.number("a z coordinate");
+        soup.positions.push_back(p);
+        if (!s.at_line_end()) {
+          // Either a homogeneous w (ignored) or the common r g b extension.
+          const double a = s.number("a vertex colour or w");
+          if (!s.at_line_end()) {
+            const double g = s.number("a green value"), b = s.number("a blue value");
+            soup.colors.resize(soup.positions.size(), Eigen::Vector3f(1, 1, 1));
+            soup.colors.back() = Eigen::Vector3f(float(a), float(g), float(b));
+            ++colored_vertices;
+          }
+        }
+      } else if (key == "vt") {
+        Eigen::Vector2d t(s.number("a u texture coordinate"), 0.0);
+        if (!s.at_line_end()) t.y() = s.number("a v texture coordinate");
+        vt.push_back(t);
+      } else if (key == "vn") {
+        Eigen::Vector3d n;
+        n.x() = s.number("a normal x");
+        n.y() = s.number("a normal y");
+        n.z() = s.number("a normal z");
+        vn.push_back(n);
+      } else if (key == "f" || key == "fo") {
+        size_t corners = 0;
+        while (!s.at_line_end()) {
+          const std::string_view t = s.token();
+          const size_t slash1 = t.find('/');
+          const std::string_view vpart = t.substr(0, slash1);
+          const int64_t v = resolve_index(s, vpart, soup.positions.size(), "vertex");
+          if (v > max_v.index) max_v = {v, s.line_number()};
+          int64_t ti = -1, ni = -1;
+          if (slash1 != std::string_view::npos) {
+            const std::string_view rest = t.substr(slash1 + 1);
+            const size_t slash2 = rest.find('/');
+            const std::string_view tpart = rest.substr(0, slash2);
+            if (!tpart.empty()) {
+              ti = resolve_index(s, tpart, vt.size(), "texture coordinate");
+              if (ti > max_vt.index) max_vt = {ti, s.line_number()};
+              any_vt = true;
+            }
+            if (slash2 != std::string_view::npos) {
+              ni = resolve_index(s, rest.substr(slash2 + 1), vn.size(), "normal");
+              if (ni > max_vn.index) max_vn = {ni, s.line_number()};
+              any_vn = true;
+            }
+          }
+          soup.face_vertices.push_back(uint32_t(v));
+          corner_vt.push_back(ti);
+          corner_vn.push_back(ni);
+          ++corners;
+        }
+        if (corners < 3)
+          s.fail("a face needs at least 3 vertices, this one has " + std::to_string(corners));
+        soup.face_offsets.push_back(uint32_t(soup.face_vertices.size()));
+      } else if (key == "mtllib") {
+        material_library = std::string(s.rest().substr(0, 80));
+      } else if (!is_ignorable_statement(key)) {
+        ++skipped[std::string(key.substr(0, 24))];
+      }
+    } catch (const IoError&) {
+      if (!last_line) throw;
+      soup.positions.resize(n_positions);
+      soup.colors.resize(n_colors);
+      colored_vertices = std::min(colored_vertices, n_colors);
+      vt.resize(n_vt);
+      vn.resize(n_vn);
+      soup.face_vertices.resize(n_corners);
+      corner_vt.resize(n_corners);
+      corner_vn.resize(n_corners);
+      max_v = checks[0];
+      max_vt = checks[1];
+      max_vn = checks[2];
+      cut = true;
+      cut_line = s.line_number();
+      break;
+    }
+    if (last_line && key == "v" && soup.num_faces() == 0) {
+      cut = true;
+      cut_line = s.line_number();
+    }
   }
+
+  // A file cut off inside its vertex block is a point cloud with a warning, not silently one.
+  const size_t faces = soup.num_faces();
+  const std::string where = "line " + std::to_string(cut ? cut_line : s.line_number());
+  if (faces == 0 && (cut || declared.vertices > soup.positions.size())) {
+    soup.warnings.push_back("OBJ: " + ends_inside_vertices(where, soup.positions.size(),
+                                                           declared.vertices > soup.positions.size()
+                                                               ? declared.vertices
+                                                               : 0));
+  } else if (faces > 0 && (cut || declared.faces > faces)) {
+    soup.warnings.push_back(
+        "OBJ: " + ends_inside_faces(where, faces, declared.faces > faces ? declared.faces : 0));
+  }
+  for (const auto& [statement, lines] : skipped)
+    soup.warnings.push_back("OBJ: skipped " + count_with_separators(lines) + " '" + statement +
+                            "' " + (lines == 1 ? "line" : "lines") + " (" +
+                            statement_meaning(statement) + ")");
+  if (!material_library.empty())
+    soup.warnings.push_back("OBJ: materials (mtllib " + material_library + ") are not loaded");
 
   auto check = [](const PendingCheck& c, size_t count, const char* what) {
     if (c.index >= int64_t(count))
@@ -141,7 +260,8 @@ PolygonSoup read_obj(ByteView bytes) {
 std::vector<uint8_t> write_obj(const PolygonSoup& soup) {
   std::string out;
   out.reserve(soup.positions.size() * 40 + soup.face_vertices.size() * 12 + 64);
-  out += "# written by Polylab\n";
+  out += "# written by Polylab: " + std::to_string(soup.positions.size()) + " vertices, " +
+         std::to_string(soup.num_faces()) + " faces\n";
   const bool colors = !soup.colors.empty();
   for (size_t i = 0; i < soup.positions.size(); ++i) {
     const auto& p = soup.positions[i];

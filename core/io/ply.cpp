@@ -5,6 +5,7 @@
 
 #include "core/io/formats.h"
 #include "core/io/number_format.h"
+#include "core/io/reader_notes.h"
 #include "core/io/text_scanner.h"
 
 namespace polylab {
@@ -69,6 +70,10 @@ struct PlyElement {
 
 enum class PlyEncoding { Ascii, BinaryLittle, BinaryBig };
 
+// Thrown by the value reader when the body runs out (no more lines, or not enough bytes, or a
+// last line cut off half way): the reader keeps the entries read so far and says where.
+struct EndOfData {};
+
 // Reads one value of a PLY element body, in whichever encoding, as a double.
 class PlyValueReader {
  public:
@@ -78,20 +83,28 @@ class PlyValueReader {
         text_(bytes, "PLY", offset, header_lines) {}
 
   // Moves to the next element; ASCII elements are one per line.
-  void begin_element(const std::string& element, uint64_t index) {
-    if (encoding_ != PlyEncoding::Ascii) return;
+  void begin_element() {
+    entry_start_ = binary_.offset();
+    if (encoding_ != PlyEncoding::Ascii) {
+      if (binary_.remaining() == 0) throw EndOfData{};
+      return;
+    }
     do {
-      if (!text_.next_line())
-        throw IoError("PLY: the file ends inside element '" + element + "' " +
-                      std::to_string(index));
+      if (!text_.next_line()) throw EndOfData{};
     } while (text_.at_line_end(false));
   }
 
   double read(PlyType type, const char* what) {
     if (encoding_ == PlyEncoding::Ascii) {
-      if (is_integer(type)) return double(text_.integer(what));
-      return text_.number(what);
+      try {
+        if (is_integer(type)) return double(text_.integer(what));
+        return text_.number(what);
+      } catch (const IoError&) {
+        if (text_.line_is_cut()) throw EndOfData{};
+        throw;
+      }
     }
+    if (binary_.remaining() < type_size(type)) throw EndOfData{};
     const bool big = encoding_ == PlyEncoding::BinaryBig;
     switch (type) {
       case PlyType::Int8:
@@ -120,6 +133,11 @@ class PlyValueReader {
     return 0;
   }
 
+  /// Where the current entry begins, for messages: "line N" or "byte N".
+  std::string where() const {
+    return ascii() ? "line " + std::to_string(text_.line_number())
+                   : "byte " + std::to_string(entry_start_);
+  }
   size_t offset() const { return binary_.offset(); }
   size_t remaining() const {
     return encoding_ == PlyEncoding::Ascii ? size_t(-1) : binary_.remaining();
@@ -135,12 +153,14 @@ class PlyValueReader {
   PlyEncoding encoding_;
   BinaryCursor binary_;
   TextScanner text_;
+  size_t entry_start_ = 0;
 };
 
 struct VertexLayout {
   int x = -1, y = -1, z = -1, nx = -1, ny = -1, nz = -1, r = -1, g = -1, b = -1, u = -1, v = -1;
   std::vector<int> scalars;  // other scalar properties
   bool color_is_integer = true;
+  bool alpha = false;  // an alpha channel, which is not kept
 };
 
 VertexLayout vertex_layout(const PlyElement& e) {
@@ -174,12 +194,28 @@ VertexLayout vertex_layout(const PlyElement& e) {
       slot = &l.v;
     if (slot && *slot < 0) {
       *slot = i;
-    } else if (n != "alpha" && n != "diffuse_alpha" && n != "a") {
+    } else if (n == "alpha" || n == "diffuse_alpha" || n == "a") {
+      l.alpha = true;
+    } else {
       l.scalars.push_back(i);
     }
   }
   if (l.r >= 0) l.color_is_integer = is_integer(e.properties[size_t(l.r)].type);
   return l;
+}
+
+void add_vertex(PolygonSoup& soup, const VertexLayout& vl, const std::vector<double>& values) {
+  auto at = [&](int i) { return values[size_t(i)]; };
+  soup.positions.emplace_back(at(vl.x), at(vl.y), at(vl.z));
+  if (vl.nx >= 0 && vl.ny >= 0 && vl.nz >= 0)
+    soup.normals.emplace_back(at(vl.nx), at(vl.ny), at(vl.nz));
+  if (vl.r >= 0 && vl.g >= 0 && vl.b >= 0) {
+    const float s = vl.color_is_integer ? 1.0f / 255.0f : 1.0f;
+    soup.colors.emplace_back(float(at(vl.r)) * s, float(at(vl.g)) * s, float(at(vl.b)) * s);
+  }
+  if (vl.u >= 0 && vl.v >= 0) soup.texcoords.emplace_back(at(vl.u), at(vl.v));
+  for (size_t s = 0; s < vl.scalars.size(); ++s)
+    soup.vertex_scalars[s].values.push_back(at(vl.scalars[s]));
 }
 
 }  // namespace
@@ -239,26 +275,27 @@ PolygonSoup read_ply(ByteView bytes) {
   if (!have_format) throw IoError("PLY: the header has no format line");
   const size_t body = h.offset_after_line();
 
-  // Refuse counts the body cannot hold before allocating for them.
+  // Counts are trusted only as far as the body can hold them: allocations follow the bytes
+  // that are there, and a body that ends early keeps the entries it holds.
   const size_t body_size = bytes.size - body;
-  for (const PlyElement& e : elements) {
+  auto entries_that_fit = [&](const PlyElement& e) {
     size_t min_size = 0;
     for (const PlyProperty& p : e.properties)
       min_size += p.is_list ? type_size(p.count_type) : type_size(p.type);
-    if (encoding == PlyEncoding::Ascii) min_size = std::max<size_t>(min_size ? 2 : 0, 2);
-    if (min_size > 0 && e.count > body_size / min_size)
-      throw IoError("PLY: element '" + e.name + "' declares " + std::to_string(e.count) +
-                    " entries, more than the " + std::to_string(body_size) +
-                    " bytes after the header can hold");
-  }
+    if (encoding == PlyEncoding::Ascii) min_size = 2;
+    return size_t(std::min<uint64_t>(e.count, min_size ? body_size / min_size + 1 : 0));
+  };
 
   // --- body
   PolygonSoup soup;
   PlyValueReader in(bytes, body, h.line_number(), encoding);
   bool have_vertices = false;
+  std::vector<int64_t> strip;
   for (const PlyElement& e : elements) {
     const bool is_vertex = e.name == "vertex";
     const bool is_face = e.name == "face";
+    const bool is_strips = e.name == "tristrips";
+    const size_t fit = entries_that_fit(e);
     VertexLayout vl;
     if (is_vertex) {
       if (have_vertices) throw IoError("PLY: the file has two vertex elements");
@@ -266,98 +303,128 @@ PolygonSoup read_ply(ByteView bytes) {
       vl = vertex_layout(e);
       if (vl.x < 0 || vl.y < 0 || vl.z < 0)
         throw IoError("PLY: the vertex element has no x, y and z properties");
-      soup.positions.resize(e.count);
-      if (vl.nx >= 0 && vl.ny >= 0 && vl.nz >= 0) soup.normals.resize(e.count);
-      if (vl.r >= 0 && vl.g >= 0 && vl.b >= 0) soup.colors.resize(e.count);
-      if (vl.u >= 0 && vl.v >= 0) soup.texcoords.resize(e.count);
-      for (int i : vl.scalars)
-        soup.vertex_scalars.push_back({e.properties[size_t(i)].name, std::vector<double>(e.count)});
+      soup.positions.reserve(fit);
+      for (int i : vl.scalars) soup.vertex_scalars.push_back({e.properties[size_t(i)].name, {}});
+      if (vl.alpha) soup.warnings.push_back("PLY: the vertex alpha channel is not kept");
+    } else if (!is_face && !is_strips) {
+      soup.warnings.push_back("PLY: element '" + e.name.substr(0, 40) + "' (" +
+                              count_with_separators(e.count) + " entries) is not read");
     }
     int face_list = -1, texcoord_list = -1;
     std::vector<int> face_scalars;
-    if (is_face) {
+    if (is_face || is_strips) {
       for (int i = 0; i < int(e.properties.size()); ++i) {
         const PlyProperty& p = e.properties[size_t(i)];
         if (p.is_list && (p.name == "vertex_indices" || p.name == "vertex_index") && face_list < 0)
           face_list = i;
-        else if (p.is_list && p.name == "texcoord" && texcoord_list < 0)
+        else if (is_face && p.is_list && p.name == "texcoord" && texcoord_list < 0)
           texcoord_list = i;
-        else if (!p.is_list)
+        else if (is_face && !p.is_list)
           face_scalars.push_back(i);
+        else
+          soup.warnings.push_back("PLY: the " + e.name + " property '" + p.name.substr(0, 40) +
+                                  "' is not read");
       }
-      if (face_list < 0) throw IoError("PLY: the face element has no vertex_indices list");
-      soup.face_offsets.reserve(e.count + 1);
-      for (int i : face_scalars)
-        soup.face_scalars.push_back({e.properties[size_t(i)].name, std::vector<double>(e.count)});
+      if (face_list < 0)
+        throw IoError("PLY: the " + e.name + " element has no vertex_indices list");
+      soup.face_offsets.reserve(soup.face_offsets.size() + fit);
+      for (int i : face_scalars) soup.face_scalars.push_back({e.properties[size_t(i)].name, {}});
+    } else if (is_vertex) {
+      for (const PlyProperty& p : e.properties)
+        if (p.is_list)
+          soup.warnings.push_back("PLY: the vertex list property '" + p.name.substr(0, 40) +
+                                  "' is not read");
     }
     std::vector<double> values(e.properties.size());
     std::vector<Eigen::Vector2d> face_tex;
-    for (uint64_t k = 0; k < e.count; ++k) {
-      in.begin_element(e.name, k);
-      for (size_t pi = 0; pi < e.properties.size(); ++pi) {
-        const PlyProperty& p = e.properties[pi];
-        if (!p.is_list) {
-          values[pi] = in.read(p.type, "a property value");
-          continue;
+    uint64_t k = 0;
+    try {
+      for (; k < e.count; ++k) {
+        in.begin_element();
+        for (size_t pi = 0; pi < e.properties.size(); ++pi) {
+          const PlyProperty& p = e.properties[pi];
+          if (!p.is_list) {
+            values[pi] = in.read(p.type, "a property value");
+            continue;
+          }
+          const double count = in.read(p.count_type, "a list length");
+          if (count < 0)
+            throw IoError("PLY: element '" + e.name + "' " + std::to_string(k) +
+                          " has a negative list length");
+          const uint64_t n = uint64_t(count);
+          if (!in.ascii() && n * type_size(p.type) > in.remaining()) throw EndOfData{};
+          if (is_face && int(pi) == face_list) {
+            if (n < 3)
+              throw IoError("PLY: face " + std::to_string(k) + " has " + std::to_string(n) +
+                            " vertices; a face needs at least 3");
+            for (uint64_t c = 0; c < n; ++c) {
+              const double v = in.read(p.type, "a vertex index");
+              if (v < 0 || v > double(UINT32_MAX - 1))
+                throw IoError("PLY: face " + std::to_string(k) + " has the invalid vertex index " +
+                              std::to_string(int64_t(v)));
+              soup.face_vertices.push_back(uint32_t(v));
+            }
+          } else if (is_strips && int(pi) == face_list) {
+            // -1 restarts a strip; stored as an unsigned type it reads as that type's maximum.
+            const double restart_unsigned = p.type == PlyType::Uint32
+                                                ? double(UINT32_MAX)
+                                                : (p.type == PlyType::Uint16 ? 65535.0 : -1.0);
+            strip.clear();
+            for (uint64_t c = 0; c < n; ++c) {
+              const double v = in.read(p.type, "a strip vertex index");
+              if (v == -1 || v == restart_unsigned) {
+                strip.push_back(-1);
+              } else if (v < 0 || v > double(UINT32_MAX - 1)) {
+                throw IoError("PLY: strip " + std::to_string(k) + " has the invalid vertex index " +
+                              std::to_string(int64_t(v)));
+              } else {
+                strip.push_back(int64_t(v));
+              }
+            }
+          } else if (is_face && int(pi) == texcoord_list) {
+            face_tex.clear();
+            double uv[2];
+            for (uint64_t c = 0; c < n; ++c) {
+              uv[c & 1] = in.read(p.type, "a texture coordinate");
+              if (c & 1) face_tex.emplace_back(uv[0], uv[1]);
+            }
+          } else {
+            for (uint64_t c = 0; c < n; ++c) in.read(p.type, "a list entry");
+          }
         }
-        const double count = in.read(p.count_type, "a list length");
-        if (count < 0)
-          throw IoError("PLY: element '" + e.name + "' " + std::to_string(k) +
-                        " has a negative list length");
-        const uint64_t n = uint64_t(count);
-        if (!in.ascii() && n * type_size(p.type) > in.remaining())
-          throw IoError("PLY: at byte " + std::to_string(in.offset()) + ", a list of " +
-                        std::to_string(n) + " entries in element '" + e.name + "' " +
-                        std::to_string(k) + " runs past the end of the file");
-        if (is_face && int(pi) == face_list) {
-          if (n < 3)
-            throw IoError("PLY: face " + std::to_string(k) + " has " + std::to_string(n) +
-                          " vertices; a face needs at least 3");
-          for (uint64_t c = 0; c < n; ++c) {
-            const double v = in.read(p.type, "a vertex index");
-            if (v < 0 || v > double(UINT32_MAX - 1))
-              throw IoError("PLY: face " + std::to_string(k) + " has the invalid vertex index " +
-                            std::to_string(int64_t(v)));
-            soup.face_vertices.push_back(uint32_t(v));
+        if (is_vertex) {
+          add_vertex(soup, vl, values);
+        } else if (is_face) {
+          if (texcoord_list >= 0) {
+            const size_t corners = soup.face_vertices.size() - soup.face_offsets.back();
+            for (size_t c = 0; c < corners; ++c)
+              soup.corner_texcoords.push_back(c < face_tex.size() ? face_tex[c]
+                                                                  : Eigen::Vector2d::Zero());
           }
-        } else if (is_face && int(pi) == texcoord_list) {
-          face_tex.clear();
-          double uv[2];
-          for (uint64_t c = 0; c < n; ++c) {
-            uv[c & 1] = in.read(p.type, "a texture coordinate");
-            if (c & 1) face_tex.emplace_back(uv[0], uv[1]);
-          }
-        } else {
-          for (uint64_t c = 0; c < n; ++c) in.read(p.type, "a list entry");
+          soup.face_offsets.push_back(uint32_t(soup.face_vertices.size()));
+          for (size_t s = 0; s < face_scalars.size(); ++s)
+            soup.face_scalars[s].values.push_back(values[size_t(face_scalars[s])]);
+        } else if (is_strips) {
+          append_triangle_strip(soup, strip.data(), strip.size(), true, -1);
         }
       }
-      if (is_vertex) {
-        soup.positions[k] =
-            Eigen::Vector3d(values[size_t(vl.x)], values[size_t(vl.y)], values[size_t(vl.z)]);
-        if (!soup.normals.empty())
-          soup.normals[k] =
-              Eigen::Vector3d(values[size_t(vl.nx)], values[size_t(vl.ny)], values[size_t(vl.nz)]);
-        if (!soup.colors.empty()) {
-          const float s = vl.color_is_integer ? 1.0f / 255.0f : 1.0f;
-          soup.colors[k] =
-              Eigen::Vector3f(float(values[size_t(vl.r)]) * s, float(values[size_t(vl.g)]) * s,
-                              float(values[size_t(vl.b)]) * s);
-        }
-        if (!soup.texcoords.empty())
-          soup.texcoords[k] = Eigen::Vector2d(values[size_t(vl.u)], values[size_t(vl.v)]);
-        for (size_t s = 0; s < vl.scalars.size(); ++s)
-          soup.vertex_scalars[s].values[k] = values[size_t(vl.scalars[s])];
-      } else if (is_face) {
-        if (texcoord_list >= 0) {
-          const size_t corners = soup.face_vertices.size() - soup.face_offsets.back();
-          for (size_t c = 0; c < corners; ++c)
-            soup.corner_texcoords.push_back(c < face_tex.size() ? face_tex[c]
-                                                                : Eigen::Vector2d::Zero());
-        }
-        soup.face_offsets.push_back(uint32_t(soup.face_vertices.size()));
-        for (size_t s = 0; s < face_scalars.size(); ++s)
-          soup.face_scalars[s].values[k] = values[size_t(face_scalars[s])];
-      }
+    } catch (const EndOfData&) {
+      // Keep the whole entries only; the faces after a cut vertex block cannot be used.
+      soup.face_vertices.resize(soup.face_offsets.back());
+      if (!soup.corner_texcoords.empty()) soup.corner_texcoords.resize(soup.face_vertices.size());
+      if (is_vertex && k == 0)
+        throw IoError("PLY: the file ends inside its vertex block (" + in.where() +
+                      ") before the first of the " + count_with_separators(e.count) +
+                      " vertices it declares");
+      if (is_vertex)
+        soup.warnings.push_back("PLY: " + ends_inside_vertices(in.where(), size_t(k), e.count));
+      else if (is_face)
+        soup.warnings.push_back("PLY: " + ends_inside_faces(in.where(), size_t(k), e.count));
+      else
+        soup.warnings.push_back("PLY: the file ends inside element '" + e.name.substr(0, 40) +
+                                "' (" + in.where() + "); read " + count_with_separators(k) +
+                                " of its " + count_with_separators(e.count) + " entries");
+      break;
     }
   }
   if (!have_vertices) throw IoError("PLY: the file has no vertex element");

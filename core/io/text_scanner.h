@@ -38,6 +38,9 @@ class TextScanner {
   int64_t integer(const char* what);
   /// The byte offset where the next line begins (for formats mixing text and binary).
   size_t offset_after_line() const { return line_end_next_; }
+  /// True when the current line runs into the end of the buffer with no line break: the last
+  /// line of a file that was cut off (or merely lacks its final newline).
+  bool line_is_cut() const { return line_end_ == end_; }
 
   [[noreturn]] void fail(const std::string& message) const;
 

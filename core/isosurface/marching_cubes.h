@@ -1,9 +1,7 @@
-// Marching cubes (Lorensen and Cline 1987) with the ambiguity of every cube face resolved by
-// the asymptotic decider (Nielson and Hamann 1991). The decision depends only on the face's
-// four values, so the two cubes sharing a face always agree: the surface has no cracks, and is
-// a closed 2-manifold wherever the zero set is closed and the grid known. The case tables are
-// generated, not typed in: for each sign pattern and face decision, the contour segments on
-// the six faces are linked into loops around the cube.
+// Marching cubes (Lorensen and Cline 1987) on a regular grid, with the ambiguity of every cube
+// face resolved by the asymptotic decider (Nielson and Hamann 1991; the tables are in
+// cube_contours.h). The two cubes sharing a face always agree: the surface has no cracks, and
+// is a closed 2-manifold wherever the zero set is closed and the grid known.
 #pragma once
 
 #include "core/error.h"

@@ -73,6 +73,7 @@ BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params) {
   const uint32_t nv_in = uint32_t(soup.positions.size());
   BuildResult result;
   BuildReport& report = result.report;
+  report.warnings = soup.warnings;
 
   // 1. Keep the faces that use each vertex once. Corner arrays cover kept faces only.
   std::vector<uint32_t>& kept_faces = result.face_origin;
@@ -343,6 +344,47 @@ PolygonSoup to_soup(const HalfedgeMesh& mesh) {
     soup.face_scalars.push_back(std::move(field));
   }
   return soup;
+}
+
+BuildResult keep_faces(const HalfedgeMesh& mesh, const std::vector<char>& keep) {
+  const PolygonSoup all = to_soup(mesh);  // faces in the order of mesh.faces()
+  std::vector<char> kept_face;
+  kept_face.reserve(all.num_faces());
+  for (FaceId f : mesh.faces()) kept_face.push_back(keep[f.idx()]);
+  std::vector<uint32_t> index(all.positions.size(), kNone);
+  PolygonSoup soup;
+  for (size_t f = 0; f < all.num_faces(); ++f) {
+    if (!kept_face[f]) continue;
+    for (uint32_t c = all.face_offsets[f]; c < all.face_offsets[f + 1]; ++c) {
+      const uint32_t v = all.face_vertices[c];
+      if (index[v] == kNone) index[v] = uint32_t(soup.positions.size()), soup.positions.push_back(all.positions[v]);
+      soup.face_vertices.push_back(index[v]);
+      if (!all.corner_texcoords.empty()) soup.corner_texcoords.push_back(all.corner_texcoords[c]);
+    }
+    soup.face_offsets.push_back(uint32_t(soup.face_vertices.size()));
+  }
+  // Per-vertex attributes follow the renumbering; per-face ones the kept faces.
+  std::vector<uint32_t> origin(soup.positions.size());
+  for (uint32_t v = 0; v < index.size(); ++v)
+    if (index[v] != kNone) origin[index[v]] = v;
+  auto pick = [&](const auto& values, auto& out) {
+    if (values.empty()) return;
+    for (uint32_t v : origin) out.push_back(values[v]);
+  };
+  pick(all.normals, soup.normals);
+  pick(all.colors, soup.colors);
+  pick(all.texcoords, soup.texcoords);
+  for (const ScalarField& field : all.vertex_scalars) {
+    soup.vertex_scalars.push_back({field.name, {}});
+    pick(field.values, soup.vertex_scalars.back().values);
+  }
+  for (const ScalarField& field : all.face_scalars) {
+    ScalarField kept{field.name, {}};
+    for (size_t f = 0; f < all.num_faces(); ++f)
+      if (kept_face[f]) kept.values.push_back(field.values[f]);
+    soup.face_scalars.push_back(std::move(kept));
+  }
+  return build_mesh(soup);
 }
 
 HalfedgeMesh mesh_from_polygons(const std::vector<Vec3>& positions,

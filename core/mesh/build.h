@@ -30,6 +30,7 @@ struct BuildReport {
   size_t added_vertices = 0;            // copies made to split non-manifold vertices
   size_t degenerate_faces = 0;          // faces dropped because they use a vertex twice
   std::vector<uint32_t> dropped_faces;  // their indices in the input
+  std::vector<std::string> warnings;    // the reader's (PolygonSoup::warnings)
   bool manifold() const {
     return non_manifold_edges == 0 && inconsistent_edges == 0 && non_manifold_vertices == 0;
   }
@@ -55,6 +56,11 @@ BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params = {});
 /// The mesh as indexed polygons, live elements only, in their current order, with the
 /// attributes named above.
 PolygonSoup to_soup(const HalfedgeMesh& mesh);
+
+/// The mesh made of the faces where keep[f] is set (indexed by FaceId), with the vertices they
+/// use and the attributes PolygonSoup carries. Removing faces can leave two fans touching at a
+/// vertex; such vertices are split (the report counts them). O(corners).
+BuildResult keep_faces(const HalfedgeMesh& mesh, const std::vector<char>& keep);
 
 /// Convenience for tests and generators: builds, rejecting anything non-manifold.
 HalfedgeMesh mesh_from_polygons(const std::vector<Vec3>& positions,

@@ -32,6 +32,10 @@ struct PolygonSoup {
   std::vector<ScalarField> vertex_scalars;        // each one value per vertex
   std::vector<ScalarField> face_scalars;          // each one value per face
 
+  /// What the reader skipped or could not read (elements it does not understand, a file that
+  /// ends early), one sentence each, for the load report.
+  std::vector<std::string> warnings;
+
   size_t num_vertices() const { return positions.size(); }
   size_t num_faces() const { return face_offsets.empty() ? 0 : face_offsets.size() - 1; }
   size_t face_size(size_t f) const { return face_offsets[f + 1] - face_offsets[f]; }

@@ -89,6 +89,7 @@ std::string stats_to_json(const MeshStats& s, int indent) {
                   {"non_manifold_vertices", s.repairs.non_manifold_vertices},
                   {"added_vertices", s.repairs.added_vertices},
                   {"degenerate_faces", s.repairs.degenerate_faces}};
+  j["warnings"] = s.repairs.warnings;
   return j.dump(indent);
 }
 
@@ -134,6 +135,7 @@ std::string stats_to_text(const MeshStats& s) {
   if (!s.bbox.is_empty())
     add("bounding box",
         vec(s.bbox.min) + " .. " + vec(s.bbox.max) + ", diagonal " + num(s.bbox.diagonal()));
+  for (const std::string& w : s.repairs.warnings) add("warning", w);
   if (!s.point_cloud) {
     add("area", num(s.area));
     if (s.boundary_loops == 0) add("volume", num(s.volume));

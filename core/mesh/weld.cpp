@@ -92,6 +92,7 @@ WeldResult weld_vertices(const PolygonSoup& in, const WeldParams& params) {
   for (uint32_t v : in.face_vertices) out.face_vertices.push_back(v < n ? map[v] : v);
   out.face_scalars = in.face_scalars;
   out.corner_texcoords = in.corner_texcoords;
+  out.warnings = in.warnings;
   if (!in.normals.empty()) {
     out.normals.assign(kept.size(), Eigen::Vector3d::Zero());
     for (size_t i = 0; i < n; ++i) out.normals[map[i]] += in.normals[i];

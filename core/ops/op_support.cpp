@@ -62,7 +62,7 @@ void store_face_field(Model& model, OpContext& ctx, const std::string& name,
 
 void model_points(const HalfedgeMesh& mesh, size_t min_points, bool estimate, Progress& progress,
                   const std::string& what, std::vector<Vec3>& points, std::vector<Vec3>& normals,
-                  bool* estimated) {
+                  bool* estimated, int normals_k) {
   points = checked_points(mesh, min_points, what.c_str());
   if (estimated) *estimated = false;
   std::vector<Vec3> all;
@@ -71,7 +71,9 @@ void model_points(const HalfedgeMesh& mesh, size_t min_points, bool estimate, Pr
   } else if (mesh.n_faces() > 0) {
     all = vertex_normals(mesh);
   } else if (estimate) {
-    all = estimate_normals(mesh, {}, progress);
+    NormalParams params;
+    params.k = normals_k;
+    all = estimate_normals(mesh, params, progress);
     if (estimated) *estimated = true;
   }
   normals.clear();

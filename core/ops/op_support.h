@@ -30,12 +30,13 @@ void store_face_field(Model& model, OpContext& ctx, const std::string& name,
                       const std::vector<double>& values);
 
 /// The live vertices of a model and their unit normals: its own v:normal, else a mesh's vertex
-/// normals, else, when `estimate` is set, normals estimated for a cloud (PCA with MST
-/// orientation; `*estimated` tells). Otherwise `normals` stays empty. InputError for fewer than
-/// `min_points` points or a coordinate that is not finite, naming `what`.
+/// normals, else, when `estimate` is set, normals estimated for a cloud (PCA over `normals_k`
+/// neighbours with MST orientation; `*estimated` tells). Otherwise `normals` stays empty.
+/// InputError for fewer than `min_points` points or a coordinate that is not finite, naming
+/// `what`.
 void model_points(const HalfedgeMesh& mesh, size_t min_points, bool estimate, Progress& progress,
                   const std::string& what, std::vector<Vec3>& points, std::vector<Vec3>& normals,
-                  bool* estimated = nullptr);
+                  bool* estimated = nullptr, int normals_k = 12);
 
 /// The numbers of a text parameter, separated by spaces or commas; false if some word is not a
 /// finite number.

@@ -7,6 +7,7 @@
 #include "core/pointcloud/normals.h"
 #include "core/pointcloud/outliers.h"
 #include "core/pointcloud/point_cloud.h"
+#include "core/pointcloud/range_scan.h"
 #include "core/pointcloud/subsample.h"
 #include "core/samples/samples.h"
 
@@ -21,6 +22,51 @@ size_t live_vertices(const HalfedgeMesh& m) {
 }  // namespace
 
 void register_pointcloud_operations(Registry& r) {
+  r.add({"points.scan",
+         "Simulated single-view range scan of this mesh: the first hits of a grid of rays from "
+         "a viewpoint, with range noise, dropouts and no returns at grazing angles",
+         InputKind::Mesh,
+         {ParamSpec::number("viewpoint_x", 0, -1e30, 1e30,
+                            "Scanner position x; with no viewpoint given, the scanner stands "
+                            "1.5 diagonals from the centre along +z",
+                            "model units"),
+          ParamSpec::number("viewpoint_y", 0, -1e30, 1e30, "Scanner position y", "model units"),
+          ParamSpec::number("viewpoint_z", 0, -1e30, 1e30, "Scanner position z", "model units"),
+          ParamSpec::number("noise_ratio", 0.001, 0.0, 0.1, "Standard deviation of the range error",
+                            "fraction of the bbox diagonal"),
+          ParamSpec::integer("resolution", 256, 8, 2048, "Rays per side of the scanner's image",
+                             "rays"),
+          ParamSpec::number("dropout", 0.05, 0.0, 0.95, "Fraction of returns lost at random"),
+          ParamSpec::number("max_incidence", 80, 10, 89.9,
+                            "Surfaces seen more obliquely than this return nothing", "degrees"),
+          ParamSpec::integer("seed", 1, 0, 1000000000, "Random seed")},
+         [](Model& m, const ParamValues& p, OpContext& ctx) {
+           const BoundingBox box = bounding_box(m.mesh);
+           RangeScanParams scan;
+           const bool given =
+               p.is_set("viewpoint_x") || p.is_set("viewpoint_y") || p.is_set("viewpoint_z");
+           scan.viewpoint = given ? Vec3(p.number("viewpoint_x"), p.number("viewpoint_y"),
+                                         p.number("viewpoint_z"))
+                                  : Vec3(box.center() + 1.5 * box.diagonal() * Vec3::UnitZ());
+           scan.noise = p.number("noise_ratio") * box.diagonal();
+           scan.resolution = int(p.integer("resolution"));
+           scan.dropout = p.number("dropout");
+           scan.max_incidence_deg = p.number("max_incidence");
+           scan.seed = uint64_t(p.integer("seed"));
+           RangeScanReport report;
+           HalfedgeMesh cloud = simulate_range_scan(m.mesh, scan, ctx.progress, &report);
+           if (cloud.n_vertices() == 0)
+             throw InputError("the scanner saw nothing: point it at the model");
+           m.mesh = std::move(cloud);
+           m.repairs = {};
+           ctx.figures["points"] = m.mesh.n_vertices();
+           ctx.figures["rays"] = report.rays;
+           ctx.figures["hits"] = report.hits;
+           ctx.figures["lost_grazing"] = report.grazing;
+           ctx.figures["lost_dropout"] = report.dropped;
+           ctx.figures["viewpoint"] = {scan.viewpoint.x(), scan.viewpoint.y(), scan.viewpoint.z()};
+         }});
+
   r.add({"points.sample",
          "Sample points from a mesh surface, or subsample a point cloud, at random or as a "
          "Poisson-disc (blue-noise) set",

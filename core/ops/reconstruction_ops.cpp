@@ -1,6 +1,8 @@
 // Registration of recon.* and iso.* (OPERATIONS.md): meshes from point clouds and fields.
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
+
 #include "core/isosurface/analytic_fields.h"
 #include "core/isosurface/dual_contouring.h"
 #include "core/isosurface/marching_cubes.h"
@@ -8,22 +10,101 @@
 #include "core/mesh/topology.h"
 #include "core/ops/op_support.h"
 #include "core/ops/registry.h"
-#include "core/pointcloud/normals.h"
 #include "core/pointcloud/point_cloud.h"
 #include "core/reconstruction/level_set.h"
 #include "core/reconstruction/point_distance.h"
+#include "core/reconstruction/poisson_reconstruction.h"
 #include "core/reconstruction/rbf_reconstruction.h"
+#include "core/reconstruction/surface_trim.h"
+#include "core/repair/components.h"
 
 namespace polylab {
 
 namespace {
 
-// The points with unit normals, estimated for a cloud without them (reported as a figure).
-void oriented_points(const HalfedgeMesh& m, std::vector<Vec3>& points, std::vector<Vec3>& normals,
-                     OpContext& ctx, const char* what) {
-  bool estimated;
-  model_points(m, 10, true, ctx.progress, what, points, normals, &estimated);
+struct OrientedPoints {
+  std::vector<Vec3> points, normals;
+};
+
+// What every reconstruction from points takes besides its own parameters.
+std::vector<ParamSpec> with_point_options(std::vector<ParamSpec> own, bool crop) {
+  own.push_back(ParamSpec::integer("normals_k", 12, 3, 200,
+                                   "Neighbours for the normals estimated when the cloud has none"));
+  own.push_back(ParamSpec::number("min_component_ratio", 0.01, 0.0, 1.0,
+                                  "Drop components with less area than this fraction of the "
+                                  "largest (blobs where there is no data)"));
+  if (crop)
+    own.push_back(ParamSpec::boolean(
+        "crop_to_points", false,
+        "Keep only the surface near the points: an open scan gives an open surface"));
+  return own;
+}
+
+// The points with unit normals: their own, a mesh's, or estimated (PCA and MST orientation
+// over normals_k neighbours, reported as a figure). Refuses what no reconstruction can use.
+OrientedPoints oriented_points(const HalfedgeMesh& m, const ParamValues& p, OpContext& ctx,
+                               const std::string& what) {
+  OrientedPoints out;
+  bool estimated = false;
+  model_points(m, 10, true, ctx.progress, what, out.points, out.normals, &estimated,
+               int(p.integer("normals_k")));
   ctx.figures["normals_estimated"] = estimated;
+  if (out.normals.size() != out.points.size())
+    throw InputError(what + " needs normals, and this model's could not be found or estimated");
+  size_t zero = 0;
+  for (const Vec3& n : out.normals) zero += !(n.squaredNorm() > 0.25);
+  if (zero == out.normals.size())
+    throw InputError(what +
+                     ": every normal of this model is zero; estimate them with points.normals "
+                     "(a cloud without normals gets estimated ones)");
+  if (zero > 0) {
+    // Points whose normal is zero carry no orientation: leave them out.
+    OrientedPoints kept;
+    for (size_t i = 0; i < out.points.size(); ++i)
+      if (out.normals[i].squaredNorm() > 0.25) {
+        kept.points.push_back(out.points[i]);
+        kept.normals.push_back(out.normals[i]);
+      }
+    out = std::move(kept);
+    ctx.figures["points_without_normal"] = zero;
+    if (out.points.size() < 10)
+      throw InputError(what + " needs at least 10 points with a normal; this model has " +
+                       std::to_string(out.points.size()));
+  }
+  // All points on one plane bound no volume, whatever the method.
+  Vec3 mean = Vec3::Zero();
+  for (const Vec3& q : out.points) mean += q;
+  mean /= double(out.points.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const Vec3& q : out.points) covariance += (q - mean) * (q - mean).transpose();
+  const Eigen::Vector3d spread =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvalues();
+  if (!(spread[0] > 1e-14 * spread[2]))
+    throw InputError(what +
+                     ": the points all lie on one plane, so they bound no volume; a flat patch "
+                     "is triangulated in 2D, not reconstructed");
+  return out;
+}
+
+// A closed surface has sum(a n) = 0 (the divergence theorem); one view of an object gives
+// about half its area: the ratio tells a single open scan from a closed cloud.
+void report_openness(const OrientedPoints& pts, OpContext& ctx, const char* remedy) {
+  const std::vector<double> area = sample_areas(pts.points);
+  Vec3 sum = Vec3::Zero();
+  double total = 0;
+  for (size_t i = 0; i < pts.points.size(); ++i) {
+    sum += area[i] * pts.normals[i];
+    total += area[i];
+  }
+  const double ratio = total > 0 ? sum.norm() / total : 0;
+  ctx.figures["open_ratio"] = ratio;
+  const bool open = ratio > 0.2;
+  ctx.figures["open_scan"] = open;
+  if (open && remedy)
+    ctx.figures["advice"] =
+        std::string("the points look like one open scan, so the closed surface invents its "
+                    "far side; ") +
+        remedy;
 }
 
 // The model becomes the extracted surface, with its topology as figures. An empty surface is
@@ -46,6 +127,22 @@ void adopt_surface(Model& m, HalfedgeMesh&& mesh, OpContext& ctx, const char* em
   ctx.figures["boundary_loops"] = loops;
 }
 
+// Crop (when asked), drop the small components, adopt.
+// (An analytic field has no points, and nothing to crop or clean.)
+void finish_surface(Model& m, HalfedgeMesh mesh, const ParamValues& p, OpContext& ctx,
+                    const std::vector<Vec3>& points, const char* empty_message) {
+  if (points.empty()) return adopt_surface(m, std::move(mesh), ctx, empty_message);
+  if (p.boolean("crop_to_points") && mesh.n_faces() > 0) {
+    // Within three point spacings, or two of the surface's own edges where the grid is coarser.
+    const double reach =
+        std::max(3 * mean_point_spacing(points), 2 * edge_length_stats(mesh).mean);
+    ctx.figures["cropped_faces"] = crop_to_points(mesh, points, reach, ctx.progress).removed_faces;
+  }
+  ctx.figures["removed_components"] =
+      remove_small_components(mesh, p.number("min_component_ratio")).removed_components;
+  adopt_surface(m, std::move(mesh), ctx, empty_message);
+}
+
 ParamSpec resolution_param(int def) {
   return ParamSpec::integer("resolution", def, 8, 512, "Grid cells along the longest side",
                             "cells");
@@ -59,8 +156,11 @@ ParamSpec field_param() {
                            "analytic shape (replaces the model)");
 }
 
-// The grid of the chosen field: the points' signed distance in a band, or an analytic field.
-ScalarGrid field_grid(Model& m, const ParamValues& p, OpContext& ctx) {
+const char* kCropAdvice = "set crop_to_points=true for an open surface that stays within it";
+
+// The grid of the chosen field: the points' signed distance, closed where the points leave
+// it unknown, or an analytic field.
+ScalarGrid field_grid(Model& m, const ParamValues& p, OpContext& ctx, OrientedPoints* pts) {
   const std::string field = p.text("field");
   const int resolution = int(p.integer("resolution"));
   if (field != "points") {
@@ -69,45 +169,99 @@ ScalarGrid field_grid(Model& m, const ParamValues& p, OpContext& ctx) {
     sample_field(grid, f.value, ctx.progress);
     return grid;
   }
-  std::vector<Vec3> points, normals;
-  ctx.progress.set_range(0, 0.3);
-  oriented_points(m.mesh, points, normals, ctx, "the points' distance field");
-  ctx.progress.set_range(0.3, 0.8);
-  ScalarGrid grid = grid_over(BoundingBox::of(points), resolution, 3);
-  const double band = distance_band(mean_point_spacing(points), grid.cell);
-  signed_distance_from_points(points, normals, grid, {6, band, 0}, ctx.progress);
-  ctx.progress.set_range(0.8, 1);
+  ctx.progress.set_range(0, 0.2);
+  *pts = oriented_points(m.mesh, p, ctx, "the points' distance field");
+  report_openness(*pts, ctx, kCropAdvice);
+  ctx.progress.set_range(0.2, 0.9);
+  ScalarGrid grid = grid_over(BoundingBox::of(pts->points), resolution, 3);
+  closed_signed_distance(pts->points, pts->normals, grid, ctx.progress);
+  ctx.progress.set_range(0.9, 1);
   return grid;
 }
 
 }  // namespace
 
 void register_reconstruction_operations(Registry& r) {
+  r.add({"recon.poisson",
+         "Screened Poisson reconstruction (Kazhdan and Hoppe 2013) on an adaptive octree, "
+         "extracted crack-free by dual marching cubes; density_trim opens it where data is thin",
+         InputKind::PointCloud,
+         with_point_options(
+             {ParamSpec::integer("depth", 8, 2, 10,
+                                 "Finest octree depth: 2^depth cells across the points' box"),
+              ParamSpec::number("point_weight", 4.0, 0.0, 1000.0,
+                                "Screening: how strongly the surface passes through the points "
+                                "(0: plain Poisson)"),
+              ParamSpec::number("samples_per_node", 1.5, 0.5, 100.0,
+                                "Samples per octree node: more smooths noisy or sparse data"),
+              ParamSpec::number("density_trim", 0.0, 0.0, 0.9,
+                                "Remove the surface where the sampling density is below this "
+                                "quantile of the points' own (0: keep it closed)")},
+             true),
+         [](Model& m, const ParamValues& p, OpContext& ctx) {
+           ctx.progress.set_range(0, 0.1);
+           const OrientedPoints pts = oriented_points(m.mesh, p, ctx, "Poisson reconstruction");
+           PoissonParams params;
+           params.depth = int(p.integer("depth"));
+           params.point_weight = p.number("point_weight");
+           params.samples_per_node = p.number("samples_per_node");
+           params.density_trim = p.number("density_trim");
+           report_openness(pts, ctx,
+                           params.density_trim > 0 || p.boolean("crop_to_points")
+                               ? nullptr
+                               : "set density_trim (0.05, say) for an open surface that stays "
+                                 "within the scan");
+           PoissonReport report;
+           ctx.progress.set_range(0.1, 0.98);
+           HalfedgeMesh mesh =
+               reconstruct_poisson(pts.points, pts.normals, params, ctx.progress, &report);
+           ctx.progress.set_range(0.98, 1);
+           finish_surface(m, std::move(mesh), p, ctx, pts.points,
+                          "the Poisson indicator has no level set: no surface was found");
+           ctx.figures["octree_nodes"] = report.active_nodes;
+           ctx.figures["octree_leaves"] = report.leaves;
+           ctx.figures["mean_splat_depth"] = report.mean_splat_depth;
+           ctx.figures["solver_iterations"] = report.iterations;
+           ctx.figures["solver_residual"] = report.residual;
+           ctx.figures["normals_flipped"] = report.flipped;
+           ctx.figures["trimmed_faces"] = report.trimmed_faces;
+           ctx.figures["non_manifold_repairs"] = report.non_manifold_repairs;
+           ctx.figures["seconds_octree"] = report.seconds_tree;
+           ctx.figures["seconds_system"] = report.seconds_system;
+           ctx.figures["seconds_solve"] = report.seconds_solve;
+           ctx.figures["seconds_extraction"] = report.seconds_extract;
+           ctx.figures["seconds_trim"] = report.seconds_trim;
+         }});
+
   r.add({"recon.rbf",
          "RBF implicit surface through the oriented points (greedy centre reduction), then "
          "marching cubes",
          InputKind::PointCloud,
-         {ParamSpec::choice("kernel", {"linear", "cubic"}, "cubic",
-                            "Polyharmonic kernel: r (biharmonic) or r^3 (triharmonic)"),
-          ParamSpec::number("tolerance_ratio", 1e-3, 1e-6, 0.1, "Largest residual accepted",
-                            "fraction of the bbox diagonal"),
-          resolution_param(128),
-          ParamSpec::integer("max_centres", 1500, 50, 6000,
-                             "Centre budget (the dense solve grows as its cube)")},
+         with_point_options(
+             {ParamSpec::choice("kernel", {"linear", "cubic"}, "cubic",
+                                "Polyharmonic kernel: r (biharmonic) or r^3 (triharmonic)"),
+              ParamSpec::number("tolerance_ratio", 1e-3, 1e-6, 0.1, "Largest residual accepted",
+                                "fraction of the bbox diagonal"),
+              resolution_param(128),
+              ParamSpec::integer("max_centres", 1500, 50, 6000,
+                                 "Centre budget (the dense solve grows as its cube)")},
+             true),
          [](Model& m, const ParamValues& p, OpContext& ctx) {
-           std::vector<Vec3> points, normals;
            ctx.progress.set_range(0, 0.1);
-           oriented_points(m.mesh, points, normals, ctx, "RBF reconstruction");
-           const double diagonal = bounding_box(m.mesh).diagonal();
+           const OrientedPoints pts = oriented_points(m.mesh, p, ctx, "RBF reconstruction");
+           report_openness(pts, ctx, p.boolean("crop_to_points") ? nullptr : kCropAdvice);
+           const double diagonal = BoundingBox::of(pts.points).diagonal();
            RbfParams params;
            params.kernel = p.text("kernel") == "linear" ? RbfKernel::Linear : RbfKernel::Cubic;
            params.tolerance = p.number("tolerance_ratio") * diagonal;
            params.resolution = int(p.integer("resolution"));
            params.max_centres = int(p.integer("max_centres"));
            RbfReport report;
-           ctx.progress.set_range(0.1, 1);
-           adopt_surface(m, reconstruct_rbf(points, normals, params, ctx.progress, &report), ctx,
-                         "the RBF has no zero set near the points");
+           ctx.progress.set_range(0.1, 0.98);
+           HalfedgeMesh mesh = reconstruct_rbf(pts.points, pts.normals, params, ctx.progress, &report);
+           ctx.progress.set_range(0.98, 1);
+           finish_surface(m, std::move(mesh), p, ctx, pts.points,
+                          "the RBF has no zero set near the points");
            ctx.figures["centres"] = report.centres;
            ctx.figures["constraints"] = report.constraints;
            ctx.figures["fits"] = report.fits;
@@ -118,21 +272,26 @@ void register_reconstruction_operations(Registry& r) {
          "Level-set reconstruction: the points' signed distance evolved toward the points with "
          "curvature regularization, then marching cubes",
          InputKind::PointCloud,
-         {resolution_param(128), ParamSpec::integer("iterations", 40, 0, 1000, "Evolution steps"),
-          ParamSpec::number("smoothness", 0.5, 0.0, 10.0,
-                            "Curvature weight in cells: more fills gaps and smooths", "cells")},
+         with_point_options(
+             {resolution_param(128), ParamSpec::integer("iterations", 40, 0, 1000, "Evolution steps"),
+              ParamSpec::number("smoothness", 0.5, 0.0, 10.0,
+                                "Curvature weight in cells: more fills gaps and smooths", "cells")},
+             true),
          [](Model& m, const ParamValues& p, OpContext& ctx) {
-           std::vector<Vec3> points, normals;
            ctx.progress.set_range(0, 0.1);
-           oriented_points(m.mesh, points, normals, ctx, "level-set reconstruction");
+           const OrientedPoints pts = oriented_points(m.mesh, p, ctx, "level-set reconstruction");
+           report_openness(pts, ctx, p.boolean("crop_to_points") ? nullptr : kCropAdvice);
            LevelSetParams params;
            params.resolution = int(p.integer("resolution"));
            params.iterations = int(p.integer("iterations"));
            params.smoothness = p.number("smoothness");
            LevelSetReport report;
-           ctx.progress.set_range(0.1, 1);
-           adopt_surface(m, reconstruct_level_set(points, normals, params, ctx.progress, &report),
-                         ctx, "the level set has no zero set: no surface is left");
+           ctx.progress.set_range(0.1, 0.98);
+           HalfedgeMesh mesh =
+               reconstruct_level_set(pts.points, pts.normals, params, ctx.progress, &report);
+           ctx.progress.set_range(0.98, 1);
+           finish_surface(m, std::move(mesh), p, ctx, pts.points,
+                          "the level set has no zero set: no surface is left");
            ctx.figures["cell"] = report.cell;
            ctx.figures["band_nodes"] = report.band_nodes;
          }});
@@ -141,11 +300,12 @@ void register_reconstruction_operations(Registry& r) {
          "Marching cubes (asymptotic decider: crack-free, manifold) of the points' signed "
          "distance or an analytic field",
          InputKind::Any,
-         {resolution_param(96), field_param()},
+         with_point_options({resolution_param(96), field_param()}, true),
          [](Model& m, const ParamValues& p, OpContext& ctx) {
-           const ScalarGrid grid = field_grid(m, p, ctx);
-           adopt_surface(m, marching_cubes(grid, {0.0}, ctx.progress), ctx,
-                         "the field has no zero set in the grid");
+           OrientedPoints pts;
+           const ScalarGrid grid = field_grid(m, p, ctx, &pts);
+           finish_surface(m, marching_cubes(grid, {0.0}, ctx.progress), p, ctx, pts.points,
+                          "the field has no zero set in the grid");
            ctx.figures["grid"] = std::to_string(grid.nx) + "x" + std::to_string(grid.ny) + "x" +
                                  std::to_string(grid.nz);
          }});
@@ -154,12 +314,13 @@ void register_reconstruction_operations(Registry& r) {
          "Dual contouring (one vertex per cell at the QEF minimum of the edge crossings): "
          "sharper features than marching cubes",
          InputKind::Any,
-         {resolution_param(96), field_param()},
+         with_point_options({resolution_param(96), field_param()}, true),
          [](Model& m, const ParamValues& p, OpContext& ctx) {
-           const ScalarGrid grid = field_grid(m, p, ctx);
+           OrientedPoints pts;
+           const ScalarGrid grid = field_grid(m, p, ctx, &pts);
            DualContouringReport report;
-           adopt_surface(m, dual_contouring(grid, {}, ctx.progress, &report), ctx,
-                         "the field has no zero set in the grid");
+           finish_surface(m, dual_contouring(grid, {}, ctx.progress, &report), p, ctx, pts.points,
+                          "the field has no zero set in the grid");
            ctx.figures["non_manifold_repairs"] = report.non_manifold_repairs;
          }});
 }

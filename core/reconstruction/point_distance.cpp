@@ -1,8 +1,11 @@
 #include "core/reconstruction/point_distance.h"
 
+#include <algorithm>
 #include <cmath>
 
+#include "core/mesh/measures.h"
 #include "core/pointcloud/point_cloud.h"
+#include "core/reconstruction/poisson_reconstruction.h"
 #include "core/spatial/point_kdtree.h"
 
 namespace polylab {
@@ -145,6 +148,77 @@ Classification classify_unknown_nodes(ScalarGrid& grid, float value) {
       out.inside_band += grid.values[n] < 0;
   }
   return out;
+}
+
+void close_with_poisson(ScalarGrid& grid, const std::vector<Vec3>& points,
+                        const std::vector<Vec3>& normals, double band, Progress& progress) {
+  const double begin = progress.range_begin(), end = progress.range_end();
+  auto stage = [&](double from, double to) {
+    progress.set_range(begin + from * (end - begin), begin + to * (end - begin));
+  };
+  // A Poisson surface about as fine as the grid.
+  stage(0, 0.7);
+  PoissonParams poisson;
+  const int cells = std::max({grid.nx, grid.ny, grid.nz});
+  poisson.depth = std::clamp(int(std::lround(std::log2(1.1 * cells))), 4, 9);
+  const HalfedgeMesh closing = reconstruct_poisson(points, normals, poisson, progress);
+  stage(0.7, 1);
+  progress.step(0, "closing the field");
+  const float cap = float(band);
+  if (closing.n_vertices() == 0) {
+    classify_unknown_nodes(grid, cap);
+    progress.set_range(begin, end);
+    return;
+  }
+  // Signed distance to it near its vertices: the nearest vertex, signed by its normal (the
+  // surface is smooth and closed, so this is reliable within a few cells).
+  const std::vector<Vec3> vertex_normal = vertex_normals(closing);
+  std::vector<Vec3> vertices;
+  std::vector<Vec3> outward;
+  for (VertexId v : closing.vertices()) {
+    vertices.push_back(closing.position(v));
+    outward.push_back(vertex_normal[v.idx()]);
+  }
+  const PointKdTree surface(vertices);
+  const PointKdTree data(points);
+  const std::vector<char> near_surface = nodes_near_points(vertices, grid, band);
+  for (int k = 0; k < grid.nz; ++k) {
+    progress.step(double(k) / grid.nz, "closing the field");
+    for (int j = 0; j < grid.ny; ++j)
+      for (int i = 0; i < grid.nx; ++i) {
+        const size_t n = grid.index(i, j, k);
+        float& value = grid.values[n];
+        const bool known = !std::isnan(value);
+        if (!known && !near_surface[n]) continue;
+        const Vec3 x = grid.node(i, j, k);
+        double d2;
+        const uint32_t v = surface.nearest(x, &d2);
+        const double closing_value = std::min(std::sqrt(d2), band) *
+                                     ((x - vertices[v]).dot(outward[v]) < 0 ? -1.0 : 1.0);
+        if (!known) {
+          value = float(closing_value);
+          continue;
+        }
+        // The method's own value near the points, the closing surface's farther out.
+        double to_data;
+        data.nearest(x, &to_data);
+        const double w = std::clamp(2 * (band - std::sqrt(to_data)) / band, 0.0, 1.0);
+        value = float(w * value + (1 - w) * closing_value);
+      }
+  }
+  classify_unknown_nodes(grid, cap);
+  progress.set_range(begin, end);
+}
+
+void closed_signed_distance(const std::vector<Vec3>& points, const std::vector<Vec3>& normals,
+                            ScalarGrid& grid, Progress& progress) {
+  const double begin = progress.range_begin(), end = progress.range_end();
+  const double band = distance_band(mean_point_spacing(points), grid.cell);
+  progress.set_range(begin, begin + 0.3 * (end - begin));
+  signed_distance_from_points(points, normals, grid, {6, band, 0}, progress);
+  progress.set_range(begin + 0.3 * (end - begin), end);
+  close_with_poisson(grid, points, normals, band, progress);
+  progress.set_range(begin, end);
 }
 
 }  // namespace polylab

@@ -45,4 +45,19 @@ double distance_band(double spacing, double cell);
 std::vector<char> nodes_near_points(const std::vector<Vec3>& points, const ScalarGrid& grid,
                                     double band);
 
+/// Completes a field that a method knows only within `band` of the points (a signed distance
+/// there, NaN elsewhere) into one defined everywhere, so that its zero set is closed: the
+/// unknown nodes take the signed distance to a screened Poisson surface of the same points
+/// (closed by construction, and closing holes and the far side of an open scan smoothly), and
+/// in the outer half of the band the method's values blend into it, so that the two zero sets
+/// join without a step. Inside and outside cannot leak into each other, whatever the band's
+/// holes. Cost: a Poisson reconstruction at the grid's resolution plus O(nodes log n).
+void close_with_poisson(ScalarGrid& grid, const std::vector<Vec3>& points,
+                        const std::vector<Vec3>& normals, double band, Progress& progress);
+
+/// The points' signed distance (signed_distance_from_points over distance_band()), closed by
+/// close_with_poisson: the field of iso.* with field=points.
+void closed_signed_distance(const std::vector<Vec3>& points, const std::vector<Vec3>& normals,
+                            ScalarGrid& grid, Progress& progress);
+
 }  // namespace polylab

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/geometry/random.h"
+#include "core/pointcloud/range_scan.h"
 #include "core/mesh/build.h"
 #include "core/mesh/measures.h"
 
@@ -255,6 +256,18 @@ HalfedgeMesh noisy(HalfedgeMesh mesh) {
 HalfedgeMesh points(const HalfedgeMesh& mesh) {
   return sample_surface(mesh, {20000, false, 11});
 }
+// One view of a simulated range scanner, 1.5 diagonals away along `direction`, with range noise
+// of 0.1% of the diagonal: open, unevenly dense, noisy, without normals, like a real scan.
+HalfedgeMesh scanned(const HalfedgeMesh& surface, const Vec3& direction, int resolution) {
+  const BoundingBox box = bounding_box(surface);
+  RangeScanParams p;
+  p.viewpoint = box.center() + 1.5 * box.diagonal() * direction.normalized();
+  p.resolution = resolution;
+  p.noise = 0.001 * box.diagonal();
+  p.seed = 5;
+  Progress quiet;
+  return simulate_range_scan(surface, p, quiet);
+}
 
 const std::vector<SampleMaker>& sample_makers() {
   static const std::vector<SampleMaker> makers = {
@@ -274,6 +287,10 @@ const std::vector<SampleMaker>& sample_makers() {
        [] { return points(sample_torus()); }},
       {{"points-cube", "20k points sampled from the cube", true},
        [] { return points(sample_cube()); }},
+      {{"scan-bunny", "One simulated range scan of the bunny, 40k points, noisy, no normals", true},
+       [] { return scanned(make_bunny(), Vec3(1, 0.6, 1.4), 440); }},
+      {{"scan-torus", "One simulated range scan of the torus, 30k points, noisy, no normals", true},
+       [] { return scanned(sample_torus(), Vec3(1, 0.2, 1.1), 360); }},
   };
   return makers;
 }

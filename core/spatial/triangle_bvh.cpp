@@ -155,6 +155,87 @@ bool TriangleBvh::any_within(const Vec3& p, double distance, uint32_t& hint) con
   return found;
 }
 
+namespace {
+
+// Entry distance of the ray into a box (slab test), or infinity when it misses within max_t.
+double ray_box_entry(const Vec3& origin, const Vec3& inverse, const Eigen::Vector3d& lo,
+                     const Eigen::Vector3d& hi, double max_t) {
+  double t0 = 0, t1 = max_t;
+  for (int k = 0; k < 3; ++k) {
+    double a = (lo[k] - origin[k]) * inverse[k], b = (hi[k] - origin[k]) * inverse[k];
+    if (a > b) std::swap(a, b);
+    // NaN (a zero direction component on the slab's plane) must not shrink the interval.
+    if (a > t0) t0 = a;
+    if (b < t1) t1 = b;
+    if (t0 > t1) return std::numeric_limits<double>::infinity();
+  }
+  return t0;
+}
+
+}  // namespace
+
+TriangleBvh::Hit TriangleBvh::raycast(const Vec3& origin, const Vec3& direction,
+                                      double max_t) const {
+  Hit best;
+  best.distance = std::numeric_limits<double>::infinity();
+  if (triangles_.empty()) return best;
+  const Vec3 inverse = direction.cwiseInverse();
+  double best_t = max_t;
+  struct Entry {
+    uint32_t node;
+    double t;
+  };
+  Entry stack[128];
+  int top = 0;
+  const double t_root = ray_box_entry(origin, inverse, nodes_[0].min, nodes_[0].max, best_t);
+  if (std::isfinite(t_root)) stack[top++] = {0, t_root};
+  while (top > 0) {
+    const Entry e = stack[--top];
+    if (e.t >= best_t) continue;
+    const Node& n = nodes_[e.node];
+    if (n.count > 0) {
+      for (uint32_t i = n.left_or_first; i < n.left_or_first + n.count; ++i) {
+        const Triangle& tri = triangles_[i];
+        const Vec3 e1 = tri.b - tri.a, e2 = tri.c - tri.a;
+        const Vec3 p = direction.cross(e2);
+        const double det = e1.dot(p);
+        if (std::abs(det) < 1e-300) continue;  // parallel to the triangle
+        const double inv = 1 / det;
+        const Vec3 s = origin - tri.a;
+        const double u = s.dot(p) * inv;
+        if (u < 0 || u > 1) continue;
+        const Vec3 q = s.cross(e1);
+        const double v = direction.dot(q) * inv;
+        if (v < 0 || u + v > 1) continue;
+        const double t = e2.dot(q) * inv;
+        if (t > 0 && t < best_t) best_t = t, best.triangle = i;
+      }
+      continue;
+    }
+    const uint32_t l = n.left_or_first, r = l + 1;
+    const double tl = ray_box_entry(origin, inverse, nodes_[l].min, nodes_[l].max, best_t);
+    const double tr = ray_box_entry(origin, inverse, nodes_[r].min, nodes_[r].max, best_t);
+    // The nearer child last, so it is searched first and the far one is often skipped.
+    const bool left_first = tl <= tr;
+    const Entry near_child{left_first ? l : r, left_first ? tl : tr};
+    const Entry far_child{left_first ? r : l, left_first ? tr : tl};
+    if (std::isfinite(far_child.t) && top < 127) stack[top++] = far_child;
+    if (std::isfinite(near_child.t) && top < 127) stack[top++] = near_child;
+  }
+  if (best.triangle != UINT32_MAX) {
+    best.distance = best_t;
+    best.point = origin + best_t * direction;
+  }
+  return best;
+}
+
+Vec3 TriangleBvh::triangle_normal(uint32_t triangle) const {
+  const Triangle& t = triangles_[triangle];
+  const Vec3 n = (t.b - t.a).cross(t.c - t.a);
+  const double length = n.norm();
+  return length > 0 ? Vec3(n / length) : Vec3::Zero();
+}
+
 Vec3 TriangleBvh::barycentric(uint32_t triangle, const Vec3& p) const {
   const Triangle& t = triangles_[triangle];
   const Vec3 v0 = t.b - t.a, v1 = t.c - t.a, v2 = p - t.a;

@@ -1,9 +1,11 @@
-// A bounding-volume hierarchy over triangles for closest-point queries: the surface a remesher
-// projects onto, and the reference a distance measure samples against.
+// A bounding-volume hierarchy over triangles for closest-point queries and ray casts: the
+// surface a remesher projects onto, the reference a distance measure samples against, and the
+// object a simulated range scanner sees.
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "core/mesh/halfedge_mesh.h"
@@ -35,6 +37,14 @@ class TriangleBvh {
   /// `hint` is a triangle tried first, and becomes the one found (nearby queries in a row
   /// then often settle with one test).
   bool any_within(const Vec3& p, double distance, uint32_t& hint) const;
+
+  /// The first triangle the ray origin + t * direction (t in (0, max_t)) meets, by
+  /// Moller-Trumbore; distance = t (the ray's length when direction is a unit vector), or
+  /// infinity for no hit. Nearer boxes first, so the search stops early. O(log n) expected.
+  Hit raycast(const Vec3& origin, const Vec3& direction,
+              double max_t = std::numeric_limits<double>::infinity()) const;
+  /// The unit normal of a triangle (a, b, c order: counter-clockwise faces it).
+  Vec3 triangle_normal(uint32_t triangle) const;
 
   size_t size() const { return triangles_.size(); }
   FaceId face(uint32_t triangle) const { return FaceId(face_of_[triangle]); }

@@ -2,6 +2,7 @@
 // with a clear message (never crash, hang or over-allocate).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -12,6 +13,7 @@
 #include "core/io/text_scanner.h"
 #include "core/mesh/build.h"
 #include "core/mesh/measures.h"
+#include "core/mesh/stats.h"
 #include "core/mesh/topology.h"
 #include "core/samples/samples.h"
 #include "test_util.h"
@@ -310,38 +312,21 @@ TEST(Io, BrokenFilesGiveLineOrOffset) {
   EXPECT_NE(read_error("v 1 2 3\nf -5 1 1\n", FileFormat::Obj).find("relative vertex index -5"),
             std::string::npos);
   EXPECT_NE(read_error("hello\n", FileFormat::Obj).find("no vertices"), std::string::npos);
-  EXPECT_NE(
-      read_error("OFF\n3 1\n0 0 0\n1 0 0\n", FileFormat::Off).find("ends after 2 of 3 vertices"),
-      std::string::npos);
   EXPECT_NE(read_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", FileFormat::Off)
                 .find("line 6: vertex index 7"),
             std::string::npos);
-  EXPECT_NE(read_error("OFF\n999999999 1 0\n", FileFormat::Off).find("do not fit"),
+  EXPECT_NE(read_error("OFF\n999999999 1 0\n", FileFormat::Off)
+                .find("OFF: the file ends inside its vertex block (line 2) before the first of "
+                      "the 999,999,999 vertices it declares"),
             std::string::npos);
   EXPECT_NE(read_error("4OFF\n", FileFormat::Off).find("4D"), std::string::npos);
   EXPECT_NE(
       read_error(
-          "ply\nformat ascii 1.0\nelement vertex 1099511627776\nproperty float x\nend_header\n",
+          "ply\nformat ascii 1.0\nelement vertex 1099511627776\nproperty float x\nproperty float "
+          "y\nproperty float z\nend_header\n",
           FileFormat::Ply)
-          .find("declares 1099511627776"),
+          .find("before the first of the 1,099,511,627,776 vertices it declares"),
       std::string::npos);
-  {
-    std::string truncated =
-        "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\nproperty float "
-        "y\n"
-        "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
-    const std::string list_at =
-        "at byte " + std::to_string(truncated.size() + 13) + ", a list of 3 entries";
-    truncated += std::string(12, '\0') + char(3) + std::string(8, '\0');
-    EXPECT_NE(read_error(truncated, FileFormat::Ply).find(list_at), std::string::npos)
-        << read_error(truncated, FileFormat::Ply);
-    EXPECT_NE(
-        read_error("ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty float x\n"
-                   "property float y\nproperty float z\nend_header\n0123456789ab",
-                   FileFormat::Ply)
-            .find("declares 2 entries"),
-        std::string::npos);
-  }
   EXPECT_NE(
       read_error(
           "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty "
@@ -456,5 +441,230 @@ TEST(Io, NumberParsingIsCorrectlyRounded) {
     EXPECT_FALSE(parse_double(s, s + std::strlen(s), x) && std::strlen(s) > 0 &&
                  std::string(s) != "0x")
         << s;
+  }
+}
+
+namespace {
+
+// A (nx x ny) grid of vertices v(i, j) = j * nx + i as one triangle strip per row of quads,
+// rows separated by -1, with a degenerate turn (a repeated vertex) in the middle of row 0.
+std::vector<int64_t> grid_strips(int nx, int ny, bool with_turn) {
+  std::vector<int64_t> strip;
+  for (int j = 0; j + 1 < ny; ++j) {
+    if (j > 0) strip.push_back(-1);
+    for (int i = 0; i < nx; ++i) {
+      strip.push_back(int64_t((j + 1) * nx + i));
+      strip.push_back(int64_t(j * nx + i));
+    }
+    // Degenerate triangles at the end of row 0, as strips that are stitched together have.
+    if (with_turn && j == 0) strip.insert(strip.end(), 2, strip.back());
+  }
+  return strip;
+}
+
+std::string strips_ply(int nx, int ny, const std::vector<int64_t>& strip, bool binary,
+                       const char* index_type) {
+  std::string out = "ply\nformat ";
+  out += binary ? "binary_little_endian 1.0\n" : "ascii 1.0\n";
+  out += "element vertex " + std::to_string(nx * ny) +
+         "\nproperty float x\nproperty float y\nproperty float z\n"
+         "element tristrips 1\nproperty list int " +
+         std::string(index_type) + " vertex_indices\nend_header\n";
+  auto put = [&](auto v) {
+    char raw[sizeof(v)];
+    std::memcpy(raw, &v, sizeof(v));
+    out.append(raw, sizeof(v));
+  };
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      if (binary) {
+        put(float(i));
+        put(float(j));
+        put(0.0f);
+      } else {
+        out += std::to_string(i) + " " + std::to_string(j) + " 0\n";
+      }
+    }
+  const bool unsigned_index = std::string(index_type) == "uint";
+  if (binary) {
+    put(int32_t(strip.size()));
+    for (int64_t v : strip)
+      if (unsigned_index)
+        put(uint32_t(v < 0 ? UINT32_MAX : uint32_t(v)));
+      else
+        put(int32_t(v));
+  } else {
+    out += std::to_string(strip.size());
+    for (int64_t v : strip)
+      out += " " + (unsigned_index && v < 0 ? std::to_string(UINT32_MAX) : std::to_string(v));
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(Io, PlyTriangleStripsBecomeConsistentlyOrientedTriangles) {
+  const int nx = 7, ny = 5;
+  for (bool binary : {false, true})
+    for (const char* type : {"int", "uint"}) {
+      SCOPED_TRACE(std::string(binary ? "binary " : "ascii ") + type);
+      const std::string ply = strips_ply(nx, ny, grid_strips(nx, ny, true), binary, type);
+      const BuildResult r = read_mesh(bytes_of(ply), "strips.ply");
+      // Every quad of the grid as two triangles, the degenerate turns dropped, nothing repaired.
+      EXPECT_EQ(r.mesh.n_faces(), size_t(2 * (nx - 1) * (ny - 1)));
+      EXPECT_TRUE(r.report.manifold());
+      EXPECT_EQ(r.report.degenerate_faces, 0u);
+      EXPECT_TRUE(r.report.warnings.empty()) << r.report.warnings.front();
+      const Components c = connected_components(r.mesh);
+      ASSERT_EQ(c.count, 1u);
+      EXPECT_EQ(c.info[0].boundary_loops, 1u);
+      EXPECT_EQ(c.info[0].genus(), 0);
+      // Strips alternate their winding; the reader flips every other triangle back, so all
+      // face the same way (+z for strips that start at the upper row).
+      for (FaceId f : r.mesh.faces()) EXPECT_GT(face_normal(r.mesh, f).z(), 0.99);
+      EXPECT_NEAR(surface_area(r.mesh), double((nx - 1) * (ny - 1)), 1e-12);
+    }
+}
+
+TEST(Io, ReadersWarnAboutWhatTheySkip) {
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nproperty uchar alpha\nproperty list uchar int neighbours\n"
+      "element face 1\nproperty list uchar int vertex_indices\nproperty list uchar float extra\n"
+      "element material 2\nproperty float shine\nend_header\n"
+      "0 0 0 255 0\n1 0 0 255 1 0\n0 1 0 255 0\n3 0 1 2 1 0.5\n1\n2\n";
+  const PolygonSoup s = read_soup(bytes_of(ply), FileFormat::Ply);
+  EXPECT_EQ(s.num_faces(), 1u);
+  const std::vector<std::string> expected = {
+      "PLY: the vertex alpha channel is not kept",
+      "PLY: the vertex list property 'neighbours' is not read",
+      "PLY: the face property 'extra' is not read",
+      "PLY: element 'material' (2 entries) is not read"};
+  EXPECT_EQ(s.warnings, expected);
+
+  const PolygonSoup obj = read_soup(
+      bytes_of("mtllib a.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nl 1 2\nl 2 3\ncurv 0 1 1 2\n"),
+      FileFormat::Obj);
+  const std::vector<std::string> obj_expected = {
+      "OBJ: skipped 1 'curv' line (free-form curves and surfaces are not read)",
+      "OBJ: skipped 2 'l' lines (polylines are not read)",
+      "OBJ: materials (mtllib a.mtl) are not loaded"};
+  EXPECT_EQ(obj.warnings, obj_expected);
+  EXPECT_EQ(
+      read_soup(bytes_of("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 255 0 0\n"), FileFormat::Off)
+          .warnings,
+      std::vector<std::string>{
+          "OFF: the colours of 1 faces are not kept (only vertex colours are)"});
+  // The warnings reach the load report, the statistics and their JSON.
+  const BuildResult r = read_mesh(bytes_of(ply), "x.ply");
+  EXPECT_EQ(r.report.warnings, expected);
+  EXPECT_NE(stats_to_json(compute_stats(r.mesh, r.report)).find("element 'material'"),
+            std::string::npos);
+}
+
+TEST(Io, FilesThatEndEarlyKeepWhatTheyHoldAndSaySo) {
+  const HalfedgeMesh bunny = make_bunny();
+  auto cut = [](const std::vector<uint8_t>& bytes, size_t at) {
+    return std::vector<uint8_t>(bytes.begin(), bytes.begin() + long(at));
+  };
+  auto warnings_of = [](const std::vector<uint8_t>& bytes, const std::string& name) {
+    const BuildResult r = read_mesh(bytes, name);
+    return std::make_pair(r, r.report.warnings.empty() ? std::string() : r.report.warnings[0]);
+  };
+  // The offset of the start of text line `line` (1-based).
+  auto line_start = [](const std::vector<uint8_t>& bytes, size_t line) {
+    size_t at = 0;
+    for (size_t l = 1; l < line; ++l)
+      at = size_t(std::find(bytes.begin() + long(at), bytes.end(), '\n') - bytes.begin()) + 1;
+    return at;
+  };
+
+  // OBJ: line 1 is Polylab's comment with the counts, vertex v is on line v + 2.
+  const std::vector<uint8_t> obj = write_mesh(bunny, FileFormat::Obj);
+  {
+    // Cut half way through the line of vertex 1000 (line 1001).
+    const auto [r, w] = warnings_of(cut(obj, line_start(obj, 1001) + 7), "bunny.obj");
+    EXPECT_EQ(r.mesh.n_vertices(), 999u);
+    EXPECT_EQ(r.mesh.n_faces(), 0u);
+    EXPECT_EQ(w,
+              "OBJ: the file ends inside its vertex block (line 1001); loaded 999 of its 1,839 "
+              "vertices as a point cloud");
+  }
+  {
+    // Cut at a line break: only the header comment's counts tell.
+    const auto [r, w] = warnings_of(cut(obj, line_start(obj, 1001)), "bunny.obj");
+    EXPECT_EQ(r.mesh.n_vertices(), 999u);
+    EXPECT_NE(w.find("loaded 999 of its 1,839 vertices as a point cloud"), std::string::npos) << w;
+  }
+  {
+    // Without the comment (another exporter), a cut mid-line still shows.
+    std::vector<uint8_t> plain(obj.begin() + long(line_start(obj, 2)), obj.end());
+    const auto [r, w] = warnings_of(cut(plain, line_start(plain, 500) + 9), "bunny.obj");
+    EXPECT_EQ(r.mesh.n_vertices(), 499u);
+    EXPECT_EQ(w,
+              "OBJ: the file ends inside its vertex block (line 500); loaded 499 vertices as a "
+              "point cloud");
+  }
+  {
+    // Inside the faces, mid-line: the cut face is dropped, the others kept.
+    const size_t face_line = 1839 + 2 + 100;  // face 100 (0-based) is on this line
+    const auto [r, w] = warnings_of(cut(obj, line_start(obj, face_line) + 4), "bunny.obj");
+    EXPECT_EQ(r.mesh.n_faces(), 100u);
+    EXPECT_EQ(w, "OBJ: the file ends inside its face block (line " + std::to_string(face_line) +
+                     "); loaded 100 of its 3,674 faces");
+  }
+  // A complete file says nothing.
+  EXPECT_TRUE(warnings_of(obj, "bunny.obj").second.empty());
+
+  // OFF: the counts are on line 2, vertex v on line v + 3.
+  const std::vector<uint8_t> off = write_mesh(bunny, FileFormat::Off);
+  {
+    const auto [r, w] = warnings_of(cut(off, line_start(off, 503) + 5), "bunny.off");
+    EXPECT_EQ(r.mesh.n_vertices(), 500u);
+    EXPECT_EQ(r.mesh.n_faces(), 0u);
+    EXPECT_EQ(w,
+              "OFF: the file ends inside its vertex block (line 503); loaded 500 of its 1,839 "
+              "vertices as a point cloud");
+  }
+  {
+    const auto [r, w] = warnings_of(cut(off, line_start(off, 1839 + 3 + 10)), "bunny.off");
+    EXPECT_EQ(r.mesh.n_faces(), 10u);
+    EXPECT_NE(w.find("inside its face block"), std::string::npos);
+    EXPECT_NE(w.find("loaded 10 of its 3,674 faces"), std::string::npos);
+  }
+
+  // PLY, binary: 12 bytes per vertex, 13 per triangle after the header.
+  const std::vector<uint8_t> ply = write_mesh(bunny, FileFormat::Ply);
+  const size_t header = size_t(std::search(ply.begin(), ply.end(), std::begin("end_header\n"),
+                                           std::end("end_header\n") - 1) -
+                               ply.begin()) +
+                        11;
+  {
+    const auto [r, w] = warnings_of(cut(ply, header + 12 * 700 + 5), "bunny.ply");
+    EXPECT_EQ(r.mesh.n_vertices(), 700u);
+    EXPECT_EQ(r.mesh.n_faces(), 0u);
+    EXPECT_EQ(w, "PLY: the file ends inside its vertex block (byte " +
+                     std::to_string(header + 12 * 700) +
+                     "); loaded 700 of its 1,839 vertices as a point cloud");
+  }
+  {
+    const auto [r, w] = warnings_of(cut(ply, header + 12 * 1839 + 13 * 42 + 6), "bunny.ply");
+    EXPECT_EQ(
+        read_soup(cut(ply, header + 12 * 1839 + 13 * 42 + 6), FileFormat::Ply).positions.size(),
+        1839u);
+    EXPECT_EQ(r.mesh.n_faces(), 42u);
+    EXPECT_NE(w.find("PLY: the file ends inside its face block"), std::string::npos) << w;
+    EXPECT_NE(w.find("loaded 42 of its 3,674 faces"), std::string::npos) << w;
+  }
+  {
+    // ASCII, cut in the middle of a vertex line.
+    const std::vector<uint8_t> text = write_mesh(bunny, FileFormat::Ply, {false});
+    const size_t body_line = 11;  // the header has 10 lines
+    const auto [r, w] = warnings_of(cut(text, line_start(text, body_line + 300) + 3), "bunny.ply");
+    EXPECT_EQ(r.mesh.n_vertices(), 300u);
+    EXPECT_NE(w.find("vertex block (line " + std::to_string(body_line + 300) + ")"),
+              std::string::npos)
+        << w;
   }
 }

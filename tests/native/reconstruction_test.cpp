@@ -2,10 +2,13 @@
 // meshes rebuilt from points sampled off known surfaces.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <functional>
 
 #include "core/isosurface/analytic_fields.h"
 #include "core/isosurface/dual_contouring.h"
+#include "core/isosurface/dual_marching_cubes.h"
 #include "core/isosurface/marching_cubes.h"
 #include "core/measures/distance.h"
 #include "core/mesh/measures.h"
@@ -230,4 +233,88 @@ TEST(Reconstruction, OpenOrTinyCloudsGetClearErrors) {
             std::string::npos);
   EXPECT_EQ(open.mesh.n_vertices(), before);
   EXPECT_EQ(open.mesh.n_faces(), 0u);
+}
+
+namespace {
+
+// An octree over the unit cube refined to `depth` where `refine` says so, with `field` at the
+// centre of every leaf.
+LeafOctree adaptive_octree(int depth, const std::function<bool(const Vec3&, double)>& refine,
+                           const std::function<double(const Vec3&)>& field) {
+  LeafOctree tree;
+  tree.first_child.resize(size_t(depth) + 1);
+  tree.value.resize(size_t(depth) + 1);
+  std::vector<std::array<int, 3>> here = {{0, 0, 0}}, next;
+  for (int d = 0; d <= depth; ++d) {
+    next.clear();
+    const double w = 1.0 / double(1 << d);
+    for (const auto& c : here) {
+      const Vec3 centre = w * Vec3(c[0] + 0.5, c[1] + 0.5, c[2] + 0.5);
+      if (d < depth && refine(centre, w)) {
+        tree.first_child[size_t(d)].push_back(uint32_t(next.size()));
+        tree.value[size_t(d)].push_back(NAN);
+        for (int k = 0; k < 8; ++k)
+          next.push_back({2 * c[0] + (k & 1), 2 * c[1] + ((k >> 1) & 1), 2 * c[2] + (k >> 2)});
+      } else {
+        tree.first_child[size_t(d)].push_back(kOctreeLeaf);
+        tree.value[size_t(d)].push_back(float(field(centre)));
+      }
+    }
+    here.swap(next);
+  }
+  return tree;
+}
+
+}  // namespace
+
+TEST(DualMarchingCubes, AdaptiveOctreesGiveClosedManifoldsWithoutCracks) {
+  const Vec3 centre(0.5, 0.5, 0.5);
+  auto sphere = [&](const Vec3& x) { return (x - centre).norm() - 0.3; };
+  // Fine near the surface only, so leaves of five depths meet along it.
+  const LeafOctree tree = adaptive_octree(
+      7, [&](const Vec3& x, double w) { return std::abs(sphere(x)) < 1.8 * w; }, sphere);
+  Progress progress;
+  DualMarchingCubesReport report;
+  const HalfedgeMesh mesh = dual_marching_cubes(tree, progress, &report);
+  expect_closed_manifold(mesh, "adaptive sphere");
+  EXPECT_TRUE(report.build.manifold());
+  EXPECT_EQ(euler_characteristic(mesh), 2);
+  EXPECT_NEAR(enclosed_volume(mesh), 4 * M_PI / 3 * 0.027, 0.01 * 4 * M_PI / 3 * 0.027);
+  for (VertexId v : mesh.vertices()) EXPECT_NEAR(sphere(mesh.position(v)), 0, 2e-3);
+
+  // Depth changes across the surface itself: refined on one side of a plane only, so the
+  // torus crosses from leaves of depth 6 to leaves of depth 3 and back.
+  auto torus = [&](const Vec3& x) {
+    const Vec3 p = x - centre;
+    const double q = std::hypot(p.x(), p.y()) - 0.25;
+    return std::hypot(q, p.z()) - 0.1;
+  };
+  const LeafOctree half = adaptive_octree(
+      6, [&](const Vec3& x, double w) { return x.x() < 0.5 || w > 0.2; }, torus);
+  const HalfedgeMesh t = dual_marching_cubes(half, progress, &report);
+  expect_closed_manifold(t, "half-refined torus");
+  EXPECT_TRUE(report.build.manifold());
+  EXPECT_EQ(euler_characteristic(t), 0);
+
+  // Random values at the leaves of a random octree: ambiguous faces and collapsed cells
+  // everywhere, and still no crack.
+  uint64_t state = 99;
+  auto random = [&] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return double(state >> 11) / double(1ull << 53);
+  };
+  const LeafOctree noise = adaptive_octree(
+      5, [&](const Vec3&, double) { return random() < 0.6; },
+      [&](const Vec3& x) {
+        const bool border = x.minCoeff() < 0.1 || x.maxCoeff() > 0.9;
+        return border ? 1.0 : random() - 0.5;
+      });
+  const HalfedgeMesh n = dual_marching_cubes(noise, progress, &report);
+  EXPECT_GT(n.n_faces(), 500u);
+  EXPECT_MESH_VALID(n);
+  EXPECT_TRUE(boundary_loops(n).empty()) << boundary_loops(n).size() << " loops; repairs: "
+                                         << report.build.non_manifold_edges << " edges, "
+                                         << report.build.non_manifold_vertices << " vertices, "
+                                         << report.build.inconsistent_edges << " inconsistent, "
+                                         << report.build.degenerate_faces << " degenerate";
 }

@@ -145,8 +145,11 @@ describe('files', () => {
   it('turns broken files into typed errors that name the problem', () => {
     const bad = [
       ['v 0 0 0\nv 1 0\n', 'x.obj', /OBJ line 2: expected a z coordinate/],
-      ['ply\nformat ascii 1.0\nelement vertex 99999999999\nproperty float x\nend_header\n', 'x.ply', /declares 99999999999/],
-      ['OFF\n3 1 0\n0 0 0\n', 'x.off', /ends after 1 of 3 vertices/],
+      [
+        'ply\nformat ascii 1.0\nelement vertex 99999999999\nproperty float x\nproperty float y\nproperty float z\nend_header\n',
+        'x.ply',
+        /before the first of the 99,999,999,999 vertices it declares/,
+      ],
       ['{"asset":', 'x.gltf', /glTF/],
       ['1 2 3\n1 2\n', 'x.xyz', /XYZ line 2/],
     ] as const;
@@ -157,6 +160,15 @@ describe('files', () => {
     }
     expect(thrown(() => core.meshFromBytes(new Uint8Array(), 'empty.ply')).message).toMatch(/empty/);
     expect(thrown(() => core.meshFromBytes(text('hello'), 'x.docx')).message).toMatch(/unknown file type/);
+  });
+
+  it('loads what a file cut off holds, and its statistics say where it ends', () => {
+    using(core.meshFromBytes(text('OFF\n3 1 0\n0 0 0\n1 0 0\n'), 'x.off'), (m) => {
+      const s = m.stats();
+      expect(s.vertices).toBe(2);
+      expect(s.point_cloud).toBe(true);
+      expect(s.warnings).toEqual(['OFF: the file ends inside its vertex block (line 4); loaded 2 of its 3 vertices as a point cloud']);
+    });
   });
 
   it('refuses to export a point cloud as STL', () => {

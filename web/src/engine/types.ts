@@ -30,6 +30,8 @@ export interface MeshStats {
     added_vertices: number;
     degenerate_faces: number;
   };
+  /** What the file reader skipped or could not read (a file that ends early, unknown elements). */
+  warnings: string[];
 }
 
 /** Flat arrays ready for a Three.js BufferGeometry. */
