@@ -162,6 +162,41 @@ PoissonOctree build_poisson_octree(const std::vector<OctreeSample>& samples, int
   return tree;
 }
 
+namespace {
+
+// For child c of a block and offset k (-1..1 per axis, x fastest): which of the block's 27
+// neighbour blocks holds that node, and the node's child bits there.
+struct NeighbourTable {
+  uint8_t block[8][27];
+  uint8_t child[8][27];
+  NeighbourTable() {
+    for (int c = 0; c < 8; ++c)
+      for (int k = 0; k < 27; ++k) {
+        const int d[3] = {k % 3 - 1, (k / 3) % 3 - 1, k / 9 - 1};
+        int b = 0, bits = 0, stride = 1;
+        for (int axis = 0; axis < 3; ++axis, stride *= 3) {
+          const int t = ((c >> axis) & 1) + d[axis];  // -1 .. 2
+          b += ((t + 2) / 2) * stride;                // block offset -1..1, stored as 0..2
+          bits |= ((t + 2) & 1) << axis;
+        }
+        block[c][k] = uint8_t(b);
+        child[c][k] = uint8_t(bits);
+      }
+  }
+};
+const NeighbourTable kNeighbourTable;
+
+}  // namespace
+
+void OctreeLayer::neighbours27(uint32_t n, uint32_t out[27]) const {
+  const uint32_t c = n & 7;
+  const std::array<uint32_t, 27>& nb = neighbour_blocks[n >> 3];
+  for (int k = 0; k < 27; ++k) {
+    const uint32_t b = nb[kNeighbourTable.block[c][k]];
+    out[k] = b == kNoNode ? kNoNode : 8 * b + kNeighbourTable.child[c][k];
+  }
+}
+
 void gather_block(const OctreeLayer& layer, uint32_t b, const std::vector<double>& field,
                   double local[6][6][6]) {
   const std::array<uint32_t, 27>& nb = layer.neighbour_blocks[b];
@@ -205,10 +240,7 @@ const ChildTaps kChildTaps;
 
 // The parent's 27 neighbours (kNoNode where absent), offsets -1..1, x fastest.
 void parent_neighbours(const OctreeLayer& coarse_layer, uint32_t parent, uint32_t out[27]) {
-  int k = 0;
-  for (int dz = -1; dz <= 1; ++dz)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) out[k++] = coarse_layer.neighbour(parent, dx, dy, dz);
+  coarse_layer.neighbours27(parent, out);
 }
 
 }  // namespace

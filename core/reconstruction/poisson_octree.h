@@ -81,6 +81,8 @@ struct OctreeLayer {
   size_t blocks() const { return parent.size(); }
   size_t active_size() const { return 8 * active_blocks; }
   int coordinate(uint32_t node, int axis) const { return int((key[node] >> (10 * axis)) & 1023); }
+  /// The 27 nodes at offsets -1..1 from node n (x fastest), kNoNode where absent.
+  void neighbours27(uint32_t n, uint32_t out[27]) const;
   /// The node at offset (dx, dy, dz), each in [-2, 2], from node n, or kNoNode.
   uint32_t neighbour(uint32_t n, int dx, int dy, int dz) const {
     const uint32_t c = n & 7;

@@ -70,13 +70,13 @@ SplineSupport support_at(const OctreeLayer& layer, uint32_t n, const Vec3& unit_
     bspline2::weights(std::clamp(t, 0.0, 1.0), w[axis]);
   }
   SplineSupport s;
+  layer.neighbours27(n, s.node);
   int k = 0;
-  for (int dz = -1; dz <= 1; ++dz)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx, ++k) {
-        s.node[k] = layer.neighbour(n, dx, dy, dz);
-        s.weight[k] = w[0][dx + 1] * w[1][dy + 1] * w[2][dz + 1];
-      }
+  for (int z = 0; z < 3; ++z)
+    for (int y = 0; y < 3; ++y) {
+      const double wyz = w[1][y] * w[2][z];
+      for (int x = 0; x < 3; ++x) s.weight[k++] = w[0][x] * wyz;
+    }
   return s;
 }
 
@@ -224,26 +224,38 @@ class StageRange {
 // containing the point.
 double evaluate(const PoissonOctree& tree, const std::vector<std::vector<double>>& x,
                 const Vec3& p) {
+  // The point's node coordinates at the finest depth; at depth d they are these >> (D - d).
+  const int deepest = tree.max_depth;
+  int cell[3];
+  for (int axis = 0; axis < 3; ++axis)
+    cell[axis] = std::clamp(int(std::floor(p[axis] * double(1 << deepest))), 0, (1 << deepest) - 1);
   double sum = 0;
-  uint32_t n = kNoNode;
-  for (int d = 1; d <= tree.max_depth; ++d) {
+  uint32_t n = 0, nb[27];
+  for (int d = 1; d <= deepest; ++d) {
     const OctreeLayer& layer = tree.layers[size_t(d)];
     uint32_t block = 0;
     if (d > 1) {
       block = tree.layers[size_t(d) - 1].children[n];
       if (block == kNoNode) break;
     }
-    const double scale = double(1 << d);
+    const int shift = deepest - d;
+    double w[3][3];
     uint32_t bits = 0;
     for (int axis = 0; axis < 3; ++axis) {
-      const int c = std::clamp(int(std::floor(p[axis] * scale)), 0, (1 << d) - 1);
+      const int c = cell[axis] >> shift;
       bits |= uint32_t(c & 1) << axis;
+      bspline2::weights(std::clamp(p[axis] * double(1 << d) - c, 0.0, 1.0), w[axis]);
     }
     n = 8 * block + bits;
-    const SplineSupport s = support_at(layer, n, p);
+    layer.neighbours27(n, nb);
     const std::vector<double>& coefficients = x[size_t(d)];
-    for (int k = 0; k < 27; ++k)
-      if (s.node[k] < coefficients.size()) sum += s.weight[k] * coefficients[s.node[k]];
+    int k = 0;
+    for (int z = 0; z < 3; ++z)
+      for (int y = 0; y < 3; ++y) {
+        const double wyz = w[1][y] * w[2][z];
+        for (int i = 0; i < 3; ++i, ++k)
+          if (nb[k] < coefficients.size()) sum += w[0][i] * wyz * coefficients[nb[k]];
+      }
   }
   return sum;
 }
