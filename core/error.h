@@ -97,4 +97,23 @@ class Progress {
   double range_begin_ = 0, range_end_ = 1, last_fraction_ = 0;
 };
 
+/// The share of the bar that a caller gave an algorithm, split into the algorithm's stages:
+/// stage(a, b) maps the following steps into [a, b] of that share. The caller's range comes
+/// back when this goes out of scope, so stages nest inside a caller's stages.
+class ProgressStages {
+ public:
+  explicit ProgressStages(Progress& progress)
+      : progress_(progress), begin_(progress.range_begin()), end_(progress.range_end()) {}
+  ~ProgressStages() { progress_.set_range(begin_, end_); }
+  ProgressStages(const ProgressStages&) = delete;
+  ProgressStages& operator=(const ProgressStages&) = delete;
+  void operator()(double from, double to) {
+    progress_.set_range(begin_ + from * (end_ - begin_), begin_ + to * (end_ - begin_));
+  }
+
+ private:
+  Progress& progress_;
+  double begin_, end_;
+};
+
 }  // namespace polylab

@@ -43,6 +43,8 @@ inline bool cell_corners(const ScalarGrid& g, int i, int j, int k, float iso, fl
 /// A grid over `box` with `resolution` cells along its longest side and `margin` extra cells on
 /// every side, values NaN. InputError for an empty box or a resolution outside [2, 1024].
 ScalarGrid grid_over(const BoundingBox& box, int resolution, int margin = 2);
+/// The same cells (`resolution` along box's longest side), the grid grown to cover `cover` too.
+ScalarGrid grid_over(const BoundingBox& box, int resolution, int margin, const BoundingBox& cover);
 
 /// Fills every node with field(position). Progress per slice.
 void sample_field(ScalarGrid& grid, const std::function<double(const Vec3&)>& field,

@@ -173,8 +173,7 @@ ScalarGrid field_grid(Model& m, const ParamValues& p, OpContext& ctx, OrientedPo
   *pts = oriented_points(m.mesh, p, ctx, "the points' distance field");
   report_openness(*pts, ctx, kCropAdvice);
   ctx.progress.set_range(0.2, 0.9);
-  ScalarGrid grid = grid_over(BoundingBox::of(pts->points), resolution, 3);
-  closed_signed_distance(pts->points, pts->normals, grid, ctx.progress);
+  ScalarGrid grid = closed_signed_distance(pts->points, pts->normals, resolution, 3, ctx.progress);
   ctx.progress.set_range(0.9, 1);
   return grid;
 }

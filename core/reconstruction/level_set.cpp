@@ -53,37 +53,36 @@ HalfedgeMesh reconstruct_level_set(const std::vector<Vec3>& points,
                                    const std::vector<Vec3>& normals, const LevelSetParams& params,
                                    Progress& progress, LevelSetReport* report) {
   if (points.size() < 10) throw InputError("level-set reconstruction needs at least 10 points");
-  ScalarGrid phi = grid_over(BoundingBox::of(points), params.resolution, 4);
+  // The initial surface is the data's signed distance closed by a Poisson surface of the same
+  // points, so an open or holed band never lets inside and outside meet, and holes start from
+  // a smooth patch; the data term acts where the band knows the distance.
+  ProgressStages stage(progress);
+  stage(0.0, 0.3);
+  const HalfedgeMesh closing = closing_surface(points, normals, params.resolution, progress);
+  ScalarGrid phi = closing_grid(points, closing, params.resolution, 4);
   const double h = phi.cell;
   // The band must bridge the gaps between samples, or inside and outside meet.
   const float band = float(distance_band(mean_point_spacing(points), h));
-  progress.set_range(0.0, 0.3);
+  stage(0.3, 0.4);
   signed_distance_from_points(points, normals, phi, {6, band, 0}, progress);
-  const Classification classes = classify_unknown_nodes(phi, band);
-  const size_t enclosed = classes.enclosed;
-  // A few inside nodes may touch the outside in narrow crevices, where the tangent planes of
-  // both walls mix; an open surface lets a large part of its inside side do so.
-  if (enclosed == 0 || 50 * classes.leaks > classes.inside_band)
-    throw InputError(
-        "the points do not enclose a volume at this resolution: the band around "
-        "them has holes; lower the resolution, or check the normals point outward");
+  const std::vector<float> data = phi.values;
+  stage(0.4, 0.5);
+  std::vector<float> data_share;
+  close_with_surface(phi, closing, points, band, progress, &data_share);
   LevelSetReport r;
   r.cell = h;
-  r.enclosed_nodes = enclosed;
+  for (float v : phi.values) r.enclosed_nodes += v < 0;
 
   // The data: the signed distance to the points' tangent planes where the band knows it.
   const int nx = phi.nx, ny = phi.ny, nz = phi.nz;
   const size_t sy = size_t(nx), sz = size_t(nx) * size_t(ny);
-  const std::vector<float> data = phi.values;
-  std::vector<char> has_data(phi.size(), 0);
-  for (size_t n = 0; n < phi.size(); ++n) has_data[n] = std::abs(data[n]) < band;
+  reinitialize(phi, band);
   const double lambda = params.smoothness * h;
   const double weight = params.data_weight / h;  // time is measured in lengths, as for kappa
   const float active_band = float(std::min(double(band), 3 * h));
   std::vector<float> next = phi.values;
   for (int it = 0; it < params.iterations; ++it) {
-    progress.set_range(0.3 + 0.6 * it / params.iterations,
-                       0.3 + 0.6 * (it + 1) / params.iterations);
+    stage(0.5 + 0.45 * it / params.iterations, 0.5 + 0.45 * (it + 1) / params.iterations);
     progress.step(0, "level-set evolution");
     std::vector<size_t> active;
     double largest = 0;
@@ -124,7 +123,8 @@ HalfedgeMesh reconstruct_level_set(const std::vector<Vec3>& points,
              2 * (px * py * pxy + px * pz * pxz + py * pz * pyz)) /
             g2;
       }
-      const double fidelity = has_data[n] ? weight * (data[n] - c) : 0.0;
+      // The data pulls where the points are near, fading out where the closing decides.
+      const double fidelity = data_share[n] > 0 ? data_share[n] * weight * (data[n] - c) : 0.0;
       next[n] = float(c + dt * (fidelity + lambda * curvature));
     }
     for (size_t n : active) phi.values[n] = next[n];
@@ -133,7 +133,7 @@ HalfedgeMesh reconstruct_level_set(const std::vector<Vec3>& points,
       next = phi.values;
     }
   }
-  progress.set_range(0.9, 1.0);
+  stage(0.95, 1.0);
   HalfedgeMesh mesh = marching_cubes(phi, {0.0}, progress);
   if (report) *report = r;
   return mesh;

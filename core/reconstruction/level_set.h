@@ -1,6 +1,8 @@
 // Volumetric reconstruction by the level-set method, in the form of Whitaker (1998, "A
 // level-set approach to 3D reconstruction from range data"): an implicit surface, started
-// from the signed distance S of the oriented points (Hoppe et al. 1992), evolves by
+// from the signed distance S of the oriented points (Hoppe et al. 1992) where the points are
+// near and from a screened Poisson surface of them elsewhere (so that open scans, holes and
+// uneven density never leave the start open), evolves by
 // phi_t = w (S - phi) + smoothness h kappa |grad phi|, a data term that holds it to the
 // points' tangent planes where the band knows them, and mean-curvature tension that smooths
 // noise and spans gaps where it does not. As in Zhao, Osher and Fedkiw (2001), updates are
@@ -29,12 +31,12 @@ struct LevelSetParams {
 struct LevelSetReport {
   size_t band_nodes = 0;     // nodes updated per step
   double cell = 0;           // grid spacing (model units)
-  size_t enclosed_nodes = 0; // grid nodes classified inside at the start
+  size_t enclosed_nodes = 0; // grid nodes inside at the start
 };
 
-/// A closed mesh through the oriented points (unit normals pointing out). InputError when the
-/// points do not enclose a volume at this resolution (the band around them leaks), with a hint.
-/// Cost: O(iterations * band nodes) plus O(n log n) for the distances.
+/// A closed mesh through the oriented points (unit normals pointing out). InputError for
+/// fewer than 10 points. Cost: O(iterations * band nodes) plus a Poisson reconstruction at the
+/// grid's resolution and O(n log n) for the distances.
 HalfedgeMesh reconstruct_level_set(const std::vector<Vec3>& points,
                                    const std::vector<Vec3>& normals, const LevelSetParams& params,
                                    Progress& progress, LevelSetReport* report = nullptr);

@@ -6,6 +6,7 @@
 #include "core/mesh/measures.h"
 #include "core/pointcloud/point_cloud.h"
 #include "core/reconstruction/poisson_reconstruction.h"
+#include "core/spatial/mesh_signed_distance.h"
 #include "core/spatial/point_kdtree.h"
 
 namespace polylab {
@@ -150,75 +151,97 @@ Classification classify_unknown_nodes(ScalarGrid& grid, float value) {
   return out;
 }
 
-void close_with_poisson(ScalarGrid& grid, const std::vector<Vec3>& points,
-                        const std::vector<Vec3>& normals, double band, Progress& progress) {
-  const double begin = progress.range_begin(), end = progress.range_end();
-  auto stage = [&](double from, double to) {
-    progress.set_range(begin + from * (end - begin), begin + to * (end - begin));
-  };
-  // A Poisson surface about as fine as the grid.
-  stage(0, 0.7);
+HalfedgeMesh closing_surface(const std::vector<Vec3>& points, const std::vector<Vec3>& normals,
+                             int resolution, Progress& progress) {
   PoissonParams poisson;
-  const int cells = std::max({grid.nx, grid.ny, grid.nz});
-  poisson.depth = std::clamp(int(std::lround(std::log2(1.1 * cells))), 4, 9);
-  const HalfedgeMesh closing = reconstruct_poisson(points, normals, poisson, progress);
-  stage(0.7, 1);
-  progress.step(0, "closing the field");
-  const float cap = float(band);
+  poisson.depth = std::clamp(int(std::lround(std::log2(1.1 * resolution))), 4, 9);
+  return reconstruct_poisson(points, normals, poisson, progress);
+}
+
+ScalarGrid closing_grid(const std::vector<Vec3>& points, const HalfedgeMesh& closing,
+                        int resolution, int margin) {
+  BoundingBox cover = BoundingBox::of(points);
+  cover.add(bounding_box(closing));
+  return grid_over(BoundingBox::of(points), resolution, margin, cover);
+}
+
+void close_with_surface(ScalarGrid& grid, const HalfedgeMesh& closing,
+                        const std::vector<Vec3>& points, double band, Progress& progress,
+                        std::vector<float>* own_share) {
+  ProgressStages stage(progress);
+  if (own_share) own_share->assign(grid.size(), 0.0f);
   if (closing.n_vertices() == 0) {
-    classify_unknown_nodes(grid, cap);
-    progress.set_range(begin, end);
+    classify_unknown_nodes(grid, float(band));
     return;
   }
-  // Signed distance to it near its vertices: the nearest vertex, signed by its normal (the
-  // surface is smooth and closed, so this is reliable within a few cells).
-  const std::vector<Vec3> vertex_normal = vertex_normals(closing);
-  std::vector<Vec3> vertices;
-  std::vector<Vec3> outward;
-  for (VertexId v : closing.vertices()) {
-    vertices.push_back(closing.position(v));
-    outward.push_back(vertex_normal[v.idx()]);
+  // The closing surface's own signed distance near it (exact, by pseudonormals: thin parts
+  // keep their sign), then the rest classified inside and outside (its band is closed, as it
+  // is).
+  stage(0, 0.7);
+  ScalarGrid closed = grid;
+  {
+    // Points over its faces, no farther apart than half the band (its faces are large where
+    // the octree is coarse), mark the nodes near it.
+    std::vector<Vec3> samples;
+    const double spacing = 0.5 * band;
+    for (FaceId f : closing.faces()) {
+      const HalfedgeId h = closing.halfedge(f);
+      const Vec3 a = closing.position(closing.from_vertex(h)),
+                 b = closing.position(closing.to_vertex(h)),
+                 c = closing.position(closing.to_vertex(closing.next(h)));
+      const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+      const int m = std::max(1, int(std::ceil(longest / spacing)));
+      for (int i = 0; i <= m; ++i)
+        for (int j = 0; i + j <= m; ++j) samples.push_back(a + (double(i) / m) * (b - a) + (double(j) / m) * (c - a));
+    }
+    const std::vector<char> near = nodes_near_points(samples, closed, band);
+    const MeshSignedDistance distance(closing);
+    for (int k = 0; k < closed.nz; ++k) {
+      progress.step(double(k) / closed.nz, "closing the field");
+      for (int j = 0; j < closed.ny; ++j)
+        for (int i = 0; i < closed.nx; ++i) {
+          const size_t n = closed.index(i, j, k);
+          closed.values[n] = near[n] ? float(distance(closed.node(i, j, k), band)) : NAN;
+        }
+    }
   }
-  const PointKdTree surface(vertices);
+  classify_unknown_nodes(closed, float(band));
+  // The method's own value near the points, blended into the closing surface's over the outer
+  // half of the band.
+  stage(0.7, 1);
   const PointKdTree data(points);
-  const std::vector<char> near_surface = nodes_near_points(vertices, grid, band);
   for (int k = 0; k < grid.nz; ++k) {
     progress.step(double(k) / grid.nz, "closing the field");
     for (int j = 0; j < grid.ny; ++j)
       for (int i = 0; i < grid.nx; ++i) {
         const size_t n = grid.index(i, j, k);
         float& value = grid.values[n];
-        const bool known = !std::isnan(value);
-        if (!known && !near_surface[n]) continue;
-        const Vec3 x = grid.node(i, j, k);
-        double d2;
-        const uint32_t v = surface.nearest(x, &d2);
-        const double closing_value = std::min(std::sqrt(d2), band) *
-                                     ((x - vertices[v]).dot(outward[v]) < 0 ? -1.0 : 1.0);
-        if (!known) {
-          value = float(closing_value);
+        if (std::isnan(value)) {
+          value = closed.values[n];
           continue;
         }
-        // The method's own value near the points, the closing surface's farther out.
         double to_data;
-        data.nearest(x, &to_data);
+        data.nearest(grid.node(i, j, k), &to_data);
         const double w = std::clamp(2 * (band - std::sqrt(to_data)) / band, 0.0, 1.0);
-        value = float(w * value + (1 - w) * closing_value);
+        value = float(w * value + (1 - w) * closed.values[n]);
+        if (own_share) (*own_share)[n] = float(w);
       }
   }
-  classify_unknown_nodes(grid, cap);
-  progress.set_range(begin, end);
 }
 
-void closed_signed_distance(const std::vector<Vec3>& points, const std::vector<Vec3>& normals,
-                            ScalarGrid& grid, Progress& progress) {
-  const double begin = progress.range_begin(), end = progress.range_end();
+ScalarGrid closed_signed_distance(const std::vector<Vec3>& points,
+                                  const std::vector<Vec3>& normals, int resolution, int margin,
+                                  Progress& progress) {
+  ProgressStages stage(progress);
+  stage(0, 0.5);
+  const HalfedgeMesh closing = closing_surface(points, normals, resolution, progress);
+  ScalarGrid grid = closing_grid(points, closing, resolution, margin);
   const double band = distance_band(mean_point_spacing(points), grid.cell);
-  progress.set_range(begin, begin + 0.3 * (end - begin));
+  stage(0.5, 0.7);
   signed_distance_from_points(points, normals, grid, {6, band, 0}, progress);
-  progress.set_range(begin + 0.3 * (end - begin), end);
-  close_with_poisson(grid, points, normals, band, progress);
-  progress.set_range(begin, end);
+  stage(0.7, 1);
+  close_with_surface(grid, closing, points, band, progress);
+  return grid;
 }
 
 }  // namespace polylab

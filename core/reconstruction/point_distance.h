@@ -45,19 +45,36 @@ double distance_band(double spacing, double cell);
 std::vector<char> nodes_near_points(const std::vector<Vec3>& points, const ScalarGrid& grid,
                                     double band);
 
-/// Completes a field that a method knows only within `band` of the points (a signed distance
-/// there, NaN elsewhere) into one defined everywhere, so that its zero set is closed: the
-/// unknown nodes take the signed distance to a screened Poisson surface of the same points
-/// (closed by construction, and closing holes and the far side of an open scan smoothly), and
-/// in the outer half of the band the method's values blend into it, so that the two zero sets
-/// join without a step. Inside and outside cannot leak into each other, whatever the band's
-/// holes. Cost: a Poisson reconstruction at the grid's resolution plus O(nodes log n).
-void close_with_poisson(ScalarGrid& grid, const std::vector<Vec3>& points,
-                        const std::vector<Vec3>& normals, double band, Progress& progress);
+/// Fields a method knows only within a band of the points (a signed distance there, NaN
+/// elsewhere) are completed everywhere so that their zero set is closed: the unknown nodes
+/// take the signed distance to a closing surface, a screened Poisson reconstruction of the
+/// same points (closed by construction, and closing holes and the far side of an open scan
+/// smoothly), and in the outer half of the band the method's values blend into it, so that the
+/// two zero sets join without a step. Inside and outside cannot leak into each other, whatever
+/// the band's holes.
 
-/// The points' signed distance (signed_distance_from_points over distance_band()), closed by
-/// close_with_poisson: the field of iso.* with field=points.
-void closed_signed_distance(const std::vector<Vec3>& points, const std::vector<Vec3>& normals,
-                            ScalarGrid& grid, Progress& progress);
+/// The closing surface: Poisson at the depth of a grid of `resolution` cells along the points'
+/// longest side.
+HalfedgeMesh closing_surface(const std::vector<Vec3>& points, const std::vector<Vec3>& normals,
+                             int resolution, Progress& progress);
+
+/// The grid for such a field: `resolution` cells along the points' longest side, `margin` more
+/// around, and as many as it takes to cover the closing surface too (the far side of a scan
+/// reaches beyond the points).
+ScalarGrid closing_grid(const std::vector<Vec3>& points, const HalfedgeMesh& closing,
+                        int resolution, int margin);
+
+/// Fills the unknown nodes and blends the band's edge, as above. `own_share`, when given,
+/// receives per node the weight of the method's own value (1 near the points, 0 where the
+/// closing surface decides). Cost: O(nodes log n).
+void close_with_surface(ScalarGrid& grid, const HalfedgeMesh& closing,
+                        const std::vector<Vec3>& points, double band, Progress& progress,
+                        std::vector<float>* own_share = nullptr);
+
+/// The points' signed distance (signed_distance_from_points over distance_band()) on a closing
+/// grid, closed as above: the field of iso.* with field=points.
+ScalarGrid closed_signed_distance(const std::vector<Vec3>& points,
+                                  const std::vector<Vec3>& normals, int resolution, int margin,
+                                  Progress& progress);
 
 }  // namespace polylab

@@ -205,20 +205,6 @@ class DepthSystem {
   std::vector<double> diagonal_;
 };
 
-// Maps stages of this algorithm into the share of the bar the caller gave it.
-class StageRange {
- public:
-  explicit StageRange(Progress& p) : p_(p), begin_(p.range_begin()), end_(p.range_end()) {}
-  ~StageRange() { p_.set_range(begin_, end_); }
-  void operator()(double from, double to) {
-    p_.set_range(begin_ + from * (end_ - begin_), begin_ + to * (end_ - begin_));
-  }
-
- private:
-  Progress& p_;
-  double begin_, end_;
-};
-
 // The value at a unit-cube point of the function with coefficients x[d] on the active nodes
 // (x[d][n] for n < active_size()): the 27 splines of every depth down to the deepest node
 // containing the point.
@@ -304,7 +290,7 @@ HalfedgeMesh reconstruct_poisson(const std::vector<Vec3>& points, const std::vec
 
   const Clock::time_point start = Clock::now();
   PoissonReport r;
-  StageRange stage(progress);
+  ProgressStages stage(progress);
   const int depth = params.depth;
 
   // The unit cube around the points, `scale` times their longest side.

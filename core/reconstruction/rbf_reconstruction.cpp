@@ -156,16 +156,23 @@ HalfedgeMesh reconstruct_rbf(const std::vector<Vec3>& points, const std::vector<
   const size_t budget = std::min(total, size_t(std::max(10, params.max_centres)));
   RbfReport r;
   r.constraints = total;
-  ScalarGrid grid = grid_over(box, params.resolution, 3);
+  // The Poisson surface that closes the field where the RBF is not evaluated (see below), and
+  // a grid over both.
+  ProgressStages stage(progress);
+  stage(0, 0.1);
+  const HalfedgeMesh closing = closing_surface(points, normals, params.resolution, progress);
+  stage(0.1, 1);
+  ScalarGrid grid = closing_grid(points, closing, params.resolution, 3);
   const double spacing = mean_point_spacing(tree);
   const double band = distance_band(spacing, grid.cell);
   const std::vector<char> near = nodes_near_points(points, grid, band);
-  // The function near the points; elsewhere the sign of the region (outside, enclosed inside,
-  // or a small pocket between samples) so that the surface is closed even where the band is
-  // thinner than a cell's reach.
+  // The function near the points; elsewhere the signed distance to the Poisson surface,
+  // blended in at the band's edge, so that the surface is closed and its sign consistent
+  // wherever the band is open (a single scan, holes) or thinner than a cell.
   auto fill_grid = [&](const std::function<double(const Vec3&)>& f) {
+    stage(0.6, 0.8);
     for (int k = 0; k < grid.nz; ++k) {
-      progress.step(0.6 + 0.35 * k / grid.nz, "evaluating the RBF");
+      progress.step(double(k) / grid.nz, "evaluating the RBF");
       for (int j = 0; j < grid.ny; ++j)
         for (int i = 0; i < grid.nx; ++i) {
           const size_t n = grid.index(i, j, k);
@@ -174,7 +181,9 @@ HalfedgeMesh reconstruct_rbf(const std::vector<Vec3>& points, const std::vector<
     }
     for (float& v : grid.values)  // a ball's edge may leave a node without a value
       if (!std::isfinite(v)) v = NAN;
-    classify_unknown_nodes(grid, float(band));
+    stage(0.8, 0.95);
+    close_with_surface(grid, closing, points, band, progress);
+    stage(0.95, 1.0);
   };
   if (points.size() > size_t(params.max_points_global)) {
     const Partition partition =
@@ -189,7 +198,6 @@ HalfedgeMesh reconstruct_rbf(const std::vector<Vec3>& points, const std::vector<
       if (!std::isnan(f)) r.max_residual = std::max(r.max_residual, std::abs(f - value[i]));
     }
     fill_grid([&](const Vec3& q) { return partition(q, scratch); });
-    progress.set_range(0.95, 1.0);
     HalfedgeMesh mesh = marching_cubes(grid, {0.0}, progress);
     if (report) *report = r;
     return mesh;
@@ -235,7 +243,6 @@ HalfedgeMesh reconstruct_rbf(const std::vector<Vec3>& points, const std::vector<
 
   // Evaluate near the points only, then extract.
   fill_grid([&](const Vec3& q) { return fit(q); });
-  progress.set_range(0.95, 1.0);
   HalfedgeMesh mesh = marching_cubes(grid, {0.0}, progress);
   if (report) *report = r;
   return mesh;

@@ -21,7 +21,7 @@ TrimReport keep_only(HalfedgeMesh& mesh, const std::vector<char>& keep) {
   return r;
 }
 
-constexpr size_t kDensityNeighbours = 8;
+constexpr size_t kDensityNeighbours = 16;
 
 // 8 / (pi r^2) at q, r the distance to its 8th nearest point (skipping `skip` of them: a point
 // does not count itself).
@@ -69,6 +69,18 @@ TrimReport trim_by_density(HalfedgeMesh& mesh, const std::vector<Vec3>& points, 
     if ((++done & 0xFFF) == 0)
       progress.step(0.5 + 0.5 * double(done) / double(mesh.n_vertices()), "trimming");
     density[v.idx()] = density_at(tree, mesh.position(v), 0);
+  }
+  // Averaged over a few rings, so that a sparse patch inside the data (a grazing angle) does
+  // not become a hole while the empty far side still goes.
+  for (int round = 0; round < 3; ++round) {
+    std::vector<double> next = density;
+    for (VertexId v : mesh.vertices()) {
+      double sum = density[v.idx()];
+      int count = 1;
+      for (VertexId u : mesh.vertices(v)) sum += density[u.idx()], ++count;
+      next[v.idx()] = sum / count;
+    }
+    density.swap(next);
   }
   std::vector<char> keep(mesh.faces_size(), 0);
   for (FaceId f : mesh.faces()) {

@@ -122,9 +122,10 @@ void TriangleBvh::visit_near(const Vec3& p, const double& bound2, Visit&& visit)
   }
 }
 
-double TriangleBvh::distance2(uint32_t triangle, const Vec3& p, Vec3* closest) const {
+double TriangleBvh::distance2(uint32_t triangle, const Vec3& p, Vec3* closest,
+                              TriangleFeature* feature) const {
   const Triangle& t = triangles_[triangle];
-  const Vec3 q = closest_point_on_triangle(p, t.a, t.b, t.c);
+  const Vec3 q = closest_point_on_triangle(p, t.a, t.b, t.c, feature);
   if (closest) *closest = q;
   return (q - p).squaredNorm();
 }
@@ -136,8 +137,9 @@ TriangleBvh::Hit TriangleBvh::closest_within(const Vec3& p, double max_distance)
   double best2 = max_distance * max_distance;
   visit_near(p, best2, [&](uint32_t i) {
     Vec3 q;
-    const double d2 = distance2(i, p, &q);
-    if (d2 < best2) best2 = d2, best.point = q, best.triangle = i;
+    TriangleFeature feature;
+    const double d2 = distance2(i, p, &q, &feature);
+    if (d2 < best2) best2 = d2, best.point = q, best.triangle = i, best.feature = feature;
     return false;
   });
   if (best.triangle != UINT32_MAX) best.distance = std::sqrt(best2);

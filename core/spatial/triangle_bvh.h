@@ -8,6 +8,7 @@
 #include <limits>
 #include <vector>
 
+#include "core/geometry/closest_point.h"
 #include "core/mesh/halfedge_mesh.h"
 
 namespace polylab {
@@ -25,6 +26,7 @@ class TriangleBvh {
     Vec3 point = Vec3::Zero();
     double distance = 0;
     uint32_t triangle = UINT32_MAX;  // index into triangles(); face() gives the mesh face
+    TriangleFeature feature = TriangleFeature::Face;  // where on it (closest-point queries)
   };
 
   /// The closest point of the surface to p. O(log n) expected. Throws on an empty BVH.
@@ -65,7 +67,8 @@ class TriangleBvh {
   template <class Visit>
   void visit_near(const Vec3& p, const double& bound2, Visit&& visit) const;
   // Squared distance from p to a triangle, and optionally the closest point on it.
-  double distance2(uint32_t triangle, const Vec3& p, Vec3* closest = nullptr) const;
+  double distance2(uint32_t triangle, const Vec3& p, Vec3* closest = nullptr,
+                   TriangleFeature* feature = nullptr) const;
 
   std::vector<Triangle> triangles_;
   std::vector<uint32_t> face_of_;
