@@ -13,7 +13,7 @@ namespace polylab {
 struct AnalyticField {
   std::string name;
   std::function<double(const Vec3&)> value;
-  BoundingBox box;        // where to sample it (the zero set lies inside)
+  BoundingBox box;            // where to sample it (the zero set lies inside)
   long euler_characteristic;  // of its zero set: 2 for a sphere, 0 for a torus, ...
 };
 

@@ -50,7 +50,9 @@ class DualContourer {
   size_t cells = 0;
 
  private:
-  bool leaf(const Ref& r) const { return tree_.first_child[size_t(r.depth)][r.node] == kOctreeLeaf; }
+  bool leaf(const Ref& r) const {
+    return tree_.first_child[size_t(r.depth)][r.node] == kOctreeLeaf;
+  }
   uint8_t sign(const Ref& r) const { return signs_[size_t(r.depth)][r.node]; }
   // Child c of r, or r itself for a leaf.
   Ref child(const Ref& r, int c) const {
@@ -158,8 +160,8 @@ class DualContourer {
     uint32_t id[12];
     for (int k = 0; k < contour.count; ++k) {
       const int e = contour.edges[k];
-      id[k] = crossing(n[kCubeEdge[e][0]], v[kCubeEdge[e][0]], n[kCubeEdge[e][1]],
-                       v[kCubeEdge[e][1]]);
+      id[k] =
+          crossing(n[kCubeEdge[e][0]], v[kCubeEdge[e][0]], n[kCubeEdge[e][1]], v[kCubeEdge[e][1]]);
     }
     add_contour_triangles(contour, id, soup);
   }
@@ -174,7 +176,8 @@ class DualContourer {
     uint64_t ia = offset_[size_t(a.depth)] + a.node, ib = offset_[size_t(b.depth)] + b.node;
     const bool swap = ib < ia;
     if (swap) std::swap(ia, ib);
-    auto [it, inserted] = vertices_.emplace(ia * offset_.back() + ib, uint32_t(soup.positions.size()));
+    auto [it, inserted] =
+        vertices_.emplace(ia * offset_.back() + ib, uint32_t(soup.positions.size()));
     if (inserted) {
       // Interpolate from the lower id, so the position does not depend on the cell.
       const Ref& p = swap ? b : a;
@@ -189,8 +192,10 @@ class DualContourer {
         for (int k = 0; k < tree_.refinements; ++k) {
           const double f = tree_.field(a + t * (b - a));
           if (f == 0) break;
-          if ((f < 0) == (flo < 0)) lo = t, flo = f;
-          else hi = t, fhi = f;
+          if ((f < 0) == (flo < 0))
+            lo = t, flo = f;
+          else
+            hi = t, fhi = f;
           t = lo + (hi - lo) * flo / (flo - fhi);
         }
       }

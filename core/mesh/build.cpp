@@ -357,7 +357,8 @@ BuildResult keep_faces(const HalfedgeMesh& mesh, const std::vector<char>& keep) 
     if (!kept_face[f]) continue;
     for (uint32_t c = all.face_offsets[f]; c < all.face_offsets[f + 1]; ++c) {
       const uint32_t v = all.face_vertices[c];
-      if (index[v] == kNone) index[v] = uint32_t(soup.positions.size()), soup.positions.push_back(all.positions[v]);
+      if (index[v] == kNone)
+        index[v] = uint32_t(soup.positions.size()), soup.positions.push_back(all.positions[v]);
       soup.face_vertices.push_back(index[v]);
       if (!all.corner_texcoords.empty()) soup.corner_texcoords.push_back(all.corner_texcoords[c]);
     }

@@ -102,8 +102,9 @@ void report_openness(const OrientedPoints& pts, OpContext& ctx, const char* reme
   ctx.figures["open_scan"] = open;
   if (open && remedy)
     ctx.figures["advice"] =
-        std::string("the points look like one open scan, so the closed surface invents its "
-                    "far side; ") +
+        std::string(
+            "the points look like one open scan, so the closed surface invents its "
+            "far side; ") +
         remedy;
 }
 
@@ -134,8 +135,7 @@ void finish_surface(Model& m, HalfedgeMesh mesh, const ParamValues& p, OpContext
   if (points.empty()) return adopt_surface(m, std::move(mesh), ctx, empty_message);
   if (p.boolean("crop_to_points") && mesh.n_faces() > 0) {
     // Within three point spacings, or two of the surface's own edges where the grid is coarser.
-    const double reach =
-        std::max(3 * mean_point_spacing(points), 2 * edge_length_stats(mesh).mean);
+    const double reach = std::max(3 * mean_point_spacing(points), 2 * edge_length_stats(mesh).mean);
     ctx.figures["cropped_faces"] = crop_to_points(mesh, points, reach, ctx.progress).removed_faces;
   }
   ctx.figures["removed_components"] =
@@ -186,14 +186,14 @@ void register_reconstruction_operations(Registry& r) {
          "extracted crack-free by dual marching cubes; density_trim opens it where data is thin",
          InputKind::PointCloud,
          with_point_options(
-             {ParamSpec::integer("depth", 8, 2, 10,
+             {ParamSpec::integer("depth", PoissonParams{}.depth, 2, 10,
                                  "Finest octree depth: 2^depth cells across the points' box"),
-              ParamSpec::number("point_weight", 4.0, 0.0, 1000.0,
+              ParamSpec::number("point_weight", PoissonParams{}.point_weight, 0.0, 1000.0,
                                 "Screening: how strongly the surface passes through the points "
                                 "(0: plain Poisson)"),
-              ParamSpec::number("samples_per_node", 1.5, 0.5, 100.0,
+              ParamSpec::number("samples_per_node", PoissonParams{}.samples_per_node, 0.5, 100.0,
                                 "Samples per octree node: more smooths noisy or sparse data"),
-              ParamSpec::number("density_trim", 0.0, 0.0, 0.9,
+              ParamSpec::number("density_trim", PoissonParams{}.density_trim, 0.0, 0.9,
                                 "Remove the surface where the sampling density is below this "
                                 "quantile of the points' own (0: keep it closed)")},
              true),
@@ -257,7 +257,8 @@ void register_reconstruction_operations(Registry& r) {
            params.max_centres = int(p.integer("max_centres"));
            RbfReport report;
            ctx.progress.set_range(0.1, 0.98);
-           HalfedgeMesh mesh = reconstruct_rbf(pts.points, pts.normals, params, ctx.progress, &report);
+           HalfedgeMesh mesh =
+               reconstruct_rbf(pts.points, pts.normals, params, ctx.progress, &report);
            ctx.progress.set_range(0.98, 1);
            finish_surface(m, std::move(mesh), p, ctx, pts.points,
                           "the RBF has no zero set near the points");
@@ -272,8 +273,10 @@ void register_reconstruction_operations(Registry& r) {
          "curvature regularization, then marching cubes",
          InputKind::PointCloud,
          with_point_options(
-             {resolution_param(128), ParamSpec::integer("iterations", 40, 0, 1000, "Evolution steps"),
-              ParamSpec::number("smoothness", 0.5, 0.0, 10.0,
+             {resolution_param(128),
+              ParamSpec::integer("iterations", LevelSetParams{}.iterations, 0, 1000,
+                                 "Evolution steps"),
+              ParamSpec::number("smoothness", LevelSetParams{}.smoothness, 0.0, 10.0,
                                 "Curvature weight in cells: more fills gaps and smooths", "cells")},
              true),
          [](Model& m, const ParamValues& p, OpContext& ctx) {
@@ -298,8 +301,7 @@ void register_reconstruction_operations(Registry& r) {
   r.add({"iso.marching_cubes",
          "Marching cubes (asymptotic decider: crack-free, manifold) of the points' signed "
          "distance or an analytic field",
-         InputKind::Any,
-         with_point_options({resolution_param(96), field_param()}, true),
+         InputKind::Any, with_point_options({resolution_param(96), field_param()}, true),
          [](Model& m, const ParamValues& p, OpContext& ctx) {
            OrientedPoints pts;
            const ScalarGrid grid = field_grid(m, p, ctx, &pts);
@@ -312,8 +314,7 @@ void register_reconstruction_operations(Registry& r) {
   r.add({"iso.dual_contouring",
          "Dual contouring (one vertex per cell at the QEF minimum of the edge crossings): "
          "sharper features than marching cubes",
-         InputKind::Any,
-         with_point_options({resolution_param(96), field_param()}, true),
+         InputKind::Any, with_point_options({resolution_param(96), field_param()}, true),
          [](Model& m, const ParamValues& p, OpContext& ctx) {
            OrientedPoints pts;
            const ScalarGrid grid = field_grid(m, p, ctx, &pts);

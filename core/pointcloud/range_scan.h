@@ -24,9 +24,9 @@ struct RangeScanParams {
 
 struct RangeScanReport {
   size_t rays = 0;
-  size_t hits = 0;          // rays that met the surface
-  size_t grazing = 0;       // hits lost to the incidence limit
-  size_t dropped = 0;       // hits lost at random
+  size_t hits = 0;     // rays that met the surface
+  size_t grazing = 0;  // hits lost to the incidence limit
+  size_t dropped = 0;  // hits lost at random
 };
 
 /// The scan as a point cloud (no normals: a scanner measures positions). InputError for a

@@ -81,24 +81,25 @@ HalfedgeMesh reconstruct_level_set(const std::vector<Vec3>& points,
   const double weight = params.data_weight / h;  // time is measured in lengths, as for kappa
   const float active_band = float(std::min(double(band), 3 * h));
   std::vector<float> next = phi.values;
-  for (int it = 0; it < params.iterations; ++it) {
-    stage(0.5 + 0.45 * it / params.iterations, 0.5 + 0.45 * (it + 1) / params.iterations);
-    progress.step(0, "level-set evolution");
-    std::vector<size_t> active;
-    double largest = 0;
+  // The narrow band of updated nodes; the surface moves less than a cell between
+  // reinitializations, so the band is found again only after each.
+  std::vector<size_t> active;
+  auto find_band = [&] {
+    active.clear();
     for (int k = 1; k + 1 < nz; ++k)
       for (int j = 1; j + 1 < ny; ++j)
         for (int i = 1; i + 1 < nx; ++i) {
           const size_t n = phi.index(i, j, k);
-          if (std::abs(phi.values[n]) < active_band) {
-            active.push_back(n);
-            largest = std::max(largest, lambda);
-          }
+          if (std::abs(phi.values[n]) < active_band) active.push_back(n);
         }
     r.band_nodes = active.size();
-    // Stable explicit steps: h^2/6 over the diffusion coefficient, 1/2 over the data weight.
-    const double dt =
-        std::min(0.5 / std::max(weight, 1e-30), h * h / (6 * std::max(largest, 1e-30)));
+  };
+  find_band();
+  // Stable explicit steps: h^2/6 over the diffusion coefficient, 1/2 over the data weight.
+  const double dt = std::min(0.5 / std::max(weight, 1e-30), h * h / (6 * std::max(lambda, 1e-30)));
+  for (int it = 0; it < params.iterations; ++it) {
+    stage(0.5 + 0.45 * it / params.iterations, 0.5 + 0.45 * (it + 1) / params.iterations);
+    progress.step(0, "level-set evolution");
     const float* f = phi.values.data();
     const double inv2h = 1 / (2 * h), invh2 = 1 / (h * h);
     for (size_t n : active) {
@@ -131,6 +132,7 @@ HalfedgeMesh reconstruct_level_set(const std::vector<Vec3>& points,
     if ((it + 1) % std::max(1, params.reinitialize_every) == 0 || it + 1 == params.iterations) {
       reinitialize(phi, band);
       next = phi.values;
+      find_band();
     }
   }
   stage(0.95, 1.0);

@@ -21,17 +21,17 @@
 namespace polylab {
 
 struct LevelSetParams {
-  int resolution = 128;     // grid cells along the longest side of the points' box
-  int iterations = 40;      // evolution steps
-  double smoothness = 0.5;  // curvature weight, in cells: larger fills gaps and smooths more
-  double data_weight = 1;   // pull toward the points' signed distance (relative to the tension)
+  int resolution = 128;      // grid cells along the longest side of the points' box
+  int iterations = 40;       // evolution steps
+  double smoothness = 0.25;  // curvature weight, in cells: larger fills gaps and smooths more
+  double data_weight = 1;    // pull toward the points' signed distance (relative to the tension)
   int reinitialize_every = 5;
 };
 
 struct LevelSetReport {
-  size_t band_nodes = 0;     // nodes updated per step
-  double cell = 0;           // grid spacing (model units)
-  size_t enclosed_nodes = 0; // grid nodes inside at the start
+  size_t band_nodes = 0;      // nodes updated per step
+  double cell = 0;            // grid spacing (model units)
+  size_t enclosed_nodes = 0;  // grid nodes inside at the start
 };
 
 /// A closed mesh through the oriented points (unit normals pointing out). InputError for

@@ -18,16 +18,32 @@ double distance_band(double spacing, double cell) {
 std::vector<char> nodes_near_points(const std::vector<Vec3>& points, const ScalarGrid& grid,
                                     double band) {
   std::vector<char> near(grid.size(), 0);
-  const int reach = int(std::ceil(band / grid.cell));
-  const double band2 = band * band;
+  // Dense points share their nearest nodes: each such node marks the nodes within the band
+  // plus half a cell diagonal of it, which covers every point that has it as nearest.
+  std::vector<uint64_t> keys;
+  keys.reserve(points.size());
   for (const Vec3& p : points) {
     const Vec3 c = (p - grid.origin) / grid.cell;
-    const int ci = int(std::lround(c.x())), cj = int(std::lround(c.y())),
-              ck = int(std::lround(c.z()));
+    const int64_t i = std::clamp<int64_t>(std::lround(c.x()), 0, grid.nx - 1),
+                  j = std::clamp<int64_t>(std::lround(c.y()), 0, grid.ny - 1),
+                  k = std::clamp<int64_t>(std::lround(c.z()), 0, grid.nz - 1);
+    keys.push_back(uint64_t(grid.index(int(i), int(j), int(k))));
+  }
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  const double reach_length = band + 0.5 * std::sqrt(3.0) * grid.cell;
+  const int reach = int(std::ceil(reach_length / grid.cell));
+  const double reach2 = (reach_length / grid.cell) * (reach_length / grid.cell);
+  const size_t sy = size_t(grid.nx), sz = sy * size_t(grid.ny);
+  for (uint64_t key : keys) {
+    const int ci = int(key % sy), cj = int((key / sy) % size_t(grid.ny)), ck = int(key / sz);
     for (int k = std::max(0, ck - reach); k <= std::min(grid.nz - 1, ck + reach); ++k)
-      for (int j = std::max(0, cj - reach); j <= std::min(grid.ny - 1, cj + reach); ++j)
+      for (int j = std::max(0, cj - reach); j <= std::min(grid.ny - 1, cj + reach); ++j) {
+        const double djk = double((j - cj) * (j - cj) + (k - ck) * (k - ck));
+        if (djk > reach2) continue;
         for (int i = std::max(0, ci - reach); i <= std::min(grid.nx - 1, ci + reach); ++i)
-          if ((grid.node(i, j, k) - p).squaredNorm() <= band2) near[grid.index(i, j, k)] = 1;
+          if (djk + double((i - ci) * (i - ci)) <= reach2) near[grid.index(i, j, k)] = 1;
+      }
   }
   return near;
 }
@@ -192,7 +208,8 @@ void close_with_surface(ScalarGrid& grid, const HalfedgeMesh& closing,
       const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
       const int m = std::max(1, int(std::ceil(longest / spacing)));
       for (int i = 0; i <= m; ++i)
-        for (int j = 0; i + j <= m; ++j) samples.push_back(a + (double(i) / m) * (b - a) + (double(j) / m) * (c - a));
+        for (int j = 0; i + j <= m; ++j)
+          samples.push_back(a + (double(i) / m) * (b - a) + (double(j) / m) * (c - a));
     }
     const std::vector<char> near = nodes_near_points(samples, closed, band);
     const MeshSignedDistance distance(closing);
@@ -229,9 +246,8 @@ void close_with_surface(ScalarGrid& grid, const HalfedgeMesh& closing,
   }
 }
 
-ScalarGrid closed_signed_distance(const std::vector<Vec3>& points,
-                                  const std::vector<Vec3>& normals, int resolution, int margin,
-                                  Progress& progress) {
+ScalarGrid closed_signed_distance(const std::vector<Vec3>& points, const std::vector<Vec3>& normals,
+                                  int resolution, int margin, Progress& progress) {
   ProgressStages stage(progress);
   stage(0, 0.5);
   const HalfedgeMesh closing = closing_surface(points, normals, resolution, progress);

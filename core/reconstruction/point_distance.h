@@ -41,7 +41,8 @@ Classification classify_unknown_nodes(ScalarGrid& grid, float value);
 /// `spacing` is the points' mean_point_spacing().
 double distance_band(double spacing, double cell);
 
-/// Marks the nodes within `band` of any point (index per node, 1 = near). O(points * band^3).
+/// Marks the nodes within `band` of any point (index per node, 1 = near), and possibly some
+/// up to half a cell diagonal farther. O(points + occupied nodes * band^3).
 std::vector<char> nodes_near_points(const std::vector<Vec3>& points, const ScalarGrid& grid,
                                     double band);
 
@@ -73,8 +74,7 @@ void close_with_surface(ScalarGrid& grid, const HalfedgeMesh& closing,
 
 /// The points' signed distance (signed_distance_from_points over distance_band()) on a closing
 /// grid, closed as above: the field of iso.* with field=points.
-ScalarGrid closed_signed_distance(const std::vector<Vec3>& points,
-                                  const std::vector<Vec3>& normals, int resolution, int margin,
-                                  Progress& progress);
+ScalarGrid closed_signed_distance(const std::vector<Vec3>& points, const std::vector<Vec3>& normals,
+                                  int resolution, int margin, Progress& progress);
 
 }  // namespace polylab

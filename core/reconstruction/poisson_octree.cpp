@@ -114,8 +114,7 @@ PoissonOctree build_poisson_octree(const std::vector<OctreeSample>& samples, int
     } else {
       for (size_t s = 0; s < samples.size(); ++s)
         if (samples[s].max_depth > d)
-          seeds.emplace_back(sample_nodes[size_t(d)][s],
-                             child_bits(samples[s].position, d + 1));
+          seeds.emplace_back(sample_nodes[size_t(d)][s], child_bits(samples[s].position, d + 1));
       std::sort(seeds.begin(), seeds.end());
       seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
       for (const auto& [n, bits] : seeds) {
@@ -258,7 +257,8 @@ void prolong(const OctreeLayer& coarse_layer, const std::vector<const std::vecto
       double* to = fine[f]->data() + 8 * b;
       for (int c = 0; c < 8; ++c) {
         double sum = 0;
-        for (int t = 0; t < 8; ++t) sum += kChildTaps.weight[c][t] * value[kChildTaps.neighbour[c][t]];
+        for (int t = 0; t < 8; ++t)
+          sum += kChildTaps.weight[c][t] * value[kChildTaps.neighbour[c][t]];
         to[c] = sum;
       }
     }

@@ -103,8 +103,8 @@ struct PoissonOctree {
 };
 
 struct OctreeSample {
-  Vec3 position;   // in the unit cube
-  int max_depth;   // the finest depth it is splatted at
+  Vec3 position;  // in the unit cube
+  int max_depth;  // the finest depth it is splatted at
 };
 
 /// Builds the octree: complete down to `full_depth`, then refined where samples reach, with
@@ -112,8 +112,7 @@ struct OctreeSample {
 /// per depth, the node holding each sample (kNoNode below a sample's max_depth).
 /// Cost: O(n * max_depth + nodes).
 PoissonOctree build_poisson_octree(const std::vector<OctreeSample>& samples, int max_depth,
-                                   int full_depth,
-                                   std::vector<std::vector<uint32_t>>* sample_nodes,
+                                   int full_depth, std::vector<std::vector<uint32_t>>* sample_nodes,
                                    Progress& progress);
 
 /// The values of `field` (one per node, or one per active node: the others count as 0) at the

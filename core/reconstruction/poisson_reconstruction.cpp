@@ -88,8 +88,7 @@ struct Cluster {
 };
 
 // sum_d stencil(d) local[z + dz][y + dy][x + dx] over d in [-2, 2]^3.
-inline double stencil_at(const double* stencil, const double local[6][6][6], int x, int y,
-                         int z) {
+inline double stencil_at(const double* stencil, const double local[6][6][6], int x, int y, int z) {
   double sum = 0;
   const double* s = stencil;
   for (int dz = -2; dz <= 2; ++dz)
@@ -155,9 +154,8 @@ class DepthSystem {
 
   // Jacobi-preconditioned conjugate gradients from x = 0, for at most `iterations` steps or
   // until the residual falls by `tolerance`. Returns the steps taken.
-  int solve(const std::vector<double>& b, std::vector<double>& x, int iterations,
-            double tolerance, Progress& progress, const std::string& stage,
-            double* relative_residual) const {
+  int solve(const std::vector<double>& b, std::vector<double>& x, int iterations, double tolerance,
+            Progress& progress, const std::string& stage, double* relative_residual) const {
     const size_t n = size();
     x.assign(n, 0.0);
     std::vector<double> r = b, z(n), p(n), q(n);
@@ -316,8 +314,8 @@ HalfedgeMesh reconstruct_poisson(const std::vector<Vec3>& points, const std::vec
     centroid /= double(unit.size());
     for (size_t i = 0; i < points.size(); ++i) {
       const double length = normals[i].norm();
-      normal[i] = length > 1e-12 && normals[i].allFinite() ? Vec3(normals[i] / length)
-                                                           : Vec3::Zero();
+      normal[i] =
+          length > 1e-12 && normals[i].allFinite() ? Vec3(normals[i] / length) : Vec3::Zero();
       volume_sign += area[i] * normal[i].dot(unit[i] - centroid);
     }
   }
@@ -347,8 +345,8 @@ HalfedgeMesh reconstruct_poisson(const std::vector<Vec3>& points, const std::vec
 
   stage(0.05, 0.12);
   std::vector<std::vector<uint32_t>> sample_node;
-  const PoissonOctree tree = build_poisson_octree(samples, depth, std::min(params.full_depth, depth),
-                                                  &sample_node, progress);
+  const PoissonOctree tree = build_poisson_octree(
+      samples, depth, std::min(params.full_depth, depth), &sample_node, progress);
   r.active_per_depth.assign(size_t(depth) + 1, 0);
   for (int d = 1; d <= depth; ++d) {
     const OctreeLayer& layer = tree.layers[size_t(d)];
@@ -379,7 +377,8 @@ HalfedgeMesh reconstruct_poisson(const std::vector<Vec3>& points, const std::vec
       const uint32_t n = sample_node[size_t(d)][s];
       cluster_area[n] += area[s];
       cluster_centre[n] += area[s] * unit[s];
-      const double share = d == lower[s] ? 1 - upper_share[s] : (d == lower[s] + 1 ? upper_share[s] : 0);
+      const double share =
+          d == lower[s] ? 1 - upper_share[s] : (d == lower[s] + 1 ? upper_share[s] : 0);
       if (share <= 0) continue;
       const SplineSupport sup = support_at(layer, n, unit[s]);
       const double scale = share * area[s] / (w * w * w);
@@ -425,9 +424,8 @@ HalfedgeMesh reconstruct_poisson(const std::vector<Vec3>& points, const std::vec
         for (int dz = -2; dz <= 2; ++dz)
           for (int dy = -2; dy <= 2; ++dy)
             for (int dx = -2; dx <= 2; ++dx, ++i)
-              local[z + dz][y + dy][x + dx] += vx * st.divergence[0][i] +
-                                               vy * st.divergence[1][i] +
-                                               vz * st.divergence[2][i];
+              local[z + dz][y + dy][x + dx] +=
+                  vx * st.divergence[0][i] + vy * st.divergence[1][i] + vz * st.divergence[2][i];
       }
       const std::array<uint32_t, 27>& nb = layer.neighbour_blocks[b];
       for (int k = 0; k < 27; ++k) {
@@ -459,7 +457,8 @@ HalfedgeMesh reconstruct_poisson(const std::vector<Vec3>& points, const std::vec
     done_nodes += layer.size();
     const double to = 0.2 + 0.6 * double(done_nodes) / double(r.active_nodes + r.ghost_nodes);
     stage(from, to);
-    const std::string stage_name = "solving depth " + std::to_string(d) + " of " + std::to_string(depth);
+    const std::string stage_name =
+        "solving depth " + std::to_string(d) + " of " + std::to_string(depth);
     progress.step(0, stage_name.c_str());
     // The coarser solution and field at this depth.
     std::vector<double> upsampled(layer.size(), 0.0);

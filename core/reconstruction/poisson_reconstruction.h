@@ -26,7 +26,7 @@ namespace polylab {
 struct PoissonParams {
   int depth = 8;                  // finest octree depth: 2^depth nodes across the cube, <= 10
   double point_weight = 4;        // screening weight alpha (0: the unscreened 2006 method)
-  double samples_per_node = 1.5;  // samples a node holds at the depth a sample is splatted at
+  double samples_per_node = 1.0;  // samples a node holds at the depth a sample is splatted at
   double density_trim = 0;        // quantile of the samples' density below which the surface is
                                   // removed (0: keep the closed surface), in [0, 1)
   double scale = 1.1;             // side of the cube over the longest side of the points' box
@@ -39,13 +39,13 @@ struct PoissonReport {
   size_t active_nodes = 0;  // unknowns of the system, all depths
   size_t ghost_nodes = 0;
   std::vector<size_t> active_per_depth;  // [d] for d = 0..depth (0 at depth 0)
-  size_t leaves = 0;        // leaves of the active tree (extraction cells)
-  int deepest_splat = 0;    // the finest depth a sample reached
+  size_t leaves = 0;                     // leaves of the active tree (extraction cells)
+  int deepest_splat = 0;                 // the finest depth a sample reached
   double mean_splat_depth = 0;
-  int iterations = 0;       // conjugate-gradient iterations, all depths
-  double residual = 0;      // relative residual at the finest depth
+  int iterations = 0;   // conjugate-gradient iterations, all depths
+  double residual = 0;  // relative residual at the finest depth
   double iso_value = 0;
-  bool flipped = false;     // the normals pointed inward: the surface was turned around
+  bool flipped = false;  // the normals pointed inward: the surface was turned around
   size_t trimmed_faces = 0;
   size_t non_manifold_repairs = 0;
   double seconds_tree = 0, seconds_system = 0, seconds_solve = 0, seconds_extract = 0,

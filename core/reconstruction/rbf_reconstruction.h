@@ -20,9 +20,9 @@ enum class RbfKernel { Linear /* phi = r, biharmonic */, Cubic /* phi = r^3, tri
 
 struct RbfParams {
   RbfKernel kernel = RbfKernel::Cubic;
-  double tolerance = 0;   // largest residual accepted (model units); 0: 1e-3 of the diagonal
-  int max_centres = 1500; // budget of the greedy reduction (the dense solve is O(m^3))
-  int resolution = 128;   // grid cells along the longest side for the isosurface
+  double tolerance = 0;    // largest residual accepted (model units); 0: 1e-3 of the diagonal
+  int max_centres = 1500;  // budget of the greedy reduction (the dense solve is O(m^3))
+  int resolution = 128;    // grid cells along the longest side for the isosurface
   /// Up to this many points one global fit (greedy); more: the partition of unity.
   int max_points_global = 2000;
 };
@@ -32,7 +32,7 @@ struct RbfReport {
   size_t constraints = 0;
   double max_residual = 0;  // over all constraints, model units
   int fits = 0;
-  size_t local_fits = 0;    // partition of unity: the number of local fits (0: one global fit)
+  size_t local_fits = 0;  // partition of unity: the number of local fits (0: one global fit)
 };
 
 /// A mesh of the zero set of the fitted function near the oriented points (unit normals out).

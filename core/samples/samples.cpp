@@ -8,9 +8,9 @@
 
 #include "core/error.h"
 #include "core/geometry/random.h"
-#include "core/pointcloud/range_scan.h"
 #include "core/mesh/build.h"
 #include "core/mesh/measures.h"
+#include "core/pointcloud/range_scan.h"
 
 namespace polylab {
 

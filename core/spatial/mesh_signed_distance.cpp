@@ -32,7 +32,8 @@ MeshSignedDistance::MeshSignedDistance(const HalfedgeMesh& mesh)
       corners_[t][size_t(i)] = uint32_t(mesh.from_vertex(hs[i]).idx());
       const HalfedgeId other = mesh.opposite(hs[i]);
       const FaceId g = mesh.face(other);
-      edge_normals_[t][size_t(i)] = normal_of_face[f.idx()] + (g.is_valid() ? normal_of_face[g.idx()] : Vec3::Zero());
+      edge_normals_[t][size_t(i)] =
+          normal_of_face[f.idx()] + (g.is_valid() ? normal_of_face[g.idx()] : Vec3::Zero());
     }
   }
 }
@@ -43,13 +44,27 @@ double MeshSignedDistance::operator()(const Vec3& p, double max_distance) const 
   const uint32_t t = hit.triangle;
   Vec3 n = face_normals_[t];
   switch (hit.feature) {
-    case TriangleFeature::A: n = vertex_normals_[corners_[t][0]]; break;
-    case TriangleFeature::B: n = vertex_normals_[corners_[t][1]]; break;
-    case TriangleFeature::C: n = vertex_normals_[corners_[t][2]]; break;
-    case TriangleFeature::AB: n = edge_normals_[t][0]; break;
-    case TriangleFeature::BC: n = edge_normals_[t][1]; break;
-    case TriangleFeature::CA: n = edge_normals_[t][2]; break;
-    case TriangleFeature::Face: n = face_normals_[t]; break;
+    case TriangleFeature::A:
+      n = vertex_normals_[corners_[t][0]];
+      break;
+    case TriangleFeature::B:
+      n = vertex_normals_[corners_[t][1]];
+      break;
+    case TriangleFeature::C:
+      n = vertex_normals_[corners_[t][2]];
+      break;
+    case TriangleFeature::AB:
+      n = edge_normals_[t][0];
+      break;
+    case TriangleFeature::BC:
+      n = edge_normals_[t][1];
+      break;
+    case TriangleFeature::CA:
+      n = edge_normals_[t][2];
+      break;
+    case TriangleFeature::Face:
+      n = face_normals_[t];
+      break;
   }
   return (p - hit.point).dot(n) < 0 ? -hit.distance : hit.distance;
 }

@@ -26,7 +26,7 @@ class MeshSignedDistance {
 
  private:
   TriangleBvh bvh_;
-  std::vector<std::array<uint32_t, 3>> corners_;  // per BVH triangle: its vertices
+  std::vector<std::array<uint32_t, 3>> corners_;   // per BVH triangle: its vertices
   std::vector<std::array<Vec3, 3>> edge_normals_;  // per triangle: edges (0 1), (1 2), (2 0)
   std::vector<Vec3> face_normals_;                 // per triangle
   std::vector<Vec3> vertex_normals_;               // per vertex, angle-weighted
