@@ -22,6 +22,9 @@ struct Case {
   std::function<void()> check = nullptr;
   /// Run before each repetition, untimed: prepares the input (a fresh copy to modify).
   std::function<void()> setup = nullptr;
+  /// Run once before anything is timed: builds the inputs. Cases that have it also report a
+  /// cold time (the first run in a fresh process, as a user meets it) with --cold.
+  std::function<void()> prepare = nullptr;
 };
 
 std::vector<Case>& registry();

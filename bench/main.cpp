@@ -1,5 +1,7 @@
 // polylab_bench [FILTER]: runs the cases whose name contains FILTER; prints one JSON object per
-// case: {"case", "ms" (median), "min_ms", "items", "unit", "figures": {...}}.
+// case: {"case", "ms" (median), "min_ms", "items", "unit", "cold": bool, "figures": {...}}.
+// polylab_bench --cold CASE: in this fresh process, prepares CASE's inputs and times its first
+// run only: {"case", "cold_ms"}.
 #include <cstring>
 #include <map>
 
@@ -25,6 +27,18 @@ void report_figure(const std::string& key, double value) {
 int main(int argc, char** argv) {
   using namespace polylab::bench;
   if (argc == 3 && std::strcmp(argv[1], "--write") == 0) return write_inputs(argv[2]);
+  if (argc == 3 && std::strcmp(argv[1], "--cold") == 0) {
+    for (const Case& c : registry()) {
+      if (c.name != argv[2] || !c.prepare) continue;
+      c.prepare();
+      if (c.setup) c.setup();
+      const double t0 = now_ms();
+      c.run();
+      std::printf("{\"case\":\"%s\",\"cold_ms\":%.3f}\n", c.name.c_str(), now_ms() - t0);
+      return 0;
+    }
+    return 1;
+  }
   const char* filter = argc > 1 ? argv[1] : "";
   for (const Case& c : registry()) {
     if (std::strstr(c.name.c_str(), filter) == nullptr) continue;
@@ -32,6 +46,7 @@ int main(int argc, char** argv) {
     double items = 0;
     std::map<std::string, double> figures;
     current_figures = &figures;
+    if (c.prepare) c.prepare();
     for (int r = 0; r < c.repeats; ++r) {
       if (c.setup) c.setup();
       const double t0 = now_ms();
@@ -42,8 +57,10 @@ int main(int argc, char** argv) {
     current_figures = nullptr;
     std::sort(times.begin(), times.end());
     std::printf(
-        "{\"case\":\"%s\",\"ms\":%.3f,\"min_ms\":%.3f,\"items\":%.0f,\"unit\":\"%s\",\"figures\":{",
-        c.name.c_str(), times[times.size() / 2], times.front(), items, c.items_unit.c_str());
+        "{\"case\":\"%s\",\"ms\":%.3f,\"min_ms\":%.3f,\"items\":%.0f,\"unit\":\"%s\",\"cold\":%s,"
+        "\"figures\":{",
+        c.name.c_str(), times[times.size() / 2], times.front(), items, c.items_unit.c_str(),
+        c.prepare ? "true" : "false");
     bool first = true;
     for (const auto& [k, v] : figures) {
       std::printf("%s\"%s\":%.9g", first ? "" : ",", k.c_str(), v);

@@ -1,17 +1,13 @@
-// Point cloud and reconstruction benchmarks: neighbour search on a million points, normal
-// estimation, marching cubes on 256^3, and a 40k-point scan reconstructed both ways, with its
-// distance to the surface it was sampled from.
+// Point cloud benchmarks: neighbour search on a million points, normal estimation, marching
+// cubes on 256^3 (the reconstructions are in reconstruction_bench.cpp).
 #include <cmath>
 
 #include "bench.h"
 #include "core/geometry/random.h"
 #include "core/isosurface/analytic_fields.h"
 #include "core/isosurface/marching_cubes.h"
-#include "core/measures/distance.h"
 #include "core/pointcloud/normals.h"
 #include "core/pointcloud/point_cloud.h"
-#include "core/reconstruction/level_set.h"
-#include "core/reconstruction/rbf_reconstruction.h"
 #include "core/samples/samples.h"
 #include "core/spatial/point_kdtree.h"
 
@@ -89,46 +85,6 @@ const Registrar marching({"iso.marching_cubes_256", "cells",
                             gyroid_grid = grid_over(f.box, 256, 0);
                             sample_field(gyroid_grid, f.value, quiet);
                           }});
-
-// The bunny sampled with 40,000 points and their surface normals, as a scanner with normal
-// estimation would deliver.
-struct Scan {
-  HalfedgeMesh surface = make_bunny();
-  std::vector<Vec3> points, normals;
-  Scan() {
-    const HalfedgeMesh cloud = sampled(surface, 40000, true);
-    points = checked_points(cloud, 1, "bench");
-    const auto n = cloud.get_vertex_property<Vec3>("v:normal");
-    for (VertexId v : cloud.vertices()) normals.push_back(n[v]);
-  }
-};
-const Scan& scan() {
-  static const Scan s;
-  return s;
-}
-
-HalfedgeMesh reconstructed;
-void report_distance() {
-  const DistanceReport d = mesh_distance(reconstructed, scan().surface, {200000, 1}, quiet);
-  report_figure("faces", double(reconstructed.n_faces()));
-  report_figure("hausdorff_ratio", d.hausdorff / d.diagonal);
-  report_figure("surface_to_result_ratio", d.backward.max / d.diagonal);
-  report_figure("rms_ratio", d.rms / d.diagonal);
-}
-
-const Registrar level_set({"recon.level_set_40k", "points",
-                           [] {
-                             reconstructed =
-                                 reconstruct_level_set(scan().points, scan().normals, {}, quiet);
-                             return double(scan().points.size());
-                           },
-                           1, report_distance});
-const Registrar rbf({"recon.rbf_40k", "points",
-                     [] {
-                       reconstructed = reconstruct_rbf(scan().points, scan().normals, {}, quiet);
-                       return double(scan().points.size());
-                     },
-                     1, report_distance});
 
 }  // namespace
 }  // namespace polylab::bench

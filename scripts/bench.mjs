@@ -99,9 +99,19 @@ ninja(wasmDir, 'polylab_bench');
 const native = runCases(join(nativeDir, 'polylab_bench'), [filter]);
 const wasm = runCases(process.execPath, ['--no-experimental-fetch', join(wasmDir, 'polylab_bench.cjs'), filter]);
 
+// Cold: the first run in a fresh process, as a user meets it (cases that prepare their inputs).
+function cold(command, args, name) {
+  const r = runCases(command, [...args, '--cold', name]);
+  return r[0]?.cold_ms;
+}
 const rows = native.map((n) => {
   const w = wasm.find((x) => x.case === n.case);
-  return { case: n.case, items: n.items, unit: n.unit, native_ms: n.ms, wasm_ms: w?.ms, ratio: w ? w.ms / n.ms : undefined, figures: { native: n.figures, wasm: w?.figures } };
+  const row = { case: n.case, items: n.items, unit: n.unit, native_ms: n.ms, wasm_ms: w?.ms, ratio: w ? w.ms / n.ms : undefined, figures: { native: n.figures, wasm: w?.figures } };
+  if (n.cold) {
+    row.native_cold_ms = cold(join(nativeDir, 'polylab_bench'), [], n.case);
+    row.wasm_cold_ms = cold(process.execPath, ['--no-experimental-fetch', join(wasmDir, 'polylab_bench.cjs')], n.case);
+  }
+  return row;
 });
 
 let browser;
@@ -120,9 +130,10 @@ rmSync(inputs, { recursive: true, force: true });
 const figureText = (f) => Object.entries(f ?? {}).map(([k, v]) => `${k} ${Number(v.toPrecision(3))}`).join(', ');
 const fmt = (v, d = 1) => (v === undefined ? '–' : v.toFixed(d));
 const lines = [
-  '| case | size | native ms | wasm ms | wasm/native | wasm Mitems/s | figures (wasm) |',
-  '|---|---|---:|---:|---:|---:|---|',
-  ...rows.map((r) => `| ${r.case} | ${(r.items / 1e6).toFixed(2)}M ${r.unit} | ${fmt(r.native_ms)} | ${fmt(r.wasm_ms)} | ${fmt(r.ratio, 2)} | ${fmt(r.wasm_ms ? r.items / r.wasm_ms / 1e3 : undefined, 2)} | ${figureText(r.figures.wasm ?? r.figures.native)} |`),
+  'Warm: median of the repeats in one process; cold: the first run in a fresh process.', '',
+  '| case | size | native ms | wasm ms | wasm/native | cold native ms | cold wasm ms | cold wasm/native | wasm Mitems/s | figures (wasm) |',
+  '|---|---|---:|---:|---:|---:|---:|---:|---:|---|',
+  ...rows.map((r) => `| ${r.case} | ${(r.items / 1e6).toFixed(2)}M ${r.unit} | ${fmt(r.native_ms)} | ${fmt(r.wasm_ms)} | ${fmt(r.ratio, 2)} | ${fmt(r.native_cold_ms)} | ${fmt(r.wasm_cold_ms)} | ${fmt(r.wasm_cold_ms && r.native_cold_ms ? r.wasm_cold_ms / r.native_cold_ms : undefined, 2)} | ${fmt(r.wasm_ms ? r.items / r.wasm_ms / 1e3 : undefined, 2)} | ${figureText(r.figures.wasm ?? r.figures.native)} |`),
 ];
 if (peers.length > 0) {
   const pct = (v) => (v === undefined ? '–' : v.toExponential(2));

@@ -33,7 +33,7 @@ struct LeafOctree {
   /// The field anywhere, when known: each crossing found by linear interpolation between two
   /// leaf centres is then refined by `refinements` steps of regula falsi on it.
   std::function<double(const Vec3&)> field;
-  int refinements = 2;
+  int refinements = 1;
 };
 
 struct DualMarchingCubesReport {

@@ -108,8 +108,14 @@ std::vector<Vec3> estimate_normals(const HalfedgeMesh& cloud, const NormalParams
         if (normal[i].dot(normal[parent]) < 0) normal[i] = -normal[i];
         if ((++oriented & 0xFFF) == 0)
           progress.step(0.5 + 0.5 * double(oriented) / double(n), "orienting");
-        for (uint32_t j : adjacency[i])
-          if (!done[j]) heap.push({1 - std::abs(normal[i].dot(normal[j])), {j, i}});
+        for (uint32_t j : adjacency[i]) {
+          if (done[j]) continue;
+          // Parallel normals make a cheap edge, unless the neighbour lies along them: across
+          // a thin sheet (an ear, a wall) the normals are parallel too, and opposite.
+          const Vec3 d = (points[j] - points[i]).normalized();
+          const double across = std::max(std::abs(normal[i].dot(d)), std::abs(normal[j].dot(d)));
+          heap.push({1 - std::abs(normal[i].dot(normal[j])) + across, {j, i}});
+        }
       }
     }
   }

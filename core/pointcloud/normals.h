@@ -1,7 +1,9 @@
 // Normals of a point cloud (Hoppe, DeRose, Duchamp, McDonald and Stuetzle 1992): the direction
 // of least variance of each point's neighbourhood (PCA), then a consistent orientation
 // propagated over a minimum spanning tree of the neighbour graph, weighted 1 - |n_i . n_j| so
-// that the propagation follows flat regions first; or each normal turned toward a viewpoint.
+// that the propagation follows flat regions first, plus how far the neighbour lies along the
+// normals, so that it does not jump across thin parts (ears, walls) where the two sides'
+// normals are parallel and opposite; or each normal turned toward a viewpoint.
 #pragma once
 
 #include <vector>

@@ -31,7 +31,7 @@ struct PoissonParams {
                                   // removed (0: keep the closed surface), in [0, 1)
   double scale = 1.1;             // side of the cube over the longest side of the points' box
   int full_depth = 5;             // the octree is complete down to this depth
-  int iterations = 30;            // conjugate-gradient iterations per depth, at most
+  int iterations = 8;             // conjugate-gradient iterations per depth, at most
   double tolerance = 1e-6;        // or until the residual falls by this factor
 };
 

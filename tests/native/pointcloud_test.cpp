@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/geometry/random.h"
+#include "core/mesh/measures.h"
 #include "core/ops/registry.h"
 #include "core/pointcloud/downsample.h"
 #include "core/pointcloud/normals.h"
@@ -104,6 +105,21 @@ TEST(Normals, PcaWithMstOrientationMatchesTheSurface) {
       EXPECT_LT(angle, 5.0);
     }
   }
+}
+
+TEST(Normals, TheOrientationDoesNotJumpAcrossThinParts) {
+  // The bunny's own 1,839 vertices: sparse, with ears thinner than a neighbourhood, where the
+  // two sides' normals are parallel and opposite. Orientation by normal agreement alone flips
+  // 49 of them (2.7%) into the ears.
+  const HalfedgeMesh bunny = make_bunny();
+  HalfedgeMesh cloud;
+  for (VertexId v : bunny.vertices()) cloud.new_vertex(bunny.position(v));
+  Progress progress;
+  const std::vector<Vec3> estimated = estimate_normals(cloud, {}, progress);
+  const std::vector<Vec3> truth = vertex_normals(bunny);
+  size_t inward = 0;
+  for (VertexId v : bunny.vertices()) inward += estimated[v.idx()].dot(truth[v.idx()]) < 0;
+  EXPECT_LE(inward, 9u) << "of " << bunny.n_vertices();
 }
 
 TEST(Normals, DegenerateNeighbourhoodsAndTinyCloudsAreRefused) {
