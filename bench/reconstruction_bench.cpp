@@ -80,14 +80,13 @@ void report_result(const Input& in) {
 }
 
 void poisson_case(const char* name, const Input& (*input)(), int repeats) {
-  const Registrar registrar(Case{name, "points",
-                                 [input] {
-                                   result = reconstruct_poisson(input().points, input().normals,
-                                                                {}, quiet);
-                                   return double(input().points.size());
-                                 },
-                                 repeats, [input] { report_result(input()); }, nullptr,
-                                 [input] { input(); }});
+  const Registrar registrar(
+      Case{name, "points",
+           [input] {
+             result = reconstruct_poisson(input().points, input().normals, {}, quiet);
+             return double(input().points.size());
+           },
+           repeats, [input] { report_result(input()); }, nullptr, [input] { input(); }});
 }
 
 const bool registered = [] {
@@ -98,7 +97,8 @@ const bool registered = [] {
 
 const Registrar rbf({"recon.rbf_4_scans_40k", "points",
                      [] {
-                       result = reconstruct_rbf(four_scans().points, four_scans().normals, {}, quiet);
+                       result =
+                           reconstruct_rbf(four_scans().points, four_scans().normals, {}, quiet);
                        return double(four_scans().points.size());
                      },
                      1, [] { report_result(four_scans()); }, nullptr, [] { four_scans(); }});
@@ -108,8 +108,7 @@ const Registrar level_set({"recon.level_set_4_scans_40k", "points",
                                                             four_scans().normals, {}, quiet);
                              return double(four_scans().points.size());
                            },
-                           1, [] { report_result(four_scans()); }, nullptr,
-                           [] { four_scans(); }});
+                           1, [] { report_result(four_scans()); }, nullptr, [] { four_scans(); }});
 const Registrar rbf_vertices({"recon.rbf_model_vertices", "points",
                               [] {
                                 result = reconstruct_rbf(vertices().points, vertices().normals, {},

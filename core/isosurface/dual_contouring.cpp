@@ -1,9 +1,11 @@
 #include "core/isosurface/dual_contouring.h"
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 #include <unordered_map>
 
+#include "core/isosurface/cube_contours.h"
 #include "core/mesh/build.h"
 
 namespace polylab {
@@ -37,9 +39,19 @@ HalfedgeMesh dual_contouring(const ScalarGrid& grid, const DualContouringParams&
   auto cell_key = [&](int i, int j, int k) {
     return (uint64_t(k) * uint64_t(ny) + uint64_t(j)) * uint64_t(nx) + uint64_t(i);
   };
-  std::unordered_map<uint64_t, uint32_t> cell_vertex;
+  // The cube edge from corner c along an axis.
+  int edge_of[8][3];
+  for (int c = 0; c < 8; ++c)
+    for (int axis = 0; axis < 3; ++axis) {
+      edge_of[c][axis] = -1;
+      for (int e = 0; e < 12; ++e)
+        if (kCubeEdge[e][0] == c && kCubeEdge[e][1] == (c | (1 << axis))) edge_of[c][axis] = e;
+    }
+  // Per cell with a crossing, the vertex of each crossed cube edge: one vertex per connected
+  // piece of the cell's marching-cubes contour (Nielson 2004, "Dual marching cubes"), so two
+  // sheets passing through one cell get two vertices and the result stays a manifold.
+  std::unordered_map<uint64_t, std::array<uint32_t, 12>> cell_vertices;
   PolygonSoup soup;
-  // Cell vertices.
   for (int k = 0; k + 1 < nz; ++k) {
     progress.step(0.7 * k / (nz - 1), "placing cell vertices");
     for (int j = 0; j + 1 < ny; ++j)
@@ -47,39 +59,46 @@ HalfedgeMesh dual_contouring(const ScalarGrid& grid, const DualContouringParams&
         float v[8];
         int inside;
         if (!cell_corners(grid, i, j, k, iso, v, inside) || inside == 0 || inside == 255) continue;
-        Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-        Vec3 b = Vec3::Zero(), mass = Vec3::Zero();
-        int crossings = 0;
-        for (int c0 = 0; c0 < 8; ++c0)
-          for (int axis = 0; axis < 3; ++axis) {
-            const int c1 = c0 | (1 << axis);
-            if (c1 == c0 || ((inside >> c0) & 1) == ((inside >> c1) & 1)) continue;
+        for (float& c : v) c -= iso;
+        const CubeContour& contour = cube_contour(v, inside);
+        std::array<uint32_t, 12> ids;
+        ids.fill(UINT32_MAX);
+        int start = 0;
+        for (int l = 0; l < contour.loops; ++l) {
+          Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+          Vec3 b = Vec3::Zero(), mass = Vec3::Zero();
+          const int m = contour.loop_size[l];
+          for (int n = start; n < start + m; ++n) {
+            const int c0 = kCubeEdge[contour.edges[n]][0], c1 = kCubeEdge[contour.edges[n]][1];
             const Vec3 p0 = grid.node(i + (c0 & 1), j + ((c0 >> 1) & 1), k + ((c0 >> 2) & 1));
             const Vec3 p1 = grid.node(i + (c1 & 1), j + ((c1 >> 1) & 1), k + ((c1 >> 2) & 1));
-            const double t = double(iso - v[c0]) / double(v[c1] - v[c0]);
+            const double t = double(-v[c0]) / double(v[c1] - v[c0]);
             const Vec3 p = p0 + t * (p1 - p0);
-            const Vec3 n =
+            const Vec3 normal =
                 (1 - t) *
                     node_gradient(grid, i + (c0 & 1), j + ((c0 >> 1) & 1), k + ((c0 >> 2) & 1)) +
                 t * node_gradient(grid, i + (c1 & 1), j + ((c1 >> 1) & 1), k + ((c1 >> 2) & 1));
             mass += p;
-            ++crossings;
-            if (n.norm() > 0) {
-              const Vec3 u = n.normalized();
+            if (normal.norm() > 0) {
+              const Vec3 u = normal.normalized();
               A += u * u.transpose();
               b += u * u.dot(p);
             }
           }
-        mass /= crossings;
-        // Minimize |A x - b|^2 + r |x - mass|^2: the regularized QEF (the mass point wins where
-        // the planes do not pin the vertex down).
-        const double r = params.regularization * std::max(A.trace(), 1e-12);
-        Vec3 x = (A + r * Eigen::Matrix3d::Identity()).ldlt().solve(b + r * mass);
-        const Vec3 lo = grid.node(i, j, k), hi = grid.node(i + 1, j + 1, k + 1);
-        if (!x.allFinite() || (x.array() < lo.array()).any() || (x.array() > hi.array()).any())
-          x = mass;
-        cell_vertex.emplace(cell_key(i, j, k), uint32_t(soup.positions.size()));
-        soup.positions.push_back(x);
+          mass /= m;
+          // Minimize |A x - b|^2 + r |x - mass|^2: the regularized QEF (the mass point wins
+          // where the planes do not pin the vertex down).
+          const double r = params.regularization * std::max(A.trace(), 1e-12);
+          Vec3 x = (A + r * Eigen::Matrix3d::Identity()).ldlt().solve(b + r * mass);
+          const Vec3 lo = grid.node(i, j, k), hi = grid.node(i + 1, j + 1, k + 1);
+          if (!x.allFinite() || (x.array() < lo.array()).any() || (x.array() > hi.array()).any())
+            x = mass;
+          for (int n = start; n < start + m; ++n)
+            ids[contour.edges[n]] = uint32_t(soup.positions.size());
+          soup.positions.push_back(x);
+          start += m;
+        }
+        cell_vertices.emplace(cell_key(i, j, k), ids);
       }
   }
   // One quad per crossed edge, from the four cells around it, counter-clockwise seen from the
@@ -121,11 +140,15 @@ HalfedgeMesh dual_contouring(const ScalarGrid& grid, const DualContouringParams&
               complete = false;
               break;
             }
-            const auto it = cell_vertex.find(cell_key(cell[0], cell[1], cell[2]));
-            if (it == cell_vertex.end())
+            const auto it = cell_vertices.find(cell_key(cell[0], cell[1], cell[2]));
+            if (it == cell_vertices.end()) {
               complete = false;
-            else
-              q[n] = it->second;
+              break;
+            }
+            // The edge's lower end as a corner of that cell, and the cube edge from it.
+            const int corner = (i - cell[0]) | (j - cell[1]) << 1 | (k - cell[2]) << 2;
+            q[n] = it->second[size_t(edge_of[corner][axis])];
+            complete = q[n] != UINT32_MAX;
           }
           if (!complete) continue;
           if (!(v0 < iso)) std::swap(q[1], q[3]);  // inside at the far end: face the other way

@@ -1,4 +1,5 @@
 // Registration of recon.* and iso.* (OPERATIONS.md): meshes from point clouds and fields.
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
@@ -89,11 +90,18 @@ OrientedPoints oriented_points(const HalfedgeMesh& m, const ParamValues& p, OpCo
 // A closed surface has sum(a n) = 0 (the divergence theorem); one view of an object gives
 // about half its area: the ratio tells a single open scan from a closed cloud.
 void report_openness(const OrientedPoints& pts, OpContext& ctx, const char* remedy) {
-  const std::vector<double> area = sample_areas(pts.points);
+  // An even thinning to at most 20,000 points estimates the same sums.
+  const size_t stride = std::max<size_t>(1, pts.points.size() / 20000);
+  std::vector<Vec3> points, normals;
+  for (size_t i = 0; i < pts.points.size(); i += stride) {
+    points.push_back(pts.points[i]);
+    normals.push_back(pts.normals[i]);
+  }
+  const std::vector<double> area = sample_areas(points, ctx.progress);
   Vec3 sum = Vec3::Zero();
   double total = 0;
-  for (size_t i = 0; i < pts.points.size(); ++i) {
-    sum += area[i] * pts.normals[i];
+  for (size_t i = 0; i < points.size(); ++i) {
+    sum += area[i] * normals[i];
     total += area[i];
   }
   const double ratio = total > 0 ? sum.norm() / total : 0;

@@ -20,8 +20,8 @@ enum class NormalOrientation {
 };
 
 struct NormalParams {
-  int k = 12;          // neighbours for PCA and for the orientation graph
-  double radius = 0;   // > 0: PCA over the points within this radius instead of k
+  int k = 12;         // neighbours for PCA and for the orientation graph
+  double radius = 0;  // > 0: PCA over the points within this radius instead of k
   NormalOrientation orient = NormalOrientation::Mst;
   Vec3 viewpoint = Vec3::Zero();
 };

@@ -246,7 +246,7 @@ double evaluate(const PoissonOctree& tree, const std::vector<std::vector<double>
 
 }  // namespace
 
-std::vector<double> sample_areas(const std::vector<Vec3>& points, int k) {
+std::vector<double> sample_areas(const std::vector<Vec3>& points, Progress& progress, int k) {
   std::vector<double> area(points.size(), 0.0);
   if (points.size() < 2) return area;
   const PointKdTree tree(points);
@@ -254,6 +254,7 @@ std::vector<double> sample_areas(const std::vector<Vec3>& points, int k) {
   std::vector<uint32_t> index(kk);
   std::vector<double> d2(kk);
   for (size_t i = 0; i < points.size(); ++i) {
+    if ((i & 0xFFF) == 0) progress.step(double(i) / double(points.size()), "sample density");
     const size_t m = tree.knn(points[i], kk, index.data(), d2.data());
     area[i] = M_PI * d2[m - 1] / double(m - 1);  // m - 1 neighbours besides the point itself
   }
@@ -304,7 +305,7 @@ HalfedgeMesh reconstruct_poisson(const std::vector<Vec3>& points, const std::vec
   // two depths, its weight is shared by both, so the field has no seams between depths).
   stage(0.0, 0.05);
   progress.step(0, "sample density");
-  std::vector<double> area = sample_areas(points);
+  std::vector<double> area = sample_areas(points, progress);
   for (double& a : area) a /= size * size;
   std::vector<Vec3> normal(points.size());
   double volume_sign = 0;
@@ -373,6 +374,9 @@ HalfedgeMesh reconstruct_poisson(const std::vector<Vec3>& points, const std::vec
     std::vector<double> cluster_area(layer.size(), 0.0);
     std::vector<Vec3> cluster_centre(layer.size(), Vec3::Zero());
     for (size_t s = 0; s < samples.size(); ++s) {
+      if ((s & 0x3FFF) == 0)
+        progress.step((d - 1 + double(s) / double(samples.size())) / depth,
+                      "splatting the normals");
       if (samples[s].max_depth < d) continue;
       const uint32_t n = sample_node[size_t(d)][s];
       cluster_area[n] += area[s];
@@ -511,6 +515,7 @@ HalfedgeMesh reconstruct_poisson(const std::vector<Vec3>& points, const std::vec
   progress.step(0, "extraction");
   double value_sum = 0, area_sum = 0;
   for (size_t s = 0; s < samples.size(); ++s) {
+    if ((s & 0x3FFF) == 0) progress.step(0.2 * double(s) / double(samples.size()), "extraction");
     value_sum += area[s] * evaluate(tree, solution, unit[s]);
     area_sum += area[s];
   }

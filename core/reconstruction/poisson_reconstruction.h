@@ -64,6 +64,6 @@ HalfedgeMesh reconstruct_poisson(const std::vector<Vec3>& points, const std::vec
 /// Each point's share of the surface area: pi r^2 / k with r the distance to its k-th nearest
 /// neighbour, capped at 8 times the median so that stray points do not weigh as a patch.
 /// The density of a point is the inverse. O(n k log n).
-std::vector<double> sample_areas(const std::vector<Vec3>& points, int k = 8);
+std::vector<double> sample_areas(const std::vector<Vec3>& points, Progress& progress, int k = 8);
 
 }  // namespace polylab

@@ -245,6 +245,84 @@ describe('point clouds', () => {
   });
 });
 
+describe('reconstruction from a scan', () => {
+  // A simulated single-view range scan, as a scanner's PLY: positions only, no normals.
+  async function scanPly(sample: string): Promise<Buffer> {
+    const { Polylab } = await import('../../web/src/api/node');
+    const scan = await Polylab.load(`sample:${sample}`);
+    const bytes = await scan.export('ply');
+    await scan.dispose();
+    return Buffer.from(bytes);
+  }
+
+  // Every progress text the page shows while `action` runs, and the page's own responsiveness
+  // figures.
+  async function watchProgress(page: Page): Promise<void> {
+    await page.evaluate(() => {
+      const seen: string[] = [];
+      (window as unknown as { progressSeen: string[] }).progressSeen = seen;
+      new MutationObserver(() => seen.push(document.getElementById('progress-text')!.textContent ?? '')).observe(
+        document.getElementById('progress-text')!, { childList: true, characterData: true, subtree: true });
+    });
+  }
+
+  it('turns a dropped scan into a closed mesh in one operation, showing each stage', async () => {
+    const page = await openPage(inject('baseUrl'));
+    await page.locator('[data-testid="file-input"]').setInputFiles({ name: 'torus-scan.ply', mimeType: 'application/octet-stream', buffer: await scanPly('scan-torus') });
+    await page.waitForFunction(() => window.polylabApp.current?.name === 'torus-scan.ply');
+    const points = await stat(page, 'vertices');
+    expect(await stat(page, 'faces')).toBe('0');
+    await watchProgress(page);
+    await runFromPanel(page, 'recon.poisson');
+    expect(await stat(page, 'components')).toBe('1');
+    expect(await stat(page, 'boundary-loops')).toBe('0');
+    expect(await stat(page, 'genus')).toBe('1');
+    const figure = (name: string) => page.locator(`[data-testid="figures"] [data-figure="${name}"]`).textContent();
+    expect(await figure('normals_estimated')).toBe('true');
+    expect(await figure('open_scan')).toBe('true');
+    expect(await figure('advice')).toContain('density_trim');
+    const seen: string[] = await page.evaluate(() => (window as unknown as { progressSeen: string[] }).progressSeen);
+    for (const stage of ['orienting', 'octree', 'splatting the normals', 'divergence', 'solving depth 8 of 8', 'extraction'])
+      expect(seen.some((t) => t.includes(stage)), `${stage} in ${seen.join(' | ')}`).toBe(true);
+    // The progress never stalls long, so a cancel is seen soon in every stage.
+    expect(await page.evaluate(() => window.polylabApp.metrics.maxProgressGapMs)).toBeLessThan(600);
+    // Undo gives the points back.
+    await page.click('[data-testid="undo"]');
+    await expect.poll(() => stat(page, 'vertices')).toBe(points);
+    await page.close();
+  });
+
+  it('cancels in every stage of the reconstruction and keeps the scan', async () => {
+    const page = await openPage(inject('baseUrl'));
+    await page.locator('[data-testid="file-input"]').setInputFiles({ name: 'bunny-scan.ply', mimeType: 'application/octet-stream', buffer: await scanPly('scan-bunny') });
+    await page.waitForFunction(() => window.polylabApp.current?.name === 'bunny-scan.ply');
+    const points = await stat(page, 'vertices');
+    await page.selectOption('[data-testid="op-select"]', 'recon.poisson');
+    await page.locator('[data-testid="param-depth"]').fill('9');
+    for (const stage of ['orienting', 'octree', 'splatting', 'divergence', 'solving depth 8', 'solving depth 9', 'extraction']) {
+      // Cancel as soon as the page shows the stage (an observer, not a poll, so short stages
+      // are caught too).
+      await page.evaluate((wanted) => {
+        const text = document.getElementById('progress-text')!;
+        const observer = new MutationObserver(() => {
+          if ((text.textContent ?? '').includes(wanted)) {
+            observer.disconnect();
+            (document.querySelector('[data-testid="cancel"]') as HTMLButtonElement).click();
+          }
+        });
+        observer.observe(text, { childList: true, characterData: true, subtree: true });
+      }, stage);
+      await page.click('[data-testid="op-run"]');
+      await expect.poll(() => page.locator('[data-testid="progress"]').isVisible(), { timeout: 30_000 }).toBe(false);
+      expect(await page.locator('[data-testid="error"]').textContent(), stage).toMatch(/Cancelled; the model is unchanged/);
+      expect(await stat(page, 'vertices')).toBe(points);
+      expect(await stat(page, 'faces')).toBe('0');
+      expect(await page.locator('[data-testid="history"] li').count()).toBe(1);
+    }
+    await page.close();
+  });
+});
+
 describe('registration', () => {
   it('moves the bunny by clicked-style pairs, brings it back by ICP, plots the RMS and colours the residual', async () => {
     const page = await openPage(inject('baseUrl'));

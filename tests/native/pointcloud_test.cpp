@@ -40,7 +40,8 @@ Vec3 torus_normal(const Vec3& p) {
 }
 
 // Mean angle (degrees) between estimated and true normals, and how many point inward.
-std::pair<double, size_t> compare_normals(const HalfedgeMesh& cloud, const std::vector<Vec3>& normals,
+std::pair<double, size_t> compare_normals(const HalfedgeMesh& cloud,
+                                          const std::vector<Vec3>& normals,
                                           const std::function<Vec3(const Vec3&)>& truth) {
   double sum = 0;
   size_t inward = 0;
@@ -66,7 +67,8 @@ TEST(PointKdTree, AgreesWithBruteForce) {
     for (size_t i = 0; i < 8; ++i) EXPECT_EQ(knn[i], all[i].second);
     std::vector<uint32_t> within;
     tree.radius(q, 0.1, within);
-    const size_t expected = size_t(std::count_if(all.begin(), all.end(), [](const auto& a) { return a.first <= 0.01; }));
+    const size_t expected = size_t(
+        std::count_if(all.begin(), all.end(), [](const auto& a) { return a.first <= 0.01; }));
     EXPECT_EQ(within.size(), expected);
   }
   const std::vector<uint32_t> self = self_knn(tree, 4);
@@ -100,7 +102,8 @@ TEST(Normals, PcaWithMstOrientationMatchesTheSurface) {
     toward_centre.orient = NormalOrientation::Viewpoint;
     toward_centre.viewpoint = Vec3::Zero();
     if (std::string(c.name) == "sphere") {
-      const auto [angle, in] = compare_normals(cloud, estimate_normals(cloud, toward_centre, progress), c.truth);
+      const auto [angle, in] =
+          compare_normals(cloud, estimate_normals(cloud, toward_centre, progress), c.truth);
       EXPECT_EQ(in, cloud.n_vertices()) << "all toward the centre";
       EXPECT_LT(angle, 5.0);
     }
@@ -131,8 +134,9 @@ TEST(Normals, DegenerateNeighbourhoodsAndTinyCloudsAreRefused) {
   const std::vector<Vec3> same(40, Vec3(1, 2, 3));
   EXPECT_NE(error_of([&] { estimate_normals(cloud_of(same), {}, progress); }).find("duplicate"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { estimate_normals(cloud_of({Vec3(0, 0, 0), Vec3(1, 0, 0)}), {}, progress); })
-                .find("at least 3 points"),
+  EXPECT_NE(error_of([&] {
+              estimate_normals(cloud_of({Vec3(0, 0, 0), Vec3(1, 0, 0)}), {}, progress);
+            }).find("at least 3 points"),
             std::string::npos);
 }
 
@@ -154,7 +158,8 @@ TEST(Downsample, OnePointPerOccupiedVoxel) {
   for (VertexId v : out.vertices()) {
     const Vec3 p = out.position(v);
     EXPECT_NEAR(p.x() - std::floor(p.x()), 0.5, 1e-12);
-    EXPECT_NEAR(std::abs(normal[v].z()), 1.0, 1e-12) << "opposite normals in a cell are aligned first";
+    EXPECT_NEAR(std::abs(normal[v].z()), 1.0, 1e-12)
+        << "opposite normals in a cell are aligned first";
   }
   EXPECT_EQ(voxel_downsample(cloud, {2.0}).n_vertices(), 125u);
 }
@@ -165,7 +170,8 @@ TEST(Outliers, StatisticalAndRadiusRemovalFindScatteredPoints) {
   HalfedgeMesh cloud = sample_surface(make_icosphere(1.0, 4), sample);
   Random rng(5);
   for (int i = 0; i < 100; ++i)  // scattered points between radius 1.3 and 3
-    cloud.new_vertex(Vec3(rng.normal(), rng.normal(), rng.normal()).normalized() * rng.uniform(1.3, 3));
+    cloud.new_vertex(Vec3(rng.normal(), rng.normal(), rng.normal()).normalized() *
+                     rng.uniform(1.3, 3));
   Progress progress;
   for (OutlierMethod method : {OutlierMethod::Statistical, OutlierMethod::Radius}) {
     OutlierParams params;
@@ -174,8 +180,10 @@ TEST(Outliers, StatisticalAndRadiusRemovalFindScatteredPoints) {
     const std::vector<char> keep = find_inliers(cloud, params, progress);
     size_t lost_inliers = 0, kept_outliers = 0;
     for (VertexId v : cloud.vertices()) {
-      if (v.idx() < 10000) lost_inliers += !keep[v.idx()];
-      else kept_outliers += keep[v.idx()];
+      if (v.idx() < 10000)
+        lost_inliers += !keep[v.idx()];
+      else
+        kept_outliers += keep[v.idx()];
     }
     EXPECT_LE(kept_outliers, 5u) << int(method);
     EXPECT_LT(lost_inliers, 100u) << int(method);
@@ -219,15 +227,17 @@ TEST(PointOperations, RunOnCloudsAndRefuseMeshesOrBadParameters) {
   Model cloud{make_sample("points-sphere"), {}};
   Progress progress;
   const Operation& normals = registry().get("points.normals");
-  const OpResult r = run_operation(cloud, normals, normals.parse(nlohmann::json::object()), progress);
+  const OpResult r =
+      run_operation(cloud, normals, normals.parse(nlohmann::json::object()), progress);
   EXPECT_EQ(r.figures["points"], 20000);
   EXPECT_TRUE(cloud.mesh.has_vertex_property("v:normal"));
   const Operation& down = registry().get("points.downsample");
   run_operation(cloud, down, down.parse(nlohmann::json{{"voxel_ratio", 0.05}}), progress);
   EXPECT_LT(cloud.mesh.n_vertices(), 5000u);
   Model mesh{make_icosphere(1.0, 3), {}};
-  EXPECT_NE(error_of([&] { run_operation(mesh, down, down.parse(nlohmann::json::object()), progress); })
-                .find("point cloud"),
+  EXPECT_NE(error_of([&] {
+              run_operation(mesh, down, down.parse(nlohmann::json::object()), progress);
+            }).find("point cloud"),
             std::string::npos);
   const Operation& sample = registry().get("points.sample");
   run_operation(mesh, sample, sample.parse(nlohmann::json{{"count", 500}}), progress);
@@ -235,7 +245,8 @@ TEST(PointOperations, RunOnCloudsAndRefuseMeshesOrBadParameters) {
   EXPECT_EQ(mesh.mesh.n_faces(), 0u);
   const Operation& outliers = registry().get("points.remove_outliers");
   Model tiny{cloud_of({Vec3(0, 0, 0)}), {}};
-  EXPECT_NE(error_of([&] { run_operation(tiny, outliers, outliers.parse(nlohmann::json::object()), progress); })
-                .find("at least 2 points"),
+  EXPECT_NE(error_of([&] {
+              run_operation(tiny, outliers, outliers.parse(nlohmann::json::object()), progress);
+            }).find("at least 2 points"),
             std::string::npos);
 }

@@ -122,6 +122,27 @@ TEST(MarchingCubes, SaddleFacesNeverCrack) {
   expect_closed_manifold(mesh, "random field");
 }
 
+TEST(DualContouring, TwoSheetsInOneCellStayApart) {
+  // A spherical shell little more than a cell thick: its inner and outer sheets cross the same
+  // cells.
+  // One vertex per cell would pinch them together; one per piece of the cell's contour keeps
+  // two closed spheres.
+  BoundingBox box;
+  box.min = -Vec3::Ones();
+  box.max = Vec3::Ones();
+  ScalarGrid grid = grid_over(box, 40, 1);
+  const double half_thickness = 0.6 * grid.cell;
+  Progress progress;
+  sample_field(
+      grid, [&](const Vec3& x) { return std::abs(x.norm() - 0.7) - half_thickness; }, progress);
+  DualContouringReport report;
+  const HalfedgeMesh mesh = dual_contouring(grid, {}, progress, &report);
+  EXPECT_EQ(report.non_manifold_repairs, 0u);
+  expect_closed_manifold(mesh, "thin shell");
+  EXPECT_EQ(connected_components(mesh).count, 2u);
+  EXPECT_EQ(euler_characteristic(mesh), 4);
+}
+
 TEST(DualContouring, KeepsTheCornersOfACube) {
   // The max-norm cube |p|_inf = 0.6: marching cubes bevels its corners, dual contouring keeps
   // them.
