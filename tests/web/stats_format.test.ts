@@ -23,6 +23,7 @@ const base: MeshStats = {
   fields: [],
   vector_fields: [],
   repairs: { non_manifold_edges: 0, inconsistent_edges: 0, non_manifold_vertices: 0, added_vertices: 0, degenerate_faces: 0 },
+  warnings: [],
 };
 
 describe('statistics panel text', () => {
@@ -32,6 +33,11 @@ describe('statistics panel text', () => {
     expect(t.fields['stats-genus']).toBe('0');
     expect(t.fields['stats-bbox']).toBe('2 × 4 × 6');
     expect(t.note).toMatch(/Closed; volume 3.5/);
+  });
+
+  it('shows what the reader skipped or could not read', () => {
+    const cut = formatStats({ ...base, point_cloud: true, faces: 0, warnings: ['OBJ: the file ends inside its vertex block (line 12); loaded 10 vertices as a point cloud'] });
+    expect(cut.note).toMatch(/Warning: OBJ: the file ends inside its vertex block \(line 12\); loaded 10 vertices as a point cloud\./);
   });
 
   it('says what was repaired and hides mesh-only fields for point clouds', () => {
