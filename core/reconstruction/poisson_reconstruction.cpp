@@ -250,13 +250,14 @@ std::vector<double> sample_areas(const std::vector<Vec3>& points, Progress& prog
   std::vector<double> area(points.size(), 0.0);
   if (points.size() < 2) return area;
   const PointKdTree tree(points);
-  const size_t kk = std::min(points.size(), size_t(std::max(2, k + 1)));
-  std::vector<uint32_t> index(kk);
-  std::vector<double> d2(kk);
+  // The k nearest of every point, queried in the tree's order (coherent memory).
+  const size_t kk = std::min(points.size() - 1, size_t(std::max(1, k)));
+  const std::vector<uint32_t> neighbours = self_knn(tree, kk, &progress);
   for (size_t i = 0; i < points.size(); ++i) {
-    if ((i & 0xFFF) == 0) progress.step(double(i) / double(points.size()), "sample density");
-    const size_t m = tree.knn(points[i], kk, index.data(), d2.data());
-    area[i] = M_PI * d2[m - 1] / double(m - 1);  // m - 1 neighbours besides the point itself
+    double farthest = 0;  // the k-th nearest (self_knn pads short lists with the last one)
+    for (size_t j = 0; j < kk; ++j)
+      farthest = std::max(farthest, (points[neighbours[i * kk + j]] - points[i]).squaredNorm());
+    area[i] = M_PI * farthest / double(kk);
   }
   std::vector<double> sorted = area;
   std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
