@@ -151,6 +151,24 @@ void finish_surface(Model& m, HalfedgeMesh mesh, const ParamValues& p, OpContext
   adopt_surface(m, std::move(mesh), ctx, empty_message);
 }
 
+const char* kCropAdvice = "set crop_to_points=true for an open surface that stays within it";
+
+// The stages every reconstruction from points shares: its points (with the openness report
+// and `remedy` for a single scan, unless the user already trims) in the first 10% of the bar,
+// the method in the next 88%, then crop, clean and adopt its surface.
+template <class Method>
+void reconstruct_from_points(Model& m, const ParamValues& p, OpContext& ctx, const char* what,
+                             bool trims, const char* remedy, const char* empty_message,
+                             Method&& method) {
+  ctx.progress.set_range(0, 0.1);
+  const OrientedPoints pts = oriented_points(m.mesh, p, ctx, what);
+  report_openness(pts, ctx, trims || p.boolean("crop_to_points") ? nullptr : remedy);
+  ctx.progress.set_range(0.1, 0.98);
+  HalfedgeMesh mesh = method(pts);
+  ctx.progress.set_range(0.98, 1);
+  finish_surface(m, std::move(mesh), p, ctx, pts.points, empty_message);
+}
+
 ParamSpec resolution_param(int def) {
   return ParamSpec::integer("resolution", def, 8, 512, "Grid cells along the longest side",
                             "cells");
@@ -163,8 +181,6 @@ ParamSpec field_param() {
                            "points: signed distance to the model's oriented points; or an "
                            "analytic shape (replaces the model)");
 }
-
-const char* kCropAdvice = "set crop_to_points=true for an open surface that stays within it";
 
 // The grid of the chosen field: the points' signed distance, closed where the points leave
 // it unknown, or an analytic field.
@@ -179,7 +195,7 @@ ScalarGrid field_grid(Model& m, const ParamValues& p, OpContext& ctx, OrientedPo
   }
   ctx.progress.set_range(0, 0.2);
   *pts = oriented_points(m.mesh, p, ctx, "the points' distance field");
-  report_openness(*pts, ctx, kCropAdvice);
+  report_openness(*pts, ctx, p.boolean("crop_to_points") ? nullptr : kCropAdvice);
   ctx.progress.set_range(0.2, 0.9);
   ScalarGrid grid = closed_signed_distance(pts->points, pts->normals, resolution, 3, ctx.progress);
   ctx.progress.set_range(0.9, 1);
@@ -206,25 +222,19 @@ void register_reconstruction_operations(Registry& r) {
                                 "quantile of the points' own (0: keep it closed)")},
              true),
          [](Model& m, const ParamValues& p, OpContext& ctx) {
-           ctx.progress.set_range(0, 0.1);
-           const OrientedPoints pts = oriented_points(m.mesh, p, ctx, "Poisson reconstruction");
            PoissonParams params;
            params.depth = int(p.integer("depth"));
            params.point_weight = p.number("point_weight");
            params.samples_per_node = p.number("samples_per_node");
            params.density_trim = p.number("density_trim");
-           report_openness(pts, ctx,
-                           params.density_trim > 0 || p.boolean("crop_to_points")
-                               ? nullptr
-                               : "set density_trim (0.05, say) for an open surface that stays "
-                                 "within the scan");
            PoissonReport report;
-           ctx.progress.set_range(0.1, 0.98);
-           HalfedgeMesh mesh =
-               reconstruct_poisson(pts.points, pts.normals, params, ctx.progress, &report);
-           ctx.progress.set_range(0.98, 1);
-           finish_surface(m, std::move(mesh), p, ctx, pts.points,
-                          "the Poisson indicator has no level set: no surface was found");
+           reconstruct_from_points(
+               m, p, ctx, "Poisson reconstruction", params.density_trim > 0,
+               "set density_trim (0.05, say) for an open surface that stays within the scan",
+               "the Poisson indicator has no level set: no surface was found",
+               [&](const OrientedPoints& pts) {
+                 return reconstruct_poisson(pts.points, pts.normals, params, ctx.progress, &report);
+               });
            ctx.figures["octree_nodes"] = report.active_nodes;
            ctx.figures["octree_leaves"] = report.leaves;
            ctx.figures["mean_splat_depth"] = report.mean_splat_depth;
@@ -254,22 +264,19 @@ void register_reconstruction_operations(Registry& r) {
                                  "Centre budget (the dense solve grows as its cube)")},
              true),
          [](Model& m, const ParamValues& p, OpContext& ctx) {
-           ctx.progress.set_range(0, 0.1);
-           const OrientedPoints pts = oriented_points(m.mesh, p, ctx, "RBF reconstruction");
-           report_openness(pts, ctx, p.boolean("crop_to_points") ? nullptr : kCropAdvice);
-           const double diagonal = BoundingBox::of(pts.points).diagonal();
            RbfParams params;
            params.kernel = p.text("kernel") == "linear" ? RbfKernel::Linear : RbfKernel::Cubic;
-           params.tolerance = p.number("tolerance_ratio") * diagonal;
            params.resolution = int(p.integer("resolution"));
            params.max_centres = int(p.integer("max_centres"));
            RbfReport report;
-           ctx.progress.set_range(0.1, 0.98);
-           HalfedgeMesh mesh =
-               reconstruct_rbf(pts.points, pts.normals, params, ctx.progress, &report);
-           ctx.progress.set_range(0.98, 1);
-           finish_surface(m, std::move(mesh), p, ctx, pts.points,
-                          "the RBF has no zero set near the points");
+           double diagonal = 0;
+           reconstruct_from_points(
+               m, p, ctx, "RBF reconstruction", false, kCropAdvice,
+               "the RBF has no zero set near the points", [&](const OrientedPoints& pts) {
+                 diagonal = BoundingBox::of(pts.points).diagonal();
+                 params.tolerance = p.number("tolerance_ratio") * diagonal;
+                 return reconstruct_rbf(pts.points, pts.normals, params, ctx.progress, &report);
+               });
            ctx.figures["centres"] = report.centres;
            ctx.figures["constraints"] = report.constraints;
            ctx.figures["fits"] = report.fits;
@@ -288,20 +295,17 @@ void register_reconstruction_operations(Registry& r) {
                                 "Curvature weight in cells: more fills gaps and smooths", "cells")},
              true),
          [](Model& m, const ParamValues& p, OpContext& ctx) {
-           ctx.progress.set_range(0, 0.1);
-           const OrientedPoints pts = oriented_points(m.mesh, p, ctx, "level-set reconstruction");
-           report_openness(pts, ctx, p.boolean("crop_to_points") ? nullptr : kCropAdvice);
            LevelSetParams params;
            params.resolution = int(p.integer("resolution"));
            params.iterations = int(p.integer("iterations"));
            params.smoothness = p.number("smoothness");
            LevelSetReport report;
-           ctx.progress.set_range(0.1, 0.98);
-           HalfedgeMesh mesh =
-               reconstruct_level_set(pts.points, pts.normals, params, ctx.progress, &report);
-           ctx.progress.set_range(0.98, 1);
-           finish_surface(m, std::move(mesh), p, ctx, pts.points,
-                          "the level set has no zero set: no surface is left");
+           reconstruct_from_points(m, p, ctx, "level-set reconstruction", false, kCropAdvice,
+                                   "the level set has no zero set: no surface is left",
+                                   [&](const OrientedPoints& pts) {
+                                     return reconstruct_level_set(pts.points, pts.normals, params,
+                                                                  ctx.progress, &report);
+                                   });
            ctx.figures["cell"] = report.cell;
            ctx.figures["band_nodes"] = report.band_nodes;
          }});

@@ -668,3 +668,28 @@ TEST(Io, FilesThatEndEarlyKeepWhatTheyHoldAndSaySo) {
         << w;
   }
 }
+
+TEST(Io, CutOrCorruptedTriangleStripsNeverCrash) {
+  // Every prefix and random corruption of strip files: each read succeeds with a valid mesh
+  // (a file that ends early keeps what it holds) or throws polylab::Error.
+  Random rng(9);
+  size_t loaded = 0;
+  for (bool binary : {false, true}) {
+    const std::string ply = strips_ply(9, 7, grid_strips(9, 7, true), binary, "uint");
+    auto attempt = [&](const std::string& bytes) {
+      try {
+        const BuildResult r = read_mesh(bytes_of(bytes), "strips.ply");
+        EXPECT_TRUE(check_validity(r.mesh).ok());
+        ++loaded;
+      } catch (const Error&) {
+      }
+    };
+    for (size_t len = 0; len < ply.size(); len += 3) attempt(ply.substr(0, len));
+    for (int trial = 0; trial < 200; ++trial) {
+      std::string bad = ply;
+      for (int k = 0; k < 4; ++k) bad[rng.below(bad.size())] = char(rng.below(256));
+      attempt(bad);
+    }
+  }
+  EXPECT_GT(loaded, 100u);
+}
