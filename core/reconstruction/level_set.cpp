@@ -76,10 +76,13 @@ HalfedgeMesh reconstruct_level_set(const std::vector<Vec3>& points,
   // The data: the signed distance to the points' tangent planes where the band knows it.
   const int nx = phi.nx, ny = phi.ny, nz = phi.nz;
   const size_t sy = size_t(nx), sz = size_t(nx) * size_t(ny);
-  reinitialize(phi, band);
   const double lambda = params.smoothness * h;
   const double weight = params.data_weight / h;  // time is measured in lengths, as for kappa
+  // Updates reach 3 cells from the surface; distances are kept one cell beyond (within the
+  // band: the closed field's far nodes hold +-band, and only their sign matters).
   const float active_band = float(std::min(double(band), 3 * h));
+  const float kept_band = std::min(band, active_band + float(h));
+  reinitialize(phi, kept_band);
   std::vector<float> next = phi.values;
   // The narrow band of updated nodes; the surface moves less than a cell between
   // reinitializations, so the band is found again only after each.
@@ -130,7 +133,7 @@ HalfedgeMesh reconstruct_level_set(const std::vector<Vec3>& points,
     }
     for (size_t n : active) phi.values[n] = next[n];
     if ((it + 1) % std::max(1, params.reinitialize_every) == 0 || it + 1 == params.iterations) {
-      reinitialize(phi, band);
+      reinitialize(phi, kept_band);
       next = phi.values;
       find_band();
     }

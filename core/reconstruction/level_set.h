@@ -25,7 +25,7 @@ struct LevelSetParams {
   int iterations = 40;       // evolution steps
   double smoothness = 0.25;  // curvature weight, in cells: larger fills gaps and smooths more
   double data_weight = 1;    // pull toward the points' signed distance (relative to the tension)
-  int reinitialize_every = 5;
+  int reinitialize_every = 10;
 };
 
 struct LevelSetReport {

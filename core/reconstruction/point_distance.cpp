@@ -12,7 +12,7 @@
 namespace polylab {
 
 double distance_band(double spacing, double cell) {
-  return std::max(3 * cell, 4 * spacing);
+  return std::max(3 * cell, std::min(4 * spacing, 6 * cell));
 }
 
 std::vector<char> nodes_near_points(const std::vector<Vec3>& points, const ScalarGrid& grid,
@@ -176,9 +176,14 @@ HalfedgeMesh closing_surface(const std::vector<Vec3>& points, const std::vector<
 
 ScalarGrid closing_grid(const std::vector<Vec3>& points, const HalfedgeMesh& closing,
                         int resolution, int margin) {
-  BoundingBox cover = BoundingBox::of(points);
+  const BoundingBox box = BoundingBox::of(points);
+  BoundingBox cover = box;
   cover.add(bounding_box(closing));
-  return grid_over(BoundingBox::of(points), resolution, margin, cover);
+  // At least the band around the points, so that the method's own values never reach the
+  // grid's border (where a surface would end open).
+  const double cell = (box.max - box.min).maxCoeff() / resolution;
+  const double band = distance_band(mean_point_spacing(points), cell);
+  return grid_over(box, resolution, std::max(margin, int(std::ceil(band / cell)) + 1), cover);
 }
 
 void close_with_surface(ScalarGrid& grid, const HalfedgeMesh& closing,

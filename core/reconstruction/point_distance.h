@@ -36,9 +36,10 @@ struct Classification {
 Classification classify_unknown_nodes(ScalarGrid& grid, float value);
 
 /// The width of the band around the points where their distance is computed: 3 cells, or
-/// 4 point spacings where the samples are sparser, so that the band has no holes between
-/// randomly spread samples.
-/// `spacing` is the points' mean_point_spacing().
+/// 4 point spacings where the samples are sparser (so that the band has few holes between
+/// randomly spread samples), but no more than 6 cells: where sparse samples leave gaps, the
+/// closing surface fills them (close_with_surface), and a wider band would only extrapolate
+/// tangent planes farther. `spacing` is the points' mean_point_spacing().
 double distance_band(double spacing, double cell);
 
 /// Marks the nodes within `band` of any point (index per node, 1 = near), and possibly some
@@ -60,8 +61,8 @@ HalfedgeMesh closing_surface(const std::vector<Vec3>& points, const std::vector<
                              int resolution, Progress& progress);
 
 /// The grid for such a field: `resolution` cells along the points' longest side, `margin` more
-/// around, and as many as it takes to cover the closing surface too (the far side of a scan
-/// reaches beyond the points).
+/// around (at least the band's width), and as many as it takes to cover the closing surface
+/// too (the far side of a scan reaches beyond the points).
 ScalarGrid closing_grid(const std::vector<Vec3>& points, const HalfedgeMesh& closing,
                         int resolution, int margin);
 

@@ -583,6 +583,10 @@ export class App {
         const o = value as Record<string, unknown>;
         dd.textContent = 'min' in o ? `${formatNumber(Number(o.min))} … ${formatNumber(Number(o.max))} (median ${formatNumber(Number(o.median))})` : JSON.stringify(o);
       } else dd.textContent = String(value);
+      // Sentences (advice, warnings) read across the panel, under their name.
+      const long = typeof value === 'string' && value.length > 24;
+      dt.classList.toggle('wide', long);
+      dd.classList.toggle('wide', long);
       list.append(dt, dd);
     }
     // An alignment is offered to keep or to throw away (the latter is an undo).
