@@ -23,7 +23,8 @@ struct Case {
   /// Run before each repetition, untimed: prepares the input (a fresh copy to modify).
   std::function<void()> setup = nullptr;
   /// Run once before anything is timed: builds the inputs. Cases that have it also report a
-  /// cold time (the first run in a fresh process, as a user meets it) with --cold.
+  /// cold time (the first run in a fresh process, as a user meets it) with --cold; so do cases
+  /// with a setup (which then builds the inputs).
   std::function<void()> prepare = nullptr;
 };
 
@@ -31,6 +32,11 @@ std::vector<Case>& registry();
 
 struct Registrar {
   explicit Registrar(Case c) { registry().push_back(std::move(c)); }
+  /// With the inputs `prepare` builds (so that the case also reports a cold time).
+  Registrar(Case c, std::function<void()> prepare) {
+    c.prepare = std::move(prepare);
+    registry().push_back(std::move(c));
+  }
 };
 
 /// Milliseconds since an arbitrary start.

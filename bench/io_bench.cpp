@@ -38,16 +38,21 @@ double parse_and_build(const std::vector<uint8_t>& bytes, FileFormat format) {
 }
 
 const Registrar ply({"io.read_ply_binary_1M", "triangles",
-                     [] { return parse_and_build(ply_bytes(), FileFormat::Ply); }});
+                     [] { return parse_and_build(ply_bytes(), FileFormat::Ply); }},
+                    [] { ply_bytes(); });
 const Registrar obj({"io.read_obj_1M", "triangles",
-                     [] { return parse_and_build(obj_bytes(), FileFormat::Obj); }});
+                     [] { return parse_and_build(obj_bytes(), FileFormat::Obj); }},
+                    [] { obj_bytes(); });
 const Registrar build({"mesh.build_halfedge_1M", "triangles",
-                       [] { return double(build_mesh(million_triangles()).mesh.n_faces()); }});
-const Registrar write({"io.write_ply_binary_1M", "triangles", [] {
+                       [] { return double(build_mesh(million_triangles()).mesh.n_faces()); }},
+                      [] { million_triangles(); });
+const Registrar write({"io.write_ply_binary_1M", "triangles",
+                       [] {
                          return double(write_ply(million_triangles(), true).size() > 0
                                            ? million_triangles().num_faces()
                                            : 0);
-                       }});
+                       }},
+                      [] { million_triangles(); });
 
 }  // namespace
 
@@ -68,8 +73,10 @@ const HalfedgeMesh& million_mesh() {
   return mesh;
 }
 const Registrar stats({"mesh.stats_1M", "triangles",
-                       [] { return double(compute_stats(million_mesh()).faces); }});
+                       [] { return double(compute_stats(million_mesh()).faces); }},
+                      [] { million_mesh(); });
 const Registrar normals({"mesh.vertex_normals_1M", "triangles",
-                         [] { return double(vertex_normals(million_mesh()).size() * 2); }});
+                         [] { return double(vertex_normals(million_mesh()).size() * 2); }},
+                        [] { million_mesh(); });
 }  // namespace
 }  // namespace polylab::bench

@@ -29,8 +29,8 @@ int main(int argc, char** argv) {
   if (argc == 3 && std::strcmp(argv[1], "--write") == 0) return write_inputs(argv[2]);
   if (argc == 3 && std::strcmp(argv[1], "--cold") == 0) {
     for (const Case& c : registry()) {
-      if (c.name != argv[2] || !c.prepare) continue;
-      c.prepare();
+      if (c.name != argv[2] || !(c.prepare || c.setup)) continue;
+      if (c.prepare) c.prepare();
       if (c.setup) c.setup();
       const double t0 = now_ms();
       c.run();
@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
         "{\"case\":\"%s\",\"ms\":%.3f,\"min_ms\":%.3f,\"items\":%.0f,\"unit\":\"%s\",\"cold\":%s,"
         "\"figures\":{",
         c.name.c_str(), times[times.size() / 2], times.front(), items, c.items_unit.c_str(),
-        c.prepare ? "true" : "false");
+        c.prepare || c.setup ? "true" : "false");
     bool first = true;
     for (const auto& [k, v] : figures) {
       std::printf("%s\"%s\":%.9g", first ? "" : ",", k.c_str(), v);

@@ -44,12 +44,16 @@ void report_distortion() {
 }
 
 Case flattening(const char* name, std::function<std::vector<Vec2>()> flatten) {
-  return {name, "triangles",
+  return {name,
+          "triangles",
           [flatten] {
             result = flatten();
             return double(disc().n_faces());
           },
-          3, report_distortion};
+          3,
+          report_distortion,
+          nullptr,
+          [] { disc(); }};
 }
 
 const Registrar tutte(flattening("param.tutte_100k", [] {

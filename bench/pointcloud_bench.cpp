@@ -42,14 +42,16 @@ const Registrar knn({"spatial.knn8_1M_random_order", "queries",
                        }
                        return sum > 0 ? double(million_points().size()) : 0.0;
                      },
-                     3});
+                     3},
+                    [] { million_points(); });
 const Registrar self_knn_case({"spatial.self_knn8_1M", "queries",
                                [] {
                                  const PointKdTree tree(million_points());
                                  const std::vector<uint32_t> neighbours = self_knn(tree, 8);
                                  return double(neighbours.size() / 8);
                                },
-                               3});
+                               3},
+                              [] { million_points(); });
 
 HalfedgeMesh sampled(const HalfedgeMesh& surface, size_t count, bool normals) {
   SurfaceSampleParams p;
@@ -68,7 +70,8 @@ const Registrar normals({"points.normals_200k", "points",
                            estimate_normals(cloud_200k(), {}, quiet);
                            return double(cloud_200k().n_vertices());
                          },
-                         3});
+                         3},
+                        [] { cloud_200k(); });
 
 ScalarGrid gyroid_grid;
 HalfedgeMesh extracted;

@@ -70,7 +70,8 @@ Case simplify_case(const char* name, const HalfedgeMesh& (*mesh)(), double ratio
           },
           repeats,
           measure,
-          [=] { copy(mesh()); }};
+          [=] { copy(mesh()); },
+          [=] { mesh(); }};
 }
 
 // The default (tracking is off at this size) on the 1M-class input.

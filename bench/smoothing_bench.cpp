@@ -28,14 +28,16 @@ const Registrar taubin({"smooth.taubin_50_1M", "triangles",
                           smooth_taubin(m, {50, 0.5, -0.53, LaplacianWeights::Uniform, {}}, quiet);
                           return double(m.n_faces());
                         },
-                        3});
+                        3},
+                       [] { noisy_million(); });
 const Registrar implicit({"smooth.implicit_1step_1M", "triangles",
                           [] {
                             HalfedgeMesh m = noisy_million();
                             smooth_implicit(m, {1.0, 1, true, {}}, quiet);
                             return double(m.n_faces());
                           },
-                          3});
+                          3},
+                         [] { noisy_million(); });
 const Registrar curvature({"curvature.mean_gaussian_1M", "triangles",
                            [] {
                              const HalfedgeMesh& m = noisy_million();
@@ -43,14 +45,16 @@ const Registrar curvature({"curvature.mean_gaussian_1M", "triangles",
                              const auto k = gaussian_curvature(m, quiet);
                              return double(m.n_faces() + 0 * (h.size() + k.values.size()));
                            },
-                           3});
+                           3},
+                          [] { noisy_million(); });
 const Registrar principal({"curvature.principal_1M", "triangles",
                            [] {
                              const HalfedgeMesh& m = noisy_million();
                              return double(m.n_faces() +
                                            0 * principal_curvatures(m, {2}, quiet).k_max.size());
                            },
-                           3});
+                           3},
+                          [] { noisy_million(); });
 
 }  // namespace
 }  // namespace polylab::bench
