@@ -12,6 +12,7 @@
 #include "core/reconstruction/level_set.h"
 #include "core/reconstruction/poisson_reconstruction.h"
 #include "core/reconstruction/rbf_reconstruction.h"
+#include "core/repair/components.h"
 #include "core/samples/samples.h"
 
 namespace polylab::bench {
@@ -66,7 +67,10 @@ const Input& four_scans() {
 }
 
 HalfedgeMesh result;
+// Measured as the operations deliver it: components of less than 1% of the largest's area
+// (bubbles a cell wide) dropped, as min_component_ratio does by default.
 void report_result(const Input& in) {
+  remove_small_components(result, 0.01);
   const DistanceReport d = mesh_distance(result, in.surface, {200000, 1}, quiet);
   const Components c = connected_components(result);
   report_figure("points", double(in.points.size()));

@@ -244,6 +244,45 @@ double evaluate(const PoissonOctree& tree, const std::vector<std::vector<double>
   return sum;
 }
 
+// Fills depth d of the extraction octree from the complete coefficients at that depth: the
+// children of active nodes whose children are active, and the value at the centre of every
+// other active node (a leaf). Returns the number of leaves.
+size_t leaf_values(const PoissonOctree& tree, int d, const std::vector<double>& total,
+                   LeafOctree& leaves) {
+  const OctreeLayer& layer = tree.layers[size_t(d)];
+  const size_t next_active_blocks =
+      d < tree.max_depth ? tree.layers[size_t(d) + 1].active_blocks : 0;
+  std::vector<uint32_t>& first = leaves.first_child[size_t(d)];
+  std::vector<float>& value = leaves.value[size_t(d)];
+  first.assign(layer.size(), kOctreeLeaf);
+  value.assign(layer.size(), NAN);
+  const double centre_weight[3] = {0.125, 0.75, 0.125};
+  size_t count = 0;
+  double local[6][6][6];
+  for (uint32_t blk = 0; blk < layer.active_blocks; ++blk) {
+    bool gathered = false;
+    for (uint32_t c = 0; c < 8; ++c) {
+      const uint32_t n = 8 * blk + c;
+      const uint32_t block = layer.children[n];
+      if (block != kNoNode && block < next_active_blocks) {
+        first[n] = 8 * block;
+        continue;
+      }
+      if (!gathered) gather_block(layer, blk, total, local), gathered = true;
+      ++count;
+      const int x = 2 + int(c & 1), y = 2 + int((c >> 1) & 1), z = 2 + int(c >> 2);
+      double sum = 0;
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx)
+            sum += centre_weight[dx + 1] * centre_weight[dy + 1] * centre_weight[dz + 1] *
+                   local[z + dz][y + dy][x + dx];
+      value[n] = float(sum);
+    }
+  }
+  return count;
+}
+
 }  // namespace
 
 std::vector<double> sample_areas(const std::vector<Vec3>& points, Progress& progress, int k) {
@@ -452,6 +491,16 @@ HalfedgeMesh reconstruct_poisson(const std::vector<Vec3>& points, const std::vec
   // Hoppe 2013, section 4.2). The coarser solution and field, upsampled to this depth, enter
   // the right-hand side through the same-depth stencils.
   const Clock::time_point solve_start = Clock::now();
+  // The extraction's octree: the active tree, with the function at each leaf's centre (where
+  // the splines of its depth and all coarser ones are the whole function), filled in as each
+  // depth is solved so that only two depths of coefficients are kept at a time.
+  LeafOctree leaves;
+  leaves.origin = corner;
+  leaves.size = size;
+  leaves.first_child.assign(size_t(depth) + 1, {});
+  leaves.value.assign(size_t(depth) + 1, {});
+  leaves.first_child[0] = {0};
+  leaves.value[0] = {NAN};
   std::vector<std::vector<double>> solution(size_t(depth) + 1), total(size_t(depth) + 1);
   std::array<std::vector<double>, 3> coarse_field;
   size_t done_nodes = 0;
@@ -507,6 +556,13 @@ HalfedgeMesh reconstruct_poisson(const std::vector<Vec3>& points, const std::vec
     total[size_t(d)] = std::move(upsampled);
     for (size_t i = 0; i < n; ++i) total[size_t(d)][i] += solution[size_t(d)][i];
     coarse_field = std::move(upsampled_field);
+    r.leaves += leaf_values(tree, d, total[size_t(d)], leaves);
+    // What the next depths no longer need.
+    if (d > 1) {
+      std::vector<double>().swap(total[size_t(d) - 1]);
+      for (auto& f : field[size_t(d) - 1]) std::vector<double>().swap(f);
+    }
+    std::vector<double>().swap(divergence[size_t(d)]);
   }
   r.seconds_solve = seconds_since(solve_start);
 
@@ -522,45 +578,8 @@ HalfedgeMesh reconstruct_poisson(const std::vector<Vec3>& points, const std::vec
   }
   r.iso_value = area_sum > 0 ? value_sum / area_sum : kSurfaceValue;
 
-  // Dual marching cubes over the active tree, with the function at each leaf's centre (where
-  // the splines of its depth and all coarser ones are the whole function).
-  LeafOctree leaves;
-  leaves.origin = corner;
-  leaves.size = size;
-  leaves.first_child.assign(size_t(depth) + 1, {});
-  leaves.value.assign(size_t(depth) + 1, {});
-  leaves.first_child[0] = {0};
-  leaves.value[0] = {NAN};
-  const double centre_weight[3] = {0.125, 0.75, 0.125};
-  for (int d = 1; d <= depth; ++d) {
-    const OctreeLayer& layer = L(d);
-    std::vector<uint32_t>& first = leaves.first_child[size_t(d)];
-    std::vector<float>& value = leaves.value[size_t(d)];
-    first.assign(layer.size(), kOctreeLeaf);
-    value.assign(layer.size(), NAN);
-    double local[6][6][6];
-    for (uint32_t blk = 0; blk < layer.active_blocks; ++blk) {
-      bool gathered = false;
-      for (uint32_t c = 0; c < 8; ++c) {
-        const uint32_t n = 8 * blk + c;
-        const uint32_t block = layer.children[n];
-        if (block != kNoNode && block < L(d + 1).active_blocks) {
-          first[n] = 8 * block;
-          continue;
-        }
-        if (!gathered) gather_block(layer, blk, total[size_t(d)], local), gathered = true;
-        ++r.leaves;
-        const int x = 2 + int(c & 1), y = 2 + int((c >> 1) & 1), z = 2 + int(c >> 2);
-        double sum = 0;
-        for (int dz = -1; dz <= 1; ++dz)
-          for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx)
-              sum += centre_weight[dx + 1] * centre_weight[dy + 1] * centre_weight[dz + 1] *
-                     local[z + dz][y + dy][x + dx];
-        value[n] = float(sum - r.iso_value);
-      }
-    }
-  }
+  for (std::vector<float>& values : leaves.value)
+    for (float& v : values) v = float(v - r.iso_value);
   leaves.field = [&](const Vec3& x) {
     return evaluate(tree, solution, (x - corner) / size) - r.iso_value;
   };
