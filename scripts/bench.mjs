@@ -22,7 +22,10 @@ function runCases(command, args) {
     console.error(r.stderr);
     process.exit(1);
   }
-  return r.stdout.split('\n').filter((l) => l.startsWith('{')).map((l) => JSON.parse(l));
+  return r.stdout
+    .split('\n')
+    .filter((l) => l.startsWith('{'))
+    .map((l) => JSON.parse(l));
 }
 
 async function browserLoad(file) {
@@ -33,9 +36,20 @@ async function browserLoad(file) {
   const server = await preview({ configFile, preview: { port: 0, host: '127.0.0.1' }, logLevel: 'warn' });
   const profile = mkdtempSync(join(tmpdir(), 'polylab-bench-'));
   const context = await chromium.launchPersistentContext(profile, {
-    executablePath: '/usr/bin/chromium', headless: true, viewport: { width: 1200, height: 800 },
-    args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
-      '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+    executablePath: '/usr/bin/chromium',
+    headless: true,
+    viewport: { width: 1200, height: 800 },
+    args: [
+      '--no-sandbox',
+      '--disable-gpu',
+      '--disable-quic',
+      '--no-first-run',
+      '--disable-background-networking',
+      '--disable-component-update',
+      '--disable-sync',
+      '--use-angle=swiftshader',
+      '--enable-unsafe-swiftshader',
+    ],
   });
   const times = [];
   let responsiveness;
@@ -46,25 +60,36 @@ async function browserLoad(file) {
     const loaded = async (name, action) => {
       const before = await page.evaluate(() => window.polylabApp.loads);
       await action();
-      await page.waitForFunction(([n, expected]) => window.polylabApp.loads > n && window.polylabApp.current?.name === expected,
-        [before, name], { timeout: 60_000 });
+      await page.waitForFunction(
+        ([n, expected]) => window.polylabApp.loads > n && window.polylabApp.current?.name === expected,
+        [before, name],
+        { timeout: 60_000 },
+      );
     };
     await page.waitForFunction(() => window.polylabApp.loads >= 1);
     // Responsiveness: progress reports while a long operation runs, and how soon a cancel
     // gives the model back (the band has two holes of 900 edges: a long Liepa triangulation).
     const band = [];
-    for (let j = 0; j <= 3; ++j) for (let i = 0; i < 900; ++i) {
-      const t = Math.PI * (0.3 + 0.4 * j / 3), p = 2 * Math.PI * i / 900;
-      band.push(`v ${Math.sin(t) * Math.cos(p)} ${Math.cos(t)} ${Math.sin(t) * Math.sin(p)}`);
-    }
-    for (let j = 0; j < 3; ++j) for (let i = 0; i < 900; ++i) {
-      const id = (a, b) => b * 900 + (a % 900) + 1;
-      band.push(`f ${id(i, j)} ${id(i + 1, j)} ${id(i + 1, j + 1)} ${id(i, j + 1)}`);
-    }
-    await loaded('band.obj', () => page.locator('[data-testid="file-input"]').setInputFiles({ name: 'band.obj', mimeType: 'text/plain', buffer: Buffer.from(band.join('\n')) }));
+    for (let j = 0; j <= 3; ++j)
+      for (let i = 0; i < 900; ++i) {
+        const t = Math.PI * (0.3 + (0.4 * j) / 3),
+          p = (2 * Math.PI * i) / 900;
+        band.push(`v ${Math.sin(t) * Math.cos(p)} ${Math.cos(t)} ${Math.sin(t) * Math.sin(p)}`);
+      }
+    for (let j = 0; j < 3; ++j)
+      for (let i = 0; i < 900; ++i) {
+        const id = (a, b) => b * 900 + (a % 900) + 1;
+        band.push(`f ${id(i, j)} ${id(i + 1, j)} ${id(i + 1, j + 1)} ${id(i, j + 1)}`);
+      }
+    await loaded('band.obj', () =>
+      page
+        .locator('[data-testid="file-input"]')
+        .setInputFiles({ name: 'band.obj', mimeType: 'text/plain', buffer: Buffer.from(band.join('\n')) }),
+    );
     await page.selectOption('[data-testid="op-select"]', 'mesh.fill_holes');
     await page.locator('[data-testid="param-max_hole_edges"]').fill('2000');
-    const cancels = [], gaps = [];
+    const cancels = [],
+      gaps = [];
     for (let i = 0; i < 3; ++i) {
       await page.click('[data-testid="op-run"]');
       await page.waitForTimeout(1500);
@@ -106,7 +131,15 @@ function cold(command, args, name) {
 }
 const rows = native.map((n) => {
   const w = wasm.find((x) => x.case === n.case);
-  const row = { case: n.case, items: n.items, unit: n.unit, native_ms: n.ms, wasm_ms: w?.ms, ratio: w ? w.ms / n.ms : undefined, figures: { native: n.figures, wasm: w?.figures } };
+  const row = {
+    case: n.case,
+    items: n.items,
+    unit: n.unit,
+    native_ms: n.ms,
+    wasm_ms: w?.ms,
+    ratio: w ? w.ms / n.ms : undefined,
+    figures: { native: n.figures, wasm: w?.figures },
+  };
   if (n.cold) {
     row.native_cold_ms = cold(join(nativeDir, 'polylab_bench'), [], n.case);
     row.wasm_cold_ms = cold(process.execPath, ['--no-experimental-fetch', join(wasmDir, 'polylab_bench.cjs')], n.case);
@@ -118,38 +151,70 @@ let browser;
 let peers = [];
 const inputs = mkdtempSync(join(tmpdir(), 'polylab-inputs-'));
 spawnSync(join(nativeDir, 'polylab_bench'), ['--write', inputs], { stdio: 'inherit' });
-if ('io.read_ply_binary_1M'.includes(filter) || filter === '') browser = await browserLoad(join(inputs, 'torus_1M.ply'));
+if ('io.read_ply_binary_1M'.includes(filter) || filter === '')
+  browser = await browserLoad(join(inputs, 'torus_1M.ply'));
 if ('simplify.qem'.includes(filter) || filter.startsWith('simplify') || filter === '') {
   // The same input file as polylab_bench's simplify cases, errors measured by the same code.
   peers = await meshoptimizerSimplify(join(inputs, 'bumpy_1.3M.ply'), [0.1, 0.01], join(nativeDir, 'polylab'), inputs);
-  peers.push(...(await meshoptimizerSimplify(join(inputs, 'bunny.ply'), [0.1], join(nativeDir, 'polylab'), inputs, 'bunny_')));
+  peers.push(
+    ...(await meshoptimizerSimplify(join(inputs, 'bunny.ply'), [0.1], join(nativeDir, 'polylab'), inputs, 'bunny_')),
+  );
 }
 rmSync(inputs, { recursive: true, force: true });
 
 // A case's reported figures, compactly: "flipped 0, angle_distortion_mean 0.0123".
-const figureText = (f) => Object.entries(f ?? {}).map(([k, v]) => `${k} ${Number(v.toPrecision(3))}`).join(', ');
+const figureText = (f) =>
+  Object.entries(f ?? {})
+    .map(([k, v]) => `${k} ${Number(v.toPrecision(3))}`)
+    .join(', ');
 const fmt = (v, d = 1) => (v === undefined ? '–' : v.toFixed(d));
 const lines = [
-  'Warm: median of the repeats in one process; cold: the first run in a fresh process.', '',
+  'Warm: median of the repeats in one process; cold: the first run in a fresh process.',
+  '',
   '| case | size | native ms | wasm ms | wasm/native | cold native ms | cold wasm ms | cold wasm/native | wasm Mitems/s | figures (wasm) |',
   '|---|---|---:|---:|---:|---:|---:|---:|---:|---|',
-  ...rows.map((r) => `| ${r.case} | ${(r.items / 1e6).toFixed(2)}M ${r.unit} | ${fmt(r.native_ms)} | ${fmt(r.wasm_ms)} | ${fmt(r.ratio, 2)} | ${fmt(r.native_cold_ms)} | ${fmt(r.wasm_cold_ms)} | ${fmt(r.wasm_cold_ms && r.native_cold_ms ? r.wasm_cold_ms / r.native_cold_ms : undefined, 2)} | ${fmt(r.wasm_ms ? r.items / r.wasm_ms / 1e3 : undefined, 2)} | ${figureText(r.figures.wasm ?? r.figures.native)} |`),
+  ...rows.map(
+    (r) =>
+      `| ${r.case} | ${(r.items / 1e6).toFixed(2)}M ${r.unit} | ${fmt(r.native_ms)} | ${fmt(r.wasm_ms)} | ${fmt(r.ratio, 2)} | ${fmt(r.native_cold_ms)} | ${fmt(r.wasm_cold_ms)} | ${fmt(r.wasm_cold_ms && r.native_cold_ms ? r.wasm_cold_ms / r.native_cold_ms : undefined, 2)} | ${fmt(r.wasm_ms ? r.items / r.wasm_ms / 1e3 : undefined, 2)} | ${figureText(r.figures.wasm ?? r.figures.native)} |`,
+  ),
 ];
 if (peers.length > 0) {
   const pct = (v) => (v === undefined ? '–' : v.toExponential(2));
-  lines.push('', 'Simplification side by side: the 1.3M-triangle bumpy sphere (1pct, 10pct), the bunny, a 25k-face torus (error: fraction of the bbox diagonal, symmetric):', '',
-    '| method | faces | ms | Hausdorff | RMS |', '|---|---:|---:|---:|---:|');
+  lines.push(
+    '',
+    'Simplification side by side: the 1.3M-triangle bumpy sphere (1pct, 10pct), the bunny, a 25k-face torus (error: fraction of the bbox diagonal, symmetric):',
+    '',
+    '| method | faces | ms | Hausdorff | RMS |',
+    '|---|---:|---:|---:|---:|',
+  );
   for (const r of rows.filter((x) => x.case.startsWith('simplify.qem'))) {
-    for (const [where, ms, f] of [['native', r.native_ms, r.figures.native], ['wasm', r.wasm_ms, r.figures.wasm]]) {
-      if (f) lines.push(`| Polylab ${r.case.replace('simplify.', '')} (${where}) | ${f.faces} | ${fmt(ms)} | ${pct(f.hausdorff_ratio)} | ${pct(f.rms_ratio)} |`);
+    for (const [where, ms, f] of [
+      ['native', r.native_ms, r.figures.native],
+      ['wasm', r.wasm_ms, r.figures.wasm],
+    ]) {
+      if (f)
+        lines.push(
+          `| Polylab ${r.case.replace('simplify.', '')} (${where}) | ${f.faces} | ${fmt(ms)} | ${pct(f.hausdorff_ratio)} | ${pct(f.rms_ratio)} |`,
+        );
     }
   }
-  for (const p of peers) lines.push(`| ${p.case} (npm, wasm) | ${p.faces} | ${fmt(p.ms)} | ${pct(p.hausdorff_ratio)} | ${pct(p.rms_ratio)} |`);
+  for (const p of peers)
+    lines.push(
+      `| ${p.case} (npm, wasm) | ${p.faces} | ${fmt(p.ms)} | ${pct(p.hausdorff_ratio)} | ${pct(p.rms_ratio)} |`,
+    );
 }
 if (browser !== undefined) {
-  lines.push('', `Browser (Chromium, SwiftShader): 1M-triangle binary PLY from file input to first frame: ${browser.loadMs.toFixed(0)} ms (median of 3).`);
-  lines.push(`Browser, mesh.fill_holes on two 900-edge holes: longest gap between progress reports ${browser.progressGapMs.toFixed(0)} ms; cancel to model back ${browser.cancelMs.toFixed(0)} ms (worst of 3).`);
+  lines.push(
+    '',
+    `Browser (Chromium, SwiftShader): 1M-triangle binary PLY from file input to first frame: ${browser.loadMs.toFixed(0)} ms (median of 3).`,
+  );
+  lines.push(
+    `Browser, mesh.fill_holes on two 900-edge holes: longest gap between progress reports ${browser.progressGapMs.toFixed(0)} ms; cancel to model back ${browser.cancelMs.toFixed(0)} ms (worst of 3).`,
+  );
 }
 console.log('\n' + lines.join('\n'));
 mkdirSync(join(root, 'bench', 'results'), { recursive: true });
-writeFileSync(join(root, 'bench', 'results', 'latest.json'), JSON.stringify({ date: new Date().toISOString(), rows, peers, browser }, null, 2));
+writeFileSync(
+  join(root, 'bench', 'results', 'latest.json'),
+  JSON.stringify({ date: new Date().toISOString(), rows, peers, browser }, null, 2),
+);

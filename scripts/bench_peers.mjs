@@ -18,7 +18,8 @@ export function readTrianglePly(file) {
   const size = type === 'double' ? 8 : 4;
   const view = new DataView(bytes.buffer, bytes.byteOffset + end);
   const positions = new Float32Array(3 * vertices);
-  for (let i = 0; i < 3 * vertices; ++i) positions[i] = size === 8 ? view.getFloat64(8 * i, true) : view.getFloat32(4 * i, true);
+  for (let i = 0; i < 3 * vertices; ++i)
+    positions[i] = size === 8 ? view.getFloat64(8 * i, true) : view.getFloat32(4 * i, true);
   const indices = new Uint32Array(3 * faces);
   let at = 3 * size * vertices;
   for (let f = 0; f < faces; ++f, at += 13) {
@@ -31,13 +32,18 @@ export function readTrianglePly(file) {
 function writeObj(file, positions, indices) {
   const lines = [];
   for (let i = 0; i < positions.length; i += 3) lines.push(`v ${positions[i]} ${positions[i + 1]} ${positions[i + 2]}`);
-  for (let i = 0; i < indices.length; i += 3) lines.push(`f ${indices[i] + 1} ${indices[i + 1] + 1} ${indices[i + 2] + 1}`);
+  for (let i = 0; i < indices.length; i += 3)
+    lines.push(`f ${indices[i] + 1} ${indices[i + 1] + 1} ${indices[i + 2] + 1}`);
   writeFileSync(file, lines.join('\n') + '\n');
 }
 
 // Symmetric Hausdorff and RMS distance (fractions of the diagonal) through the native CLI.
 export function measureDistance(cli, file, reference, samples = 200000) {
-  const r = spawnSync(cli, ['run', 'measure.distance', file, '--param', `reference=${reference}`, '--param', `samples=${samples}`, '--json'], { encoding: 'utf8' });
+  const r = spawnSync(
+    cli,
+    ['run', 'measure.distance', file, '--param', `reference=${reference}`, '--param', `samples=${samples}`, '--json'],
+    { encoding: 'utf8' },
+  );
   if (r.status !== 0) throw new Error(`measure.distance failed: ${r.stderr}`);
   const figures = JSON.parse(r.stdout);
   return { hausdorff_ratio: figures.hausdorff_ratio, rms_ratio: figures.rms_ratio };
@@ -63,7 +69,17 @@ export async function meshoptimizerSimplify(input, ratios, cli, scratch, label =
         if (method === 'simplify') {
           result = { indices: MeshoptSimplifier.simplify(indices, positions, 3, target, 1.0)[0], positions };
         } else {
-          const [count] = MeshoptSimplifier.simplifyWithUpdate(indices, positions, 3, new Float32Array(0), 0, [], null, target, 1.0);
+          const [count] = MeshoptSimplifier.simplifyWithUpdate(
+            indices,
+            positions,
+            3,
+            new Float32Array(0),
+            0,
+            [],
+            null,
+            target,
+            1.0,
+          );
           result = { indices: indices.subarray(0, count), positions };
         }
         times.push(performance.now() - t0);
@@ -71,7 +87,12 @@ export async function meshoptimizerSimplify(input, ratios, cli, scratch, label =
       times.sort((a, b) => a - b);
       const out = join(scratch, `meshopt_${label}${method}_${ratio}.obj`);
       writeObj(out, result.positions, result.indices);
-      rows.push({ case: `meshoptimizer.${method}_${label}${ratio * 100}pct`, ms: times[1], faces: result.indices.length / 3, ...measureDistance(cli, out, input) });
+      rows.push({
+        case: `meshoptimizer.${method}_${label}${ratio * 100}pct`,
+        ms: times[1],
+        faces: result.indices.length / 3,
+        ...measureDistance(cli, out, input),
+      });
     }
   }
   return rows;

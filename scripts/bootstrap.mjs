@@ -8,8 +8,18 @@ import { fileURLToPath } from 'node:url';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const DEBIAN_PACKAGES = [
-  'cmake', 'ninja-build', 'g++', 'libgtest-dev', 'libeigen3-dev', 'libnanoflann-dev',
-  'libtinygltf-dev', 'nlohmann-json3-dev', 'libstb-dev', 'emscripten', 'chromium',
+  'cmake',
+  'ninja-build',
+  'g++',
+  'libgtest-dev',
+  'libeigen3-dev',
+  'libnanoflann-dev',
+  'libtinygltf-dev',
+  'nlohmann-json3-dev',
+  'libstb-dev',
+  'emscripten',
+  'chromium',
+  'clang-format',
 ];
 
 function log(message) {

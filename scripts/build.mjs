@@ -30,8 +30,21 @@ export function buildWasm() {
   // Emscripten 3.1.6 on Debian needs acorn from Debian's node modules (TOOLCHAIN.md).
   const env = { ...process.env, NODE_PATH: '/usr/share/nodejs', EM_FROZEN_CACHE: '1' };
   if (!existsSync(join(wasmDir, 'build.ninja'))) {
-    run('emcmake', ['cmake', '-S', root, '-B', wasmDir, '-G', 'Ninja', '-DCMAKE_BUILD_TYPE=Release',
-      '-DCMAKE_CROSSCOMPILING_EMULATOR=/usr/bin/node'], env);
+    run(
+      'emcmake',
+      [
+        'cmake',
+        '-S',
+        root,
+        '-B',
+        wasmDir,
+        '-G',
+        'Ninja',
+        '-DCMAKE_BUILD_TYPE=Release',
+        '-DCMAKE_CROSSCOMPILING_EMULATOR=/usr/bin/node',
+      ],
+      env,
+    );
   }
   run('ninja', ['-C', wasmDir], env);
 }

@@ -2,6 +2,7 @@
 // the TypeScript type check, Vitest against the wasm module in Node, and the end-to-end tests
 // in Debian's Chromium. Exits non-zero if any layer fails.
 import { spawnSync } from 'node:child_process';
+import { readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { buildNative, buildWasm, nativeDir, root } from './build.mjs';
 
@@ -9,12 +10,38 @@ const started = Date.now();
 buildNative();
 buildWasm();
 
+// The project's own C++ (third-party code comes from packages and is not in the tree).
+function cppSources(dir) {
+  return readdirSync(join(root, dir), { withFileTypes: true, recursive: true })
+    .filter((e) => e.isFile() && /\.(h|cpp)$/.test(e.name))
+    .map((e) => join(e.parentPath ?? e.path, e.name));
+}
+
 const node = process.execPath;
 const steps = [
+  [
+    'C++ format (clang-format)',
+    'clang-format',
+    ['--dry-run', '-Werror', ...['core', 'wasm', 'cli', 'tests', 'bench'].flatMap(cppSources)],
+  ],
+  [
+    'TypeScript format (prettier)',
+    node,
+    [join(root, 'node_modules/prettier/bin/prettier.cjs'), '--check', '--log-level', 'warn', '.'],
+  ],
+  ['TypeScript lint (eslint)', node, [join(root, 'node_modules/eslint/bin/eslint.js'), '--max-warnings', '0', '.']],
   ['native tests (ctest)', 'ctest', ['--test-dir', nativeDir, '--output-on-failure', '-j', '2']],
   ['type check (tsc)', node, [join(root, 'node_modules/typescript/bin/tsc'), '--noEmit', '-p', root]],
-  ['wasm and API tests (vitest)', node, [join(root, 'node_modules/vitest/vitest.mjs'), 'run', '--config', 'vitest.config.ts']],
-  ['browser tests (vitest + chromium)', node, [join(root, 'node_modules/vitest/vitest.mjs'), 'run', '--config', 'vitest.e2e.config.ts']],
+  [
+    'wasm and API tests (vitest)',
+    node,
+    [join(root, 'node_modules/vitest/vitest.mjs'), 'run', '--config', 'vitest.config.ts'],
+  ],
+  [
+    'browser tests (vitest + chromium)',
+    node,
+    [join(root, 'node_modules/vitest/vitest.mjs'), 'run', '--config', 'vitest.e2e.config.ts'],
+  ],
 ];
 const failed = [];
 for (const [name, command, args] of steps) {

@@ -15,8 +15,12 @@ export interface WasmMesh {
   edges(): Uint32Array;
   exportBytes(format: string, binary: boolean): Uint8Array;
   /** Runs an operation; params is a JSON object; progress returns true to cancel. Returns JSON. */
-  run(name: string, params: string, progress: ((fraction: number, stage: string) => boolean) | undefined,
-      references: Record<string, WasmMesh> | undefined): string;
+  run(
+    name: string,
+    params: string,
+    progress: ((fraction: number, stage: string) => boolean) | undefined,
+    references: Record<string, WasmMesh> | undefined,
+  ): string;
   field(name: string): Float32Array;
   vectorField(name: string): Float32Array;
   setField(name: string, values: Float32Array | Float64Array, location: 'vertex' | 'face'): void;

@@ -49,7 +49,8 @@ HalfedgeMesh voxel_downsample(const HalfedgeMesh& cloud, const VoxelDownsamplePa
                          : VertexProperty<Eigen::Vector3f>();
   for (const Cell& cell : used) {
     const VertexId v = out.new_vertex(cell.position / double(cell.count));
-    if (out_normal) out_normal[v] = cell.normal.norm() > 0 ? cell.normal.normalized() : Vec3::UnitZ();
+    if (out_normal)
+      out_normal[v] = cell.normal.norm() > 0 ? cell.normal.normalized() : Vec3::UnitZ();
     if (out_color) out_color[v] = cell.color / float(cell.count);
   }
   return out;

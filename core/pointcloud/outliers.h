@@ -15,10 +15,10 @@ enum class OutlierMethod { Statistical, Radius };
 
 struct OutlierParams {
   OutlierMethod method = OutlierMethod::Statistical;
-  int k = 16;               // statistical: neighbours per point
-  double std_ratio = 2.0;   // statistical: threshold in standard deviations
-  double radius = 0;        // radius: search radius (model units), > 0
-  int min_neighbors = 4;    // radius: fewer neighbours than this is an outlier
+  int k = 16;              // statistical: neighbours per point
+  double std_ratio = 2.0;  // statistical: threshold in standard deviations
+  double radius = 0;       // radius: search radius (model units), > 0
+  int min_neighbors = 4;   // radius: fewer neighbours than this is an outlier
 };
 
 /// For each vertex (indexed by VertexId), 1 if it is kept. O(n k log n).

@@ -16,7 +16,7 @@ enum class SubsampleMethod { Random, PoissonDisc };
 struct SubsampleParams {
   size_t count = 10000;  // points to keep
   SubsampleMethod method = SubsampleMethod::PoissonDisc;
-  uint64_t seed = 1;     // for the random method
+  uint64_t seed = 1;  // for the random method
   /// The area of the surface the points lie on (Poisson disc's radius follows from it);
   /// 0: estimated from the points' spacing.
   double surface_area = 0;

@@ -37,11 +37,25 @@ describe('the lab page', () => {
   it('loads a file through the file input', async () => {
     // A quad-meshed open box (a cube without its top): 8 vertices, 5 quads, 1 boundary loop.
     const obj = [
-      'v 0 0 0', 'v 1 0 0', 'v 1 1 0', 'v 0 1 0', 'v 0 0 1', 'v 1 0 1', 'v 1 1 1', 'v 0 1 1',
-      'f 1 4 3 2', 'f 1 2 6 5', 'f 2 3 7 6', 'f 3 4 8 7', 'f 4 1 5 8', '',
+      'v 0 0 0',
+      'v 1 0 0',
+      'v 1 1 0',
+      'v 0 1 0',
+      'v 0 0 1',
+      'v 1 0 1',
+      'v 1 1 1',
+      'v 0 1 1',
+      'f 1 4 3 2',
+      'f 1 2 6 5',
+      'f 2 3 7 6',
+      'f 3 4 8 7',
+      'f 4 1 5 8',
+      '',
     ].join('\n');
     await browser.page.locator('[data-testid="file-input"]').setInputFiles({
-      name: 'box.obj', mimeType: 'text/plain', buffer: Buffer.from(obj),
+      name: 'box.obj',
+      mimeType: 'text/plain',
+      buffer: Buffer.from(obj),
     });
     await expect.poll(() => stat('vertices').textContent()).toBe('8');
     expect(await stat('faces').textContent()).toBe('5');
@@ -56,7 +70,9 @@ describe('the lab page', () => {
     await browser.page.evaluate((text) => {
       const data = new DataTransfer();
       data.items.add(new File([text], 'tetra.off'));
-      document.getElementById('view')!.dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
+      document
+        .getElementById('view')!
+        .dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
     }, off);
     await expect.poll(() => stat('vertices').textContent()).toBe('4');
     expect(await stat('faces').textContent()).toBe('4');
@@ -65,8 +81,11 @@ describe('the lab page', () => {
 
   it('shows a clear error for a broken file and keeps the model', async () => {
     await browser.page.locator('[data-testid="file-input"]').setInputFiles({
-      name: 'broken.ply', mimeType: 'application/octet-stream',
-      buffer: Buffer.from('ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n1 0\n'),
+      name: 'broken.ply',
+      mimeType: 'application/octet-stream',
+      buffer: Buffer.from(
+        'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n1 0\n',
+      ),
     });
     const error = browser.page.locator('[data-testid="error"]');
     await expect.poll(() => error.isVisible()).toBe(true);

@@ -13,11 +13,14 @@ function bandObj(n: number, rings: number): string {
     const theta = Math.PI * (0.3 + (0.4 * j) / rings);
     for (let i = 0; i < n; ++i) {
       const phi = (2 * Math.PI * i) / n;
-      lines.push(`v ${(Math.sin(theta) * Math.cos(phi)).toFixed(6)} ${Math.cos(theta).toFixed(6)} ${(Math.sin(theta) * Math.sin(phi)).toFixed(6)}`);
+      lines.push(
+        `v ${(Math.sin(theta) * Math.cos(phi)).toFixed(6)} ${Math.cos(theta).toFixed(6)} ${(Math.sin(theta) * Math.sin(phi)).toFixed(6)}`,
+      );
     }
   }
   const id = (i: number, j: number) => j * n + (i % n) + 1;
-  for (let j = 0; j < rings; ++j) for (let i = 0; i < n; ++i) lines.push(`f ${id(i, j)} ${id(i + 1, j)} ${id(i + 1, j + 1)} ${id(i, j + 1)}`);
+  for (let j = 0; j < rings; ++j)
+    for (let i = 0; i < n; ++i) lines.push(`f ${id(i, j)} ${id(i + 1, j)} ${id(i + 1, j + 1)} ${id(i, j + 1)}`);
   return lines.join('\n') + '\n';
 }
 
@@ -26,7 +29,9 @@ const runs = (page: Page) => page.evaluate(() => window.polylabApp.runs);
 
 async function loadObj(page: Page, name: string, text: string) {
   const before = await page.evaluate(() => window.polylabApp.loads);
-  await page.locator('[data-testid="file-input"]').setInputFiles({ name, mimeType: 'text/plain', buffer: Buffer.from(text) });
+  await page
+    .locator('[data-testid="file-input"]')
+    .setInputFiles({ name, mimeType: 'text/plain', buffer: Buffer.from(text) });
   await page.waitForFunction((n) => window.polylabApp.loads > n, before);
 }
 
@@ -105,7 +110,12 @@ describe('scripting and pictures', () => {
       const arrays = torus.toArrays();
       await torus.dispose();
       const run = await window.polylab.current!.run('mesh.normalize');
-      return { genus, positions: arrays.positions.length, scale: run.figures.scale, ops: (await window.polylab.operations()).length };
+      return {
+        genus,
+        positions: arrays.positions.length,
+        scale: run.figures.scale,
+        ops: (await window.polylab.operations()).length,
+      };
     });
     expect(result.genus).toBe(1);
     expect(result.positions).toBe(3 * 4608);
@@ -159,11 +169,14 @@ describe('simplification and measures', () => {
     const before = await runs(page);
     await page.selectOption('[data-testid="op-select"]', 'measure.distance');
     expect(await page.locator('[data-testid="param-reference"] option').allTextContents()).toEqual(
-      expect.arrayContaining(['original', 'previous', 'sample:bunny']));
+      expect.arrayContaining(['original', 'previous', 'sample:bunny']),
+    );
     await page.selectOption('[data-testid="param-reference"]', 'original');
     await page.click('[data-testid="op-run"]');
     await page.waitForFunction((n) => window.polylabApp.runs > n, before, { timeout: 60_000 });
-    const hausdorff = Number(await page.locator('[data-testid="figures"] [data-figure="hausdorff_ratio"]').textContent());
+    const hausdorff = Number(
+      await page.locator('[data-testid="figures"] [data-figure="hausdorff_ratio"]').textContent(),
+    );
     expect(hausdorff).toBeGreaterThan(0.005);
     expect(hausdorff).toBeLessThan(0.015);
     expect(await page.locator('[data-testid="field-select"]').inputValue()).toBe('distance');
@@ -172,7 +185,9 @@ describe('simplification and measures', () => {
     const again = await openPage(page.url());
     await again.waitForFunction(() => window.polylabApp.runs >= 2, null, { timeout: 60_000 });
     expect(await stat(again, 'faces')).toBe('366');
-    expect(Number(await again.locator('[data-testid="figures"] [data-figure="hausdorff_ratio"]').textContent())).toBe(hausdorff);
+    expect(Number(await again.locator('[data-testid="figures"] [data-figure="hausdorff_ratio"]').textContent())).toBe(
+      hausdorff,
+    );
     await again.close();
     await page.close();
   });
@@ -210,7 +225,10 @@ describe('parametrization', () => {
     await expect.poll(async () => (await viewport()).equals(checkered)).toBe(true);
 
     await page.selectOption('[data-testid="export-format"]', 'obj');
-    const [download] = await Promise.all([page.waitForEvent('download'), page.locator('[data-testid="export"]').click()]);
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      page.locator('[data-testid="export"]').click(),
+    ]);
     const { readFileSync } = await import('node:fs');
     const obj = readFileSync(await download.path()).toString();
     expect(obj.split('\n').filter((l) => l.startsWith('vt ')).length).toBeGreaterThan(4608); // seams add corners
@@ -262,13 +280,19 @@ describe('reconstruction from a scan', () => {
       const seen: string[] = [];
       (window as unknown as { progressSeen: string[] }).progressSeen = seen;
       new MutationObserver(() => seen.push(document.getElementById('progress-text')!.textContent ?? '')).observe(
-        document.getElementById('progress-text')!, { childList: true, characterData: true, subtree: true });
+        document.getElementById('progress-text')!,
+        { childList: true, characterData: true, subtree: true },
+      );
     });
   }
 
   it('turns a dropped scan into a closed mesh in one operation, showing each stage', async () => {
     const page = await openPage(inject('baseUrl'));
-    await page.locator('[data-testid="file-input"]').setInputFiles({ name: 'torus-scan.ply', mimeType: 'application/octet-stream', buffer: await scanPly('scan-torus') });
+    await page.locator('[data-testid="file-input"]').setInputFiles({
+      name: 'torus-scan.ply',
+      mimeType: 'application/octet-stream',
+      buffer: await scanPly('scan-torus'),
+    });
     await page.waitForFunction(() => window.polylabApp.current?.name === 'torus-scan.ply');
     const points = await stat(page, 'vertices');
     expect(await stat(page, 'faces')).toBe('0');
@@ -282,8 +306,18 @@ describe('reconstruction from a scan', () => {
     expect(await figure('open_scan')).toBe('true');
     expect(await figure('advice')).toContain('density_trim');
     const seen: string[] = await page.evaluate(() => (window as unknown as { progressSeen: string[] }).progressSeen);
-    for (const stage of ['orienting', 'octree', 'splatting the normals', 'divergence', 'solving depth 8 of 8', 'extraction'])
-      expect(seen.some((t) => t.includes(stage)), `${stage} in ${seen.join(' | ')}`).toBe(true);
+    for (const stage of [
+      'orienting',
+      'octree',
+      'splatting the normals',
+      'divergence',
+      'solving depth 8 of 8',
+      'extraction',
+    ])
+      expect(
+        seen.some((t) => t.includes(stage)),
+        `${stage} in ${seen.join(' | ')}`,
+      ).toBe(true);
     // The progress never stalls long, so a cancel is seen soon in every stage.
     expect(await page.evaluate(() => window.polylabApp.metrics.maxProgressGapMs)).toBeLessThan(600);
     // Undo gives the points back.
@@ -294,12 +328,24 @@ describe('reconstruction from a scan', () => {
 
   it('cancels in every stage of the reconstruction and keeps the scan', async () => {
     const page = await openPage(inject('baseUrl'));
-    await page.locator('[data-testid="file-input"]').setInputFiles({ name: 'bunny-scan.ply', mimeType: 'application/octet-stream', buffer: await scanPly('scan-bunny') });
+    await page.locator('[data-testid="file-input"]').setInputFiles({
+      name: 'bunny-scan.ply',
+      mimeType: 'application/octet-stream',
+      buffer: await scanPly('scan-bunny'),
+    });
     await page.waitForFunction(() => window.polylabApp.current?.name === 'bunny-scan.ply');
     const points = await stat(page, 'vertices');
     await page.selectOption('[data-testid="op-select"]', 'recon.poisson');
     await page.locator('[data-testid="param-depth"]').fill('9');
-    for (const stage of ['orienting', 'octree', 'splatting', 'divergence', 'solving depth 8', 'solving depth 9', 'extraction']) {
+    for (const stage of [
+      'orienting',
+      'octree',
+      'splatting',
+      'divergence',
+      'solving depth 8',
+      'solving depth 9',
+      'extraction',
+    ]) {
       // Cancel as soon as the page shows the stage (an observer, not a poll, so short stages
       // are caught too).
       await page.evaluate((wanted) => {
@@ -314,7 +360,9 @@ describe('reconstruction from a scan', () => {
       }, stage);
       await page.click('[data-testid="op-run"]');
       await expect.poll(() => page.locator('[data-testid="progress"]').isVisible(), { timeout: 30_000 }).toBe(false);
-      expect(await page.locator('[data-testid="error"]').textContent(), stage).toMatch(/Cancelled; the model is unchanged/);
+      expect(await page.locator('[data-testid="error"]').textContent(), stage).toMatch(
+        /Cancelled; the model is unchanged/,
+      );
       expect(await stat(page, 'vertices')).toBe(points);
       expect(await stat(page, 'faces')).toBe('0');
       expect(await page.locator('[data-testid="history"] li').count()).toBe(1);
@@ -342,14 +390,18 @@ describe('registration', () => {
     // Discard puts the model back where the pairs had moved it (rotated: x and y swapped).
     expect(await stat(page, 'bbox')).not.toBe(moved);
     await page.click('[data-testid="result-discard"]');
-    await expect.poll(() => page.locator('[data-testid="history"] li.current').textContent()).toContain('register.pairs');
+    await expect
+      .poll(() => page.locator('[data-testid="history"] li.current').textContent())
+      .toContain('register.pairs');
     expect(await stat(page, 'bbox')).toBe(moved);
     await page.close();
   });
 
   it('aligns a scene model onto the edited one, and the link keeps its pose', async () => {
     const page = await openPage(inject('baseUrl'));
-    await runFromPanel(page, 'register.pairs', { pairs: '0 0 0 > 1 0.5 0; 1 0 0 > 1.97 0.74 0; 0 1 0 > 0.76 1.47 0; 0 0 1 > 1 0.5 1' });
+    await runFromPanel(page, 'register.pairs', {
+      pairs: '0 0 0 > 1 0.5 0; 1 0 0 > 1.97 0.74 0; 0 1 0 > 0.76 1.47 0; 0 0 1 > 1 0.5 1',
+    });
     await page.selectOption('[data-testid="scene-add"]', 'points-bunny');
     await expect.poll(() => page.locator('[data-testid="scene-list"] li').count()).toBe(1);
     await page.click('[data-testid="scene-align"]');
@@ -381,7 +433,11 @@ describe('registration', () => {
     expect(await page.locator('[data-testid="pick-note"]').textContent()).toContain('click a point on the model');
     // The same spots on the model and on its copy in the scene: three pairs.
     const box = (await page.locator('[data-testid="viewport"]').boundingBox())!;
-    const spots = [[0.5, 0.55], [0.42, 0.45], [0.58, 0.62]];
+    const spots = [
+      [0.5, 0.55],
+      [0.42, 0.45],
+      [0.58, 0.62],
+    ];
     for (const [fx, fy] of spots)
       for (let twice = 0; twice < 2; ++twice) await page.mouse.click(box.x + fx * box.width, box.y + fy * box.height);
     expect(await page.locator('[data-testid="pick-note"]').textContent()).toContain('3 pairs');
@@ -391,13 +447,17 @@ describe('registration', () => {
     await page.click('[data-testid="op-run"]');
     await page.waitForFunction((n) => window.polylabApp.runs > n, before, { timeout: 60_000 });
     // Each spot picked on both copies: the alignment barely moves the model.
-    expect(Number(await page.locator('[data-testid="figures"] [data-figure="rotation_degrees"]').textContent())).toBeLessThan(3);
+    expect(
+      Number(await page.locator('[data-testid="figures"] [data-figure="rotation_degrees"]').textContent()),
+    ).toBeLessThan(3);
     await page.close();
   });
 
   it('aligns to a model of the scene, and the link brings the scene back', async () => {
     const page = await openPage(inject('baseUrl'));
-    await runFromPanel(page, 'register.pairs', { pairs: '0 0 0 > 1 0.5 0; 1 0 0 > 1.97 0.74 0; 0 1 0 > 0.76 1.47 0; 0 0 1 > 1 0.5 1' });
+    await runFromPanel(page, 'register.pairs', {
+      pairs: '0 0 0 > 1 0.5 0; 1 0 0 > 1.97 0.74 0; 0 1 0 > 0.76 1.47 0; 0 0 1 > 1 0.5 1',
+    });
     await page.selectOption('[data-testid="scene-add"]', 'points-bunny');
     await expect.poll(() => page.locator('[data-testid="scene-list"] li').count()).toBe(1);
     await page.selectOption('[data-testid="op-select"]', 'register.icp');
@@ -409,11 +469,15 @@ describe('registration', () => {
     // The scene's cloud samples the surface between the mesh's vertices: a small residual.
     const rms = Number(await page.locator('[data-testid="figures"] [data-figure="rms_ratio"]').textContent());
     expect(rms).toBeLessThan(2e-3);
-    expect(Number(await page.locator('[data-testid="figures"] [data-figure="rotation_degrees"]').textContent())).toBeGreaterThan(10);
+    expect(
+      Number(await page.locator('[data-testid="figures"] [data-figure="rotation_degrees"]').textContent()),
+    ).toBeGreaterThan(10);
     await page.locator('[data-testid="scene-visible"]').uncheck();
     expect(page.url()).toContain('scene=sample:points-bunny;hidden');
     // A file joins the scene too, but a link cannot carry it.
-    await page.locator('[data-testid="scene-file"]').setInputFiles({ name: 'band.obj', mimeType: 'text/plain', buffer: Buffer.from(bandObj(12, 2)) });
+    await page
+      .locator('[data-testid="scene-file"]')
+      .setInputFiles({ name: 'band.obj', mimeType: 'text/plain', buffer: Buffer.from(bandObj(12, 2)) });
     await expect.poll(() => page.locator('[data-testid="scene-list"] li').count()).toBe(2);
     expect(page.url()).not.toContain('band.obj');
 
@@ -428,7 +492,10 @@ describe('registration', () => {
 });
 
 describe('cancel', () => {
-  for (const [mode, url] of [['shared flag (isolated page)', 'baseUrl'], ['worker restart (static host, sub-path)', 'subpathUrl']] as const) {
+  for (const [mode, url] of [
+    ['shared flag (isolated page)', 'baseUrl'],
+    ['worker restart (static host, sub-path)', 'subpathUrl'],
+  ] as const) {
     it(`stops a long operation and leaves the model unchanged: ${mode}`, async () => {
       const page = await openPage(inject(url));
       const isolated = await page.evaluate(() => crossOriginIsolated);
@@ -439,7 +506,11 @@ describe('cancel', () => {
       await page.locator('[data-testid="param-max_hole_edges"]').fill('2000');
       await page.click('[data-testid="op-run"]');
       // Wait until the operation reports progress, then cancel.
-      await page.waitForFunction(() => Number((document.getElementById('progress-bar') as HTMLProgressElement).value) > 0, null, { timeout: 30_000 });
+      await page.waitForFunction(
+        () => Number((document.getElementById('progress-bar') as HTMLProgressElement).value) > 0,
+        null,
+        { timeout: 30_000 },
+      );
       await page.click('[data-testid="cancel"]');
       await expect.poll(() => page.locator('[data-testid="progress"]').isVisible(), { timeout: 5_000 }).toBe(false);
       expect(await page.locator('[data-testid="error"]').textContent()).toMatch(/Cancelled; the model is unchanged/);

@@ -12,7 +12,9 @@ export interface Image {
 export function decodePng(png: Uint8Array): Image {
   const view = new DataView(png.buffer, png.byteOffset, png.byteLength);
   let offset = 8;
-  let width = 0, height = 0, channels = 0;
+  let width = 0,
+    height = 0,
+    channels = 0;
   const chunks: Uint8Array[] = [];
   while (offset < png.length) {
     const length = view.getUint32(offset);
@@ -21,7 +23,9 @@ export function decodePng(png: Uint8Array): Image {
     if (type === 'IHDR') {
       width = view.getUint32(offset + 8);
       height = view.getUint32(offset + 12);
-      const depth = body[8], color = body[9], interlace = body[12];
+      const depth = body[8],
+        color = body[9],
+        interlace = body[12];
       if (depth !== 8 || (color !== 2 && color !== 6) || interlace !== 0) throw new Error('unsupported PNG');
       channels = color === 6 ? 4 : 3;
     } else if (type === 'IDAT') {
@@ -32,18 +36,24 @@ export function decodePng(png: Uint8Array): Image {
   const raw = inflateSync(Buffer.concat(chunks));
   const stride = width * channels;
   const out = new Uint8Array(width * height * 4);
-  const prev = new Uint8Array(stride), line = new Uint8Array(stride);
+  const prev = new Uint8Array(stride),
+    line = new Uint8Array(stride);
   for (let y = 0; y < height; ++y) {
     const filter = raw[y * (stride + 1)];
     const src = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
     for (let i = 0; i < stride; ++i) {
-      const a = i >= channels ? line[i - channels] : 0, b = prev[i], c = i >= channels ? prev[i - channels] : 0;
+      const a = i >= channels ? line[i - channels] : 0,
+        b = prev[i],
+        c = i >= channels ? prev[i - channels] : 0;
       let v = src[i];
       if (filter === 1) v += a;
       else if (filter === 2) v += b;
       else if (filter === 3) v += (a + b) >> 1;
       else if (filter === 4) {
-        const p = a + b - c, pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
+        const p = a + b - c,
+          pa = Math.abs(p - a),
+          pb = Math.abs(p - b),
+          pc = Math.abs(p - c);
         v += pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
       }
       line[i] = v & 255;

@@ -51,7 +51,9 @@ describe('Polylab API in Node', () => {
     const fromPath = await Polylab.load(path);
     expect(fromPath.name).toBe('box.obj');
     expect(fromPath.stats().faces).toBe(1);
-    const fromBytes = await Polylab.load(new TextEncoder().encode('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n'), { name: 't.obj' });
+    const fromBytes = await Polylab.load(new TextEncoder().encode('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n'), {
+      name: 't.obj',
+    });
     expect(fromBytes.stats().faces).toBe(1);
     const torus = await Polylab.load('torus');
     expect(torus.stats().genus).toBe(1);
@@ -59,9 +61,11 @@ describe('Polylab API in Node', () => {
 
     await expect(Polylab.load('sample:teapot')).rejects.toThrow(/unknown sample 'teapot'/);
     await expect(Polylab.load(join(dir, 'missing.ply'))).rejects.toMatchObject({ code: 'io' });
-    const e = await Polylab.load(new TextEncoder().encode('ply\nformat ascii 1.0\n'), { name: 'x.ply' }).catch((x) => x);
+    const e = await Polylab.load(new TextEncoder().encode('ply\nformat ascii 1.0\n'), { name: 'x.ply' }).catch(
+      (x: unknown) => x,
+    );
     expect(e).toBeInstanceOf(PolylabError);
-    expect(e.code).toBe('io');
+    expect((e as PolylabError).code).toBe('io');
   });
 
   it('runs atomically: a failed or cancelled run leaves the model as it was', async () => {
@@ -73,13 +77,17 @@ describe('Polylab API in Node', () => {
     // Cancel from the progress callback once the operation is under way.
     const fractions: number[] = [];
     const controller = new AbortController();
-    const run = model.run('mesh.fill_holes', {}, {
-      signal: controller.signal,
-      onProgress: (f) => {
-        fractions.push(f);
-        if (fractions.length === 3) controller.abort();
+    const run = model.run(
+      'mesh.fill_holes',
+      {},
+      {
+        signal: controller.signal,
+        onProgress: (f) => {
+          fractions.push(f);
+          if (fractions.length === 3) controller.abort();
+        },
       },
-    });
+    );
     await expect(run).rejects.toMatchObject({ code: 'cancelled' });
     expect(fractions.length).toBeGreaterThanOrEqual(3);
     expect(model.stats()).toEqual(before);
@@ -123,9 +131,13 @@ describe('Polylab API in Node', () => {
     const r = await m.run('smooth.taubin', { iterations: 20, selection: 'upper' });
     expect(r.figures.max_displacement_ratio).toBeGreaterThan(0);
     const after = m.toArrays().positions;
-    let movedBelow = 0, movedAbove = 0;
+    let movedBelow = 0,
+      movedAbove = 0;
     for (let i = 0; i < n; ++i) {
-      const moved = after[3 * i] !== before[3 * i] || after[3 * i + 1] !== before[3 * i + 1] || after[3 * i + 2] !== before[3 * i + 2];
+      const moved =
+        after[3 * i] !== before[3 * i] ||
+        after[3 * i + 1] !== before[3 * i + 1] ||
+        after[3 * i + 2] !== before[3 * i + 2];
       if (selection[i]) movedAbove += moved ? 1 : 0;
       else movedBelow += moved ? 1 : 0;
     }
@@ -151,8 +163,12 @@ describe('Polylab API in Node', () => {
     expect(small.stats().faces).toBe(366); // a failed run changes nothing
 
     const remeshed = await bunny.run('remesh.isotropic', { edge_length_ratio: 0.02, feature_angle: 0 });
-    expect(remeshed.figures.mean_edge_length as number).toBeGreaterThan(0.9 * (remeshed.figures.target_edge_length as number));
-    expect(remeshed.figures.mean_edge_length as number).toBeLessThan(1.1 * (remeshed.figures.target_edge_length as number));
+    expect(remeshed.figures.mean_edge_length as number).toBeGreaterThan(
+      0.9 * (remeshed.figures.target_edge_length as number),
+    );
+    expect(remeshed.figures.mean_edge_length as number).toBeLessThan(
+      1.1 * (remeshed.figures.target_edge_length as number),
+    );
     const quality = await bunny.run('measure.quality');
     expect(quality.figures.min_angle as number).toBeGreaterThan(20);
     expect((quality.figures.valence_histogram as number[]).length).toBe(13);

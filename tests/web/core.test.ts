@@ -11,7 +11,9 @@ let baseline = 0;
 const text = (s: string) => new TextEncoder().encode(s);
 
 beforeAll(async () => {
-  core = await loadCore({ wasmBinary: readFileSync(new URL('../../web/src/engine/generated/polylab.wasm', import.meta.url)) });
+  core = await loadCore({
+    wasmBinary: readFileSync(new URL('../../web/src/engine/generated/polylab.wasm', import.meta.url)),
+  });
   baseline = core.liveObjects();
 });
 
@@ -167,7 +169,9 @@ describe('files', () => {
       const s = m.stats();
       expect(s.vertices).toBe(2);
       expect(s.point_cloud).toBe(true);
-      expect(s.warnings).toEqual(['OFF: the file ends inside its vertex block (line 4); loaded 2 of its 3 vertices as a point cloud']);
+      expect(s.warnings).toEqual([
+        'OFF: the file ends inside its vertex block (line 4); loaded 2 of its 3 vertices as a point cloud',
+      ]);
     });
   });
 

@@ -1,7 +1,14 @@
 // Shareable links: encoding and decoding of the page state, including hostile hashes.
 import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { decodeState, DEFAULT_VIEW, encodeState, LinkError, validateParams, type LabState } from '../../web/src/app/state';
+import {
+  decodeState,
+  DEFAULT_VIEW,
+  encodeState,
+  LinkError,
+  validateParams,
+  type LabState,
+} from '../../web/src/app/state';
 import { History } from '../../web/src/app/history';
 import { loadCore } from '../../web/src/engine/core';
 import type { MeshStats, OperationInfo, SampleInfo } from '../../web/src/engine/types';
@@ -10,7 +17,9 @@ let operations: OperationInfo[];
 let samples: SampleInfo[];
 
 beforeAll(async () => {
-  const core = await loadCore({ wasmBinary: readFileSync(new URL('../../web/src/engine/generated/polylab.wasm', import.meta.url)) });
+  const core = await loadCore({
+    wasmBinary: readFileSync(new URL('../../web/src/engine/generated/polylab.wasm', import.meta.url)),
+  });
   operations = core.operations();
   samples = core.samples();
 });
@@ -32,13 +41,32 @@ describe('links', () => {
     const state: LabState = {
       model: { kind: 'sample', name: 'noisy-torus' },
       steps: [
-        { op: 'mesh.clean', params: validateParams(operations.find((o) => o.name === 'mesh.clean')!, { merge_distance_ratio: 0.001 }) },
+        {
+          op: 'mesh.clean',
+          params: validateParams(
+            operations.find((o) => o.name === 'mesh.clean')!,
+            { merge_distance_ratio: 0.001 },
+          ),
+        },
         { op: 'mesh.fill_holes', params: validateParams(fill, { max_hole_edges: 42, fair: false }) },
       ],
-      view: { ...DEFAULT_VIEW, shading: 'flat', wireframe: true, normals: true, checker: true, uv: true, field: 'filled', colormap: 'coolwarm', clamp: 5, camera: [1, 2, 3, 0, 0, 0, 40] },
+      view: {
+        ...DEFAULT_VIEW,
+        shading: 'flat',
+        wireframe: true,
+        normals: true,
+        checker: true,
+        uv: true,
+        field: 'filled',
+        colormap: 'coolwarm',
+        clamp: 5,
+        camera: [1, 2, 3, 0, 0, 0, 40],
+      },
     };
     const hash = encodeState(state);
-    expect(hash).toMatch(/^model=sample:noisy-torus&step=mesh\.clean;merge_distance_ratio=0\.001&step=mesh\.fill_holes;max_hole_edges=42;refine=true;fair=false&view=/);
+    expect(hash).toMatch(
+      /^model=sample:noisy-torus&step=mesh\.clean;merge_distance_ratio=0\.001&step=mesh\.fill_holes;max_hole_edges=42;refine=true;fair=false&view=/,
+    );
     expect(decode(`#${hash}`)).toEqual(state);
   });
 
@@ -48,7 +76,11 @@ describe('links', () => {
       steps: [],
       view: { ...DEFAULT_VIEW, camera: [] },
       scene: [
-        { model: { kind: 'sample', name: 'points-bunny' }, visible: true, matrix: [0.1 + 0.2, -1, 0, 1e-17, 1, 0, 0, 2, 0, 0, 1, -3.25, 0, 0, 0, 1] },
+        {
+          model: { kind: 'sample', name: 'points-bunny' },
+          visible: true,
+          matrix: [0.1 + 0.2, -1, 0, 1e-17, 1, 0, 0, 2, 0, 0, 1, -3.25, 0, 0, 0, 1],
+        },
         { model: { kind: 'url', url: 'https://example.org/a.ply' }, visible: false },
       ],
     };
@@ -61,7 +93,11 @@ describe('links', () => {
   });
 
   it('encode URLs and odd characters so they survive', () => {
-    const state: LabState = { model: { kind: 'url', url: 'https://example.org/models/a&b;c=d.ply?x=1#frag' }, steps: [], view: { ...DEFAULT_VIEW, camera: [] } };
+    const state: LabState = {
+      model: { kind: 'url', url: 'https://example.org/models/a&b;c=d.ply?x=1#frag' },
+      steps: [],
+      view: { ...DEFAULT_VIEW, camera: [] },
+    };
     expect(decode(encodeState(state))?.model).toEqual(state.model);
   });
 
@@ -72,11 +108,17 @@ describe('links', () => {
 
   it('reject hostile or broken hashes with a clear message', () => {
     expect(failure('#model=sample:teapot')).toMatch(/unknown sample 'teapot'; the samples are bunny/);
-    expect(failure('#model=sample:bunny&step=mesh.explode')).toMatch(/step 1 of the link uses an unknown operation 'mesh.explode'/);
-    expect(failure('#model=sample:bunny&step=mesh.fill_holes;max_hole_edges=0')).toMatch(/max_hole_edges' must be between 3 and 2000/);
+    expect(failure('#model=sample:bunny&step=mesh.explode')).toMatch(
+      /step 1 of the link uses an unknown operation 'mesh.explode'/,
+    );
+    expect(failure('#model=sample:bunny&step=mesh.fill_holes;max_hole_edges=0')).toMatch(
+      /max_hole_edges' must be between 3 and 2000/,
+    );
     expect(failure('#model=sample:bunny&step=mesh.fill_holes;max_hole_edges=1e999')).toMatch(/must be a number/);
     expect(failure('#model=sample:bunny&step=mesh.fill_holes;max_hole_edges=3.5')).toMatch(/whole number/);
-    expect(failure('#model=sample:bunny&step=mesh.normals;weighting=%3Cscript%3E')).toMatch(/must be one of angle, area/);
+    expect(failure('#model=sample:bunny&step=mesh.normals;weighting=%3Cscript%3E')).toMatch(
+      /must be one of angle, area/,
+    );
     expect(failure('#model=sample:bunny&step=mesh.normals;evil=1')).toMatch(/unknown parameter 'evil'/);
     expect(failure('#model=url:javascript:alert(1)')).toMatch(/must start with http/);
     expect(failure('#model=url:not a url')).toMatch(/not a valid URL/);
@@ -99,7 +141,10 @@ describe('links', () => {
 describe('history', () => {
   const stats = {} as MeshStats;
   const entry = (label: string, bytes = 10) => ({
-    label, detail: '', seconds: 0, stats,
+    label,
+    detail: '',
+    seconds: 0,
+    stats,
     state: { model: { kind: 'sample', name: 'bunny' }, steps: [], view: DEFAULT_VIEW } as LabState,
     snapshot: new Uint8Array(bytes),
   });

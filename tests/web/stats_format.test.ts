@@ -22,7 +22,13 @@ const base: MeshStats = {
   attributes: { normals: false, colors: false, texcoords: false },
   fields: [],
   vector_fields: [],
-  repairs: { non_manifold_edges: 0, inconsistent_edges: 0, non_manifold_vertices: 0, added_vertices: 0, degenerate_faces: 0 },
+  repairs: {
+    non_manifold_edges: 0,
+    inconsistent_edges: 0,
+    non_manifold_vertices: 0,
+    added_vertices: 0,
+    degenerate_faces: 0,
+  },
   warnings: [],
 };
 
@@ -36,8 +42,15 @@ describe('statistics panel text', () => {
   });
 
   it('shows what the reader skipped or could not read', () => {
-    const cut = formatStats({ ...base, point_cloud: true, faces: 0, warnings: ['OBJ: the file ends inside its vertex block (line 12); loaded 10 vertices as a point cloud'] });
-    expect(cut.note).toMatch(/Warning: OBJ: the file ends inside its vertex block \(line 12\); loaded 10 vertices as a point cloud\./);
+    const cut = formatStats({
+      ...base,
+      point_cloud: true,
+      faces: 0,
+      warnings: ['OBJ: the file ends inside its vertex block (line 12); loaded 10 vertices as a point cloud'],
+    });
+    expect(cut.note).toMatch(
+      /Warning: OBJ: the file ends inside its vertex block \(line 12\); loaded 10 vertices as a point cloud\./,
+    );
   });
 
   it('says what was repaired and hides mesh-only fields for point clouds', () => {

@@ -17,7 +17,9 @@ let engine: Promise<LocalEngine> | null = null;
 export function nodeEngine(): Promise<LocalEngine> {
   if (!engine) {
     const wasm = new URL('../engine/generated/polylab.wasm', import.meta.url);
-    engine = readFile(wasm).then((bytes) => loadCore({ wasmBinary: bytes })).then((core) => new LocalEngine(core));
+    engine = readFile(wasm)
+      .then((bytes) => loadCore({ wasmBinary: bytes }))
+      .then((core) => new LocalEngine(core));
   }
   return engine;
 }

@@ -76,7 +76,11 @@ export class Model implements ModelLike {
   private disposed = false;
 
   /** @internal Created by Polylab.load. */
-  constructor(private engine: Engine, loaded: LoadedModel, readonly name: string) {
+  constructor(
+    private engine: Engine,
+    loaded: LoadedModel,
+    readonly name: string,
+  ) {
     this.loaded = loaded;
   }
 
@@ -85,7 +89,11 @@ export class Model implements ModelLike {
     return this.loaded.stats;
   }
 
-  async run(operation: string, params: Record<string, ParamValue | ModelLike> = {}, options: RunCallOptions = {}): Promise<RunInfo> {
+  async run(
+    operation: string,
+    params: Record<string, ParamValue | ModelLike> = {},
+    options: RunCallOptions = {},
+  ): Promise<RunInfo> {
     this.check();
     const values: Record<string, ParamValue> = {};
     const references: Record<string, Uint8Array> = {};
@@ -94,7 +102,8 @@ export class Model implements ModelLike {
         values[key] = value as ParamValue;
         continue;
       }
-      if (value.engine !== this.engine) throw new PolylabError(`${operation}: '${key}' is a model of another Polylab instance`, 'input');
+      if (value.engine !== this.engine)
+        throw new PolylabError(`${operation}: '${key}' is a model of another Polylab instance`, 'input');
       value.check();
       const name = `model:${key}`;
       references[name] = await this.engine.snapshot(value.loaded.model);
@@ -152,7 +161,10 @@ export class Model implements ModelLike {
 export class PolylabApi {
   private samplesCache: SampleInfo[] | null = null;
 
-  constructor(private engineProvider: () => Engine | Promise<Engine>, private reader: SourceReader) {}
+  constructor(
+    private engineProvider: () => Engine | Promise<Engine>,
+    private reader: SourceReader,
+  ) {}
 
   /** Loads a model: a sample, a URL, a file path (Node) or file bytes. */
   async load(source: Source, options: { name?: string } = {}): Promise<Model> {
@@ -164,13 +176,20 @@ export class PolylabApi {
         return new Model(engine, await engine.loadSample(sample), options.name ?? sample);
       }
       if (source.startsWith('sample:')) {
-        throw new PolylabError(`unknown sample '${sample}'; the samples are ${samples.map((s) => s.name).join(', ')}`, 'input');
+        throw new PolylabError(
+          `unknown sample '${sample}'; the samples are ${samples.map((s) => s.name).join(', ')}`,
+          'input',
+        );
       }
       const { bytes, name } = await this.reader(source);
       return new Model(engine, await engine.loadBytes(bytes, options.name ?? name), options.name ?? name);
     }
     const bytes =
-      source instanceof Uint8Array ? source.slice() : source instanceof ArrayBuffer ? new Uint8Array(source.slice(0)) : new Uint8Array(await source.arrayBuffer());
+      source instanceof Uint8Array
+        ? source.slice()
+        : source instanceof ArrayBuffer
+          ? new Uint8Array(source.slice(0))
+          : new Uint8Array(await source.arrayBuffer());
     const name = options.name ?? ((source as { name?: unknown }).name as string | undefined) ?? 'model.ply';
     return new Model(engine, await engine.loadBytes(bytes, name), name);
   }
@@ -202,7 +221,10 @@ export const fetchReader: SourceReader = async (source) => {
   try {
     response = await fetch(url.href);
   } catch (error) {
-    throw new PolylabError(`cannot fetch ${url.href}: ${(error as Error).message} (the server may not allow cross-origin requests)`, 'io');
+    throw new PolylabError(
+      `cannot fetch ${url.href}: ${(error as Error).message} (the server may not allow cross-origin requests)`,
+      'io',
+    );
   }
   if (!response.ok) throw new PolylabError(`cannot fetch ${url.href}: HTTP ${response.status}`, 'io');
   const name = decodeURIComponent(url.pathname.split('/').pop() || 'model.ply');

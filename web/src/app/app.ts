@@ -6,7 +6,6 @@ import { fetchReader } from '../api/polylab';
 import type { Engine, LoadedModel, RunResult } from '../engine/engine';
 import {
   PolylabError,
-  type FieldLocation,
   type FileFormat,
   type MeshArrays,
   type MeshStats,
@@ -22,7 +21,17 @@ import { UvView } from '../view/uv_view';
 import { Viewer } from '../view/viewer';
 import { History, type HistoryEntry } from './history';
 import { OperationPanel } from './op_panel';
-import { DEFAULT_VIEW, decodeState, encodeState, LinkError, type Colormap, type LabState, type ModelSource, type SceneEntry, type ViewState } from './state';
+import {
+  DEFAULT_VIEW,
+  decodeState,
+  encodeState,
+  LinkError,
+  type Colormap,
+  type LabState,
+  type ModelSource,
+  type SceneEntry,
+  type ViewState,
+} from './state';
 import { formatNumber, formatStats } from './stats_format';
 
 function element<T extends HTMLElement>(id: string): T {
@@ -40,7 +49,11 @@ export interface CurrentModel {
 }
 
 function describeSource(source: ModelSource): string {
-  return source.kind === 'sample' ? source.name : source.kind === 'url' ? decodeURIComponent(source.url.split('/').pop() || source.url) : source.name;
+  return source.kind === 'sample'
+    ? source.name
+    : source.kind === 'url'
+      ? decodeURIComponent(source.url.split('/').pop() || source.url)
+      : source.name;
 }
 
 function paramText(params: Record<string, ParamValue>): string {
@@ -63,7 +76,8 @@ interface SceneModel {
 /** The product a * b of row-major 4x4 matrices. */
 function multiply4(a: number[], b: number[]): number[] {
   const out = new Array<number>(16).fill(0);
-  for (let r = 0; r < 4; ++r) for (let c = 0; c < 4; ++c) for (let k = 0; k < 4; ++k) out[4 * r + c] += a[4 * r + k] * b[4 * k + c];
+  for (let r = 0; r < 4; ++r)
+    for (let c = 0; c < 4; ++c) for (let k = 0; k < 4; ++k) out[4 * r + c] += a[4 * r + k] * b[4 * k + c];
   return out;
 }
 
@@ -110,8 +124,14 @@ export class App {
       this.writeHash();
     };
     this.panel = new OperationPanel(element('op-select'), element('op-description'), element('op-params'));
-    this.legend = new FieldLegend(element('legend'), element('legend-title'), element('histogram'), element('legend-bar'),
-      element('legend-lo'), element('legend-hi'));
+    this.legend = new FieldLegend(
+      element('legend'),
+      element('legend-title'),
+      element('histogram'),
+      element('legend-bar'),
+      element('legend-lo'),
+      element('legend-hi'),
+    );
     this.bindToolbar();
     this.bindPanels();
     this.bindDragAndDrop();
@@ -143,7 +163,8 @@ export class App {
     let down: { x: number; y: number } | null = null;
     this.viewer.canvas.addEventListener('pointerdown', (e) => (down = { x: e.clientX, y: e.clientY }));
     this.viewer.canvas.addEventListener('pointerup', (e) => {
-      if (this.picking && down && Math.hypot(e.clientX - down.x, e.clientY - down.y) < 4) this.pickAt(e.clientX, e.clientY);
+      if (this.picking && down && Math.hypot(e.clientX - down.x, e.clientY - down.y) < 4)
+        this.pickAt(e.clientX, e.clientY);
       down = null;
     });
     const sceneFile = element<HTMLInputElement>('scene-file');
@@ -166,7 +187,7 @@ export class App {
     if (location.hash.length > 1) {
       if (await this.openLink(location.hash)) return;
       // A link that cannot be opened: show the default sample, and keep the message visible.
-      const message = element('error').hidden ? '' : element('error-text').textContent ?? '';
+      const message = element('error').hidden ? '' : (element('error-text').textContent ?? '');
       if (!this.current) await this.openSample(defaultSample);
       if (message) this.showError(new PolylabError(message, 'input'));
       return;
@@ -212,7 +233,14 @@ export class App {
       const loaded = await loader();
       const engineDone = performance.now();
       const state: LabState = { model: source, steps: [], view: this.view };
-      this.history.reset({ label: `open ${name}`, detail: '', seconds: (engineDone - started) / 1000, state, snapshot: loaded.snapshot!, stats: loaded.stats });
+      this.history.reset({
+        label: `open ${name}`,
+        detail: '',
+        seconds: (engineDone - started) / 1000,
+        state,
+        snapshot: loaded.snapshot!,
+        stats: loaded.stats,
+      });
       await this.show(name, loaded, false);
       const sampleSelect = element<HTMLSelectElement>('sample-select');
       sampleSelect.value = source.kind === 'sample' ? source.name : '';
@@ -220,7 +248,11 @@ export class App {
       const uploaded = performance.now();
       await this.viewer.nextFrame();
       this.lastLoadMs = performance.now() - started;
-      this.lastLoadPhases = { engine: engineDone - started, scene: uploaded - engineDone, frame: performance.now() - uploaded };
+      this.lastLoadPhases = {
+        engine: engineDone - started,
+        scene: uploaded - engineDone,
+        frame: performance.now() - uploaded,
+      };
       this.loads++;
     });
   }
@@ -265,13 +297,25 @@ export class App {
         onProgress: (fraction, stage) => this.progress(fraction, `${label ?? operation}: ${stage}`),
       });
       const before = this.history.current!;
-      const state: LabState = { ...before.state, steps: [...before.state.steps, { op: operation, params }], view: this.view };
-      this.history.push({ label: operation, detail: paramText(params), seconds: result.seconds, state, snapshot: result.snapshot!,
-        stats: result.stats, figures: result.figures });
+      const state: LabState = {
+        ...before.state,
+        steps: [...before.state.steps, { op: operation, params }],
+        view: this.view,
+      };
+      this.history.push({
+        label: operation,
+        detail: paramText(params),
+        seconds: result.seconds,
+        state,
+        snapshot: result.snapshot!,
+        stats: result.stats,
+        figures: result.figures,
+      });
       // Show the first field an operation produced; a new parametrization shows its UVs.
       if (result.fields.length > 0) this.view.field = result.fields[0].name;
       // (the checker alone: field colours would tint it; the distortion fields stay listed).
-      if (operation.startsWith('param.') && result.arrays.uvs.length > 0) this.view = { ...this.view, field: '', checker: true, uv: true };
+      if (operation.startsWith('param.') && result.arrays.uvs.length > 0)
+        this.view = { ...this.view, field: '', checker: true, uv: true };
       await this.show(current.name, result, true);
       this.showFigures(operation, result);
       info = { figures: result.figures, fields: result.fields, seconds: result.seconds };
@@ -339,7 +383,11 @@ export class App {
   get state(): LabState | null {
     const entry = this.history.current;
     if (!entry) return null;
-    const scene: SceneEntry[] = this.scene.map((m) => ({ model: m.source, visible: m.visible, ...(m.matrix ? { matrix: m.matrix } : {}) }));
+    const scene: SceneEntry[] = this.scene.map((m) => ({
+      model: m.source,
+      visible: m.visible,
+      ...(m.matrix ? { matrix: m.matrix } : {}),
+    }));
     return { ...entry.state, view: { ...this.view }, ...(scene.length > 0 ? { scene } : {}) };
   }
 
@@ -357,7 +405,8 @@ export class App {
     this.applyViewSettings();
     if (!(await this.openSource(state.model))) return false;
     this.clearScene();
-    for (const entry of state.scene ?? []) if (!(await this.addSceneModel(entry.model, entry.visible, undefined, entry.matrix))) return false;
+    for (const entry of state.scene ?? [])
+      if (!(await this.addSceneModel(entry.model, entry.visible, undefined, entry.matrix))) return false;
     for (const [i, step] of state.steps.entries()) {
       const label = `step ${i + 1} of ${state.steps.length}: ${step.op}`;
       if (!(await this.runOperation(step.op, step.params, label))) return false;
@@ -395,7 +444,9 @@ export class App {
     }
     message.textContent = local
       ? 'This model came from a local file, which a link cannot carry; the link opens the file name only.'
-      : copied ? 'Link copied.' : 'Copy this link:';
+      : copied
+        ? 'Link copied.'
+        : 'Copy this link:';
     element('link-popover').hidden = false;
     text.focus();
     text.select();
@@ -418,7 +469,10 @@ export class App {
         this.engine.vectorField(current.model, 'principal_direction_min'),
       ]);
       const length = 0.8 * current.stats.edge_length.mean;
-      fields.push({ directions: max, color: 0xff9a3c, length, centred: true }, { directions: min, color: 0x4fd6ff, length, centred: true });
+      fields.push(
+        { directions: max, color: 0xff9a3c, length, centred: true },
+        { directions: min, color: 0x4fd6ff, length, centred: true },
+      );
     }
     if (hasNormals && this.view.normals) {
       const box = current.stats.bbox;
@@ -451,7 +505,7 @@ export class App {
       this.fieldCache.set(info.name, values);
     }
     const range = fieldRange(values, this.view.clamp);
-    this.viewer.showColors(fieldColors(values, range, this.view.colormap), info.location as FieldLocation);
+    this.viewer.showColors(fieldColors(values, range, this.view.colormap), info.location);
     this.legend.show(`${info.name} (${info.location})`, values, range, this.view.colormap, this.view.clamp);
   }
 
@@ -462,7 +516,10 @@ export class App {
     if (!current) return this.showError(new PolylabError('there is no model to export', 'input'));
     await this.task(`Writing ${format.toUpperCase()}…`, false, async () => {
       const bytes = await this.engine.exportModel(current.model, format, true);
-      this.download(new Blob([bytes as BlobPart], { type: 'application/octet-stream' }), `${this.baseName()}.${format}`);
+      this.download(
+        new Blob([bytes as BlobPart], { type: 'application/octet-stream' }),
+        `${this.baseName()}.${format}`,
+      );
     });
   }
 
@@ -509,7 +566,11 @@ export class App {
    * Runs one job at a time with the progress bar shown (and Cancel when it can be cancelled).
    * Returns false if it failed or was cancelled; the message is shown.
    */
-  private async task(text: string, cancellable: boolean, job: (signal: AbortSignal) => Promise<void>): Promise<boolean> {
+  private async task(
+    text: string,
+    cancellable: boolean,
+    job: (signal: AbortSignal) => Promise<void>,
+  ): Promise<boolean> {
     if (this.busy) {
       this.showError(new PolylabError('please wait: the previous job is still running', 'input'));
       return false;
@@ -542,7 +603,8 @@ export class App {
 
   private progress(fraction: number | null, text: string): void {
     const now = performance.now();
-    if (fraction !== null) this.metrics.maxProgressGapMs = Math.max(this.metrics.maxProgressGapMs, now - this.lastProgressAt);
+    if (fraction !== null)
+      this.metrics.maxProgressGapMs = Math.max(this.metrics.maxProgressGapMs, now - this.lastProgressAt);
     this.lastProgressAt = now;
     const bar = element<HTMLProgressElement>('progress-bar');
     if (fraction === null) bar.removeAttribute('value');
@@ -551,7 +613,8 @@ export class App {
   }
 
   private setControlsEnabled(enabled: boolean): void {
-    for (const id of ['op-run', 'file-input', 'sample-select', 'export']) element<HTMLButtonElement>(id).disabled = !enabled;
+    for (const id of ['op-run', 'file-input', 'sample-select', 'export'])
+      element<HTMLButtonElement>(id).disabled = !enabled;
   }
 
   // --- panels
@@ -578,10 +641,14 @@ export class App {
       const dd = document.createElement('dd');
       dd.dataset.figure = key;
       if (typeof value === 'number') dd.textContent = formatNumber(value);
-      else if (Array.isArray(value)) dd.textContent = value.map((v) => (typeof v === 'number' ? formatNumber(v) : String(v))).join(', ');
+      else if (Array.isArray(value))
+        dd.textContent = value.map((v) => (typeof v === 'number' ? formatNumber(v) : String(v))).join(', ');
       else if (value && typeof value === 'object') {
         const o = value as Record<string, unknown>;
-        dd.textContent = 'min' in o ? `${formatNumber(Number(o.min))} … ${formatNumber(Number(o.max))} (median ${formatNumber(Number(o.median))})` : JSON.stringify(o);
+        dd.textContent =
+          'min' in o
+            ? `${formatNumber(Number(o.min))} … ${formatNumber(Number(o.max))} (median ${formatNumber(Number(o.median))})`
+            : JSON.stringify(o);
       } else dd.textContent = String(value);
       // Sentences (advice, warnings) read across the panel, under their name.
       const long = typeof value === 'string' && value.length > 24;
@@ -593,7 +660,9 @@ export class App {
     element('result-choice').hidden = !operation.startsWith('register.');
     // Per-iteration figures (ICP's RMS) are drawn as a convergence plot.
     const plot = element<HTMLCanvasElement>('figure-plot');
-    const series = Object.entries(result.figures).find(([key, v]) => key.endsWith('_per_iteration') && Array.isArray(v) && v.length > 1);
+    const series = Object.entries(result.figures).find(
+      ([key, v]) => key.endsWith('_per_iteration') && Array.isArray(v) && v.length > 1,
+    );
     plot.hidden = !series;
     if (series) drawFigurePlot(plot, series[0].replace(/_/g, ' '), (series[1] as unknown[]).map(Number));
   }
@@ -637,7 +706,12 @@ export class App {
     element<HTMLInputElement>('normals-toggle').checked = this.view.normals;
     element<HTMLInputElement>('checker-toggle').checked = this.view.checker;
     element<HTMLInputElement>('uv-toggle').checked = this.view.uv;
-    this.viewer.apply({ shading: this.view.shading, wireframe: this.view.wireframe, pointSize: this.view.pointSize, checker: this.view.checker });
+    this.viewer.apply({
+      shading: this.view.shading,
+      wireframe: this.view.wireframe,
+      pointSize: this.view.pointSize,
+      checker: this.view.checker,
+    });
     element('uv-panel').hidden = !(this.view.uv && this.viewer.hasUvs);
   }
 
@@ -739,7 +813,8 @@ export class App {
   private bindKeys(): void {
     window.addEventListener('keydown', (event) => {
       const target = event.target as HTMLElement | null;
-      const typing = target && (target.tagName === 'INPUT' || target.tagName === 'SELECT' || target.tagName === 'TEXTAREA');
+      const typing =
+        target && (target.tagName === 'INPUT' || target.tagName === 'SELECT' || target.tagName === 'TEXTAREA');
       const mod = event.ctrlKey || event.metaKey;
       const key = event.key.toLowerCase();
       if (mod && key === 'z' && !typing) {
@@ -785,13 +860,27 @@ export class App {
     for (let n = 2; this.scene.some((m) => m.key === key); ++n) key = `scene:${base}-${n}`;
     return this.task(`adding ${base} to the scene…`, false, async () => {
       let loaded = await this.load(source, file);
-      if (matrix) {  // a pose from a link
-        const placed = await this.engine.run(loaded.model, 'mesh.transform', { matrix: matrix.join(' ') }, { snapshot: true });
+      if (matrix) {
+        // a pose from a link
+        const placed = await this.engine.run(
+          loaded.model,
+          'mesh.transform',
+          { matrix: matrix.join(' ') },
+          { snapshot: true },
+        );
         loaded = { ...loaded, arrays: placed.arrays, snapshot: placed.snapshot, stats: placed.stats };
       }
       // The snapshot is all the scene keeps of it in the engine.
       void this.engine.release(loaded.model).catch(() => undefined);
-      this.scene.push({ key, source, snapshot: loaded.snapshot!, arrays: loaded.arrays, visible, color: SCENE_COLORS[this.scene.length % SCENE_COLORS.length], matrix: matrix ?? null });
+      this.scene.push({
+        key,
+        source,
+        snapshot: loaded.snapshot!,
+        arrays: loaded.arrays,
+        visible,
+        color: SCENE_COLORS[this.scene.length % SCENE_COLORS.length],
+        matrix: matrix ?? null,
+      });
       this.updateScene();
     });
   }
@@ -804,16 +893,23 @@ export class App {
     return this.task(`aligning ${key} to the model…`, true, async (signal) => {
       const loaded = await this.engine.loadSnapshot(member.snapshot);
       try {
-        const result = await this.engine.run(loaded.model, 'register.icp', { target: 'current', init: 'coarse' }, {
-          signal, snapshot: true, references: { current: current.snapshot },
-          onProgress: (fraction, stage) => this.progress(fraction, `aligning ${key}: ${stage}`),
-        });
+        const result = await this.engine.run(
+          loaded.model,
+          'register.icp',
+          { target: 'current', init: 'coarse' },
+          {
+            signal,
+            snapshot: true,
+            references: { current: current.snapshot },
+            onProgress: (fraction, stage) => this.progress(fraction, `aligning ${key}: ${stage}`),
+          },
+        );
         const t = result.figures.transform as number[];
         member.matrix = multiply4(t, member.matrix ?? [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
         member.snapshot = result.snapshot!;
         member.arrays = result.arrays;
         this.showFigures(`register.icp of ${key}`, result);
-        element('result-choice').hidden = true;  // undo does not reach the scene: no discard
+        element('result-choice').hidden = true; // undo does not reach the scene: no discard
       } finally {
         void this.engine.release(loaded.model).catch(() => undefined);
       }
@@ -851,12 +947,19 @@ export class App {
     this.viewer.setPairMarkers(this.picking ? this.pairs : [], size);
     const complete = this.pairs.filter((p) => p.to);
     const open = this.pairs.length > complete.length;
-    element('pick-note').textContent = !this.picking ? ''
-      : open ? 'now click where it belongs on a scene model'
-        : complete.length < 3 ? `click a point on the model (${complete.length} of 3 pairs)`
+    element('pick-note').textContent = !this.picking
+      ? ''
+      : open
+        ? 'now click where it belongs on a scene model'
+        : complete.length < 3
+          ? `click a point on the model (${complete.length} of 3 pairs)`
           : `${complete.length} pairs: Run aligns them`;
     if (this.picking && complete.length >= 3) {
-      const text = complete.map((p) => `${p.from.map((x) => x.toPrecision(7)).join(' ')} > ${p.to!.map((x) => x.toPrecision(7)).join(' ')}`).join('; ');
+      const text = complete
+        .map(
+          (p) => `${p.from.map((x) => x.toPrecision(7)).join(' ')} > ${p.to!.map((x) => x.toPrecision(7)).join(' ')}`,
+        )
+        .join('; ');
       this.panel.show('register.pairs', { pairs: text });
     }
   }
@@ -947,7 +1050,8 @@ export class App {
       toArrays: () => this.current!.arrays,
       field: (name: string) => engine.field(this.current!.model, name),
       vectorField: (name: string) => engine.vectorField(this.current!.model, name),
-      export: (format: FileFormat, options: { binary?: boolean } = {}) => engine.exportModel(this.current!.model, format, options.binary ?? true),
+      export: (format: FileFormat, options: { binary?: boolean } = {}) =>
+        engine.exportModel(this.current!.model, format, options.binary ?? true),
     };
   }
 }

@@ -81,8 +81,11 @@ export class History {
 
   /** Drops the oldest steps after the opened model (which "original" refers to) first. */
   private trim(): void {
-    while (this.entries.length > 2 && this.index > 1 &&
-           (this.entries.length > this.limits.maxEntries || this.bytes > this.limits.maxBytes)) {
+    while (
+      this.entries.length > 2 &&
+      this.index > 1 &&
+      (this.entries.length > this.limits.maxEntries || this.bytes > this.limits.maxBytes)
+    ) {
       this.entries.splice(1, 1);
       this.index--;
     }

@@ -72,7 +72,9 @@ export class OperationPanel {
     this.readers.clear();
     this.writers.clear();
     this.form.replaceChildren();
-    this.description.textContent = op ? `${op.description}.${op.input === 'points' ? ' Works on point clouds.' : op.input === 'mesh' ? ' Works on meshes.' : ''}` : '';
+    this.description.textContent = op
+      ? `${op.description}.${op.input === 'points' ? ' Works on point clouds.' : op.input === 'mesh' ? ' Works on meshes.' : ''}`
+      : '';
     if (!op) return;
     if (op.params.length === 0) {
       const none = document.createElement('p');
@@ -108,7 +110,7 @@ export class OperationPanel {
       const select = document.createElement('select');
       select.id = id;
       select.dataset.testid = id;
-      for (const c of p.type === 'model' ? this.modelChoices : p.choices ?? []) select.add(new Option(c, c));
+      for (const c of p.type === 'model' ? this.modelChoices : (p.choices ?? [])) select.add(new Option(c, c));
       select.value = p.type === 'model' ? this.modelChoices[0] : String(p.default);
       row.appendChild(select);
       this.readers.set(p.name, () => select.value);
@@ -158,7 +160,8 @@ export class OperationPanel {
       }
       line.appendChild(number);
       row.appendChild(line);
-      if (p.min !== undefined && p.max !== undefined) help.textContent += ` · ${formatNumber(p.min)} to ${formatNumber(p.max)}`;
+      if (p.min !== undefined && p.max !== undefined)
+        help.textContent += ` · ${formatNumber(p.min)} to ${formatNumber(p.max)}`;
       this.readers.set(p.name, () => number.value);
     } else {
       const text = document.createElement('input');

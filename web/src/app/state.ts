@@ -8,7 +8,8 @@
 // against the operation registry and fixed vocabularies, and failures name what is wrong.
 import type { OperationInfo, ParamInfo, ParamValue, SampleInfo } from '../engine/types';
 
-export type ModelSource = { kind: 'sample'; name: string } | { kind: 'url'; url: string } | { kind: 'file'; name: string };
+export type ModelSource =
+  { kind: 'sample'; name: string } | { kind: 'url'; url: string } | { kind: 'file'; name: string };
 
 export interface Step {
   op: string;
@@ -89,7 +90,9 @@ export function validateParams(op: OperationInfo, given: Record<string, unknown>
     const spec = op.params.find((p) => p.name === name);
     if (!spec) {
       const known = op.params.map((p) => p.name).join(', ');
-      throw new LinkError(`${op.name}: unknown parameter '${name.slice(0, 64)}'${known ? `; its parameters are ${known}` : ''}`);
+      throw new LinkError(
+        `${op.name}: unknown parameter '${name.slice(0, 64)}'${known ? `; its parameters are ${known}` : ''}`,
+      );
     }
     out[name] = checkValue(op.name, spec, raw);
   }
@@ -141,7 +144,7 @@ export function encodeState(state: LabState): string {
   }
   for (const entry of state.scene ?? []) {
     const m = entry.model;
-    if (m.kind === 'file') continue;  // a local file cannot be opened from a link
+    if (m.kind === 'file') continue; // a local file cannot be opened from a link
     const where = m.kind === 'sample' ? `sample:${encodeURIComponent(m.name)}` : `url:${encodeURIComponent(m.url)}`;
     const matrix = entry.matrix ? `;matrix:${entry.matrix.map((x) => String(x)).join(',')}` : '';
     parts.push(`scene=${where}${entry.visible ? '' : ';hidden'}${matrix}`);
@@ -186,7 +189,8 @@ export function decodeState(hash: string, operations: OperationInfo[], samples: 
   for (const part of text.split('&')) {
     if (part === '') continue;
     const eq = part.indexOf('=');
-    if (eq < 0) throw new LinkError(`the link has a part without a value: '${decodeComponent(part, 'part').slice(0, 40)}'`);
+    if (eq < 0)
+      throw new LinkError(`the link has a part without a value: '${decodeComponent(part, 'part').slice(0, 40)}'`);
     const key = part.slice(0, eq);
     const value = part.slice(eq + 1);
     if (key === 'model') {
@@ -202,10 +206,17 @@ export function decodeState(hash: string, operations: OperationInfo[], samples: 
       for (const f of flags) {
         if (f === 'hidden') entry.visible = false;
         else if (f.startsWith('matrix:')) {
-          const m = f.slice(7).split(',').map((x) => (x.trim() === '' ? NaN : Number(x)));
-          if (m.length !== 16 || !m.every(Number.isFinite)) throw new LinkError("a scene model's matrix needs 16 numbers");
+          const m = f
+            .slice(7)
+            .split(',')
+            .map((x) => (x.trim() === '' ? NaN : Number(x)));
+          if (m.length !== 16 || !m.every(Number.isFinite))
+            throw new LinkError("a scene model's matrix needs 16 numbers");
           entry.matrix = m;
-        } else throw new LinkError(`a scene model's setting must be 'hidden' or 'matrix:...', not '${decodeComponent(f, 'scene').slice(0, 40)}'`);
+        } else
+          throw new LinkError(
+            `a scene model's setting must be 'hidden' or 'matrix:...', not '${decodeComponent(f, 'scene').slice(0, 40)}'`,
+          );
       }
       scene.push(entry);
     } else if (key === 'view') {
@@ -224,7 +235,9 @@ function parseModel(value: string, samples: SampleInfo[]): ModelSource {
   const rest = decodeComponent(value.slice(colon + 1), 'model');
   if (kind === 'sample') {
     if (!samples.some((s) => s.name === rest))
-      throw new LinkError(`the link names an unknown sample '${rest.slice(0, 40)}'; the samples are ${samples.map((s) => s.name).join(', ')}`);
+      throw new LinkError(
+        `the link names an unknown sample '${rest.slice(0, 40)}'; the samples are ${samples.map((s) => s.name).join(', ')}`,
+      );
     return { kind: 'sample', name: rest };
   }
   if (kind === 'url') {
@@ -234,10 +247,12 @@ function parseModel(value: string, samples: SampleInfo[]): ModelSource {
     } catch {
       throw new LinkError(`the link's model URL is not a valid URL`);
     }
-    if (url.protocol !== 'https:' && url.protocol !== 'http:') throw new LinkError('a model URL must start with http:// or https://');
+    if (url.protocol !== 'https:' && url.protocol !== 'http:')
+      throw new LinkError('a model URL must start with http:// or https://');
     return { kind: 'url', url: url.href };
   }
-  if (kind === 'file') throw new LinkError(`the link refers to a local file ('${rest.slice(0, 40)}') that cannot be opened from a link`);
+  if (kind === 'file')
+    throw new LinkError(`the link refers to a local file ('${rest.slice(0, 40)}') that cannot be opened from a link`);
   throw new LinkError("the link's model must be sample:NAME or url:ADDRESS");
 }
 
@@ -267,7 +282,8 @@ function parseView(value: string, view: ViewState): void {
     const raw = decodeComponent(colon < 0 ? '' : item.slice(colon + 1), 'view');
     const number = (min: number, max: number) => {
       const v = Number(raw);
-      if (raw === '' || !Number.isFinite(v) || v < min || v > max) throw new LinkError(`the link's view setting ${key} must be between ${min} and ${max}`);
+      if (raw === '' || !Number.isFinite(v) || v < min || v > max)
+        throw new LinkError(`the link's view setting ${key} must be between ${min} and ${max}`);
       return v;
     };
     switch (key) {
@@ -290,7 +306,8 @@ function parseView(value: string, view: ViewState): void {
         view.field = raw;
         break;
       case 'colormap':
-        if (!(COLORMAPS as readonly string[]).includes(raw)) throw new LinkError(`the link's colour map must be one of ${COLORMAPS.join(', ')}`);
+        if (!(COLORMAPS as readonly string[]).includes(raw))
+          throw new LinkError(`the link's colour map must be one of ${COLORMAPS.join(', ')}`);
         view.colormap = raw as Colormap;
         break;
       case 'clamp':

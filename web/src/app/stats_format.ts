@@ -40,6 +40,7 @@ export function formatStats(s: MeshStats): StatsText {
   }
   if (r.degenerate_faces) notes.push(`${r.degenerate_faces} degenerate faces dropped.`);
   for (const w of s.warnings) notes.push(`Warning: ${w}.`);
-  if (!s.point_cloud && s.boundary_loops === 0 && s.volume !== undefined) notes.push(`Closed; volume ${formatNumber(s.volume)}.`);
+  if (!s.point_cloud && s.boundary_loops === 0 && s.volume !== undefined)
+    notes.push(`Closed; volume ${formatNumber(s.volume)}.`);
   return { fields, note: notes.join(' ') };
 }

@@ -36,7 +36,9 @@ export class WorkerEngine implements Engine {
   /** Number of times the worker was restarted to cancel an operation. */
   restarts = 0;
 
-  constructor(private createWorker: () => Worker = () => new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' })) {
+  constructor(
+    private createWorker: () => Worker = () => new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' }),
+  ) {
     this.start();
   }
 
@@ -78,7 +80,10 @@ export class WorkerEngine implements Engine {
     const models = [...this.models.entries()];
     this.restoring = (async () => {
       for (const [handle, entry] of models) {
-        const loaded = await this.send<LoadedModel>({ kind: 'loadSnapshot', bytes: entry.snapshot, options: {} }, false);
+        const loaded = await this.send<LoadedModel>(
+          { kind: 'loadSnapshot', bytes: entry.snapshot, options: {} },
+          false,
+        );
         this.models.set(handle, { local: loaded.model, snapshot: entry.snapshot });
       }
     })();
@@ -98,7 +103,10 @@ export class WorkerEngine implements Engine {
     return this.send<T>(request, transfer, onProgress);
   }
 
-  private local(model: number): number {
+  /** The worker's handle for a model, read only after any restore: a handle read before it
+   * belongs to the terminated worker. */
+  private async local(model: number): Promise<number> {
+    await this.restoring;
     const entry = this.models.get(model);
     if (!entry) throw new PolylabError(`model ${model} does not exist (it may have been released)`, 'internal');
     return entry.local;
@@ -135,9 +143,15 @@ export class WorkerEngine implements Engine {
     return this.adopt({ ...loaded, snapshot: bytes }, options.snapshot === true);
   }
 
-  async run(model: number, operation: string, params: Record<string, ParamValue>, options: RunOptions & LoadOptions = {}): Promise<RunResult> {
+  async run(
+    model: number,
+    operation: string,
+    params: Record<string, ParamValue>,
+    options: RunOptions & LoadOptions = {},
+  ): Promise<RunResult> {
+    const local = await this.local(model);
+    // Checked after the wait: an abort during a restore had no listener to hear it.
     if (options.signal?.aborted) throw new PolylabError('cancelled', 'cancelled');
-    await this.restoring;
     const shared = this.cancelMode === 'shared-flag';
     const cancelFlag = shared ? new Int32Array(new SharedArrayBuffer(4)) : undefined;
     const onAbort = () => {
@@ -147,7 +161,15 @@ export class WorkerEngine implements Engine {
     options.signal?.addEventListener('abort', onAbort, { once: true });
     try {
       const result = await this.send<RunResult>(
-        { kind: 'run', model: this.local(model), operation, params, options: { snapshot: true }, cancelFlag, references: options.references },
+        {
+          kind: 'run',
+          model: local,
+          operation,
+          params,
+          options: { snapshot: true },
+          cancelFlag,
+          references: options.references,
+        },
         false,
         options.onProgress,
       );
@@ -160,31 +182,34 @@ export class WorkerEngine implements Engine {
   }
 
   async field(model: number, name: string): Promise<Float32Array> {
-    await this.restoring;
-    return this.call({ kind: 'field', model: this.local(model), name });
+    return this.send({ kind: 'field', model: await this.local(model), name }, false);
   }
 
   async vectorField(model: number, name: string): Promise<Float32Array> {
-    await this.restoring;
-    return this.call({ kind: 'vectorField', model: this.local(model), name });
+    return this.send({ kind: 'vectorField', model: await this.local(model), name }, false);
   }
 
   /** Also refreshes the snapshot kept for restarts, so the field survives one. */
-  async setField(model: number, name: string, values: Float32Array | Float64Array, location: FieldLocation): Promise<MeshStats> {
-    await this.restoring;
-    const stats = await this.call<MeshStats>({ kind: 'setField', model: this.local(model), name, values, location });
+  async setField(
+    model: number,
+    name: string,
+    values: Float32Array | Float64Array,
+    location: FieldLocation,
+  ): Promise<MeshStats> {
+    const local = await this.local(model);
+    const stats = await this.send<MeshStats>({ kind: 'setField', model: local, name, values, location }, false);
+    const snapshot = await this.send<Uint8Array>({ kind: 'snapshot', model: local }, false);
     const entry = this.models.get(model);
-    if (entry) entry.snapshot = await this.call<Uint8Array>({ kind: 'snapshot', model: entry.local });
+    if (entry) entry.snapshot = snapshot;
     return stats;
   }
 
   async exportModel(model: number, format: FileFormat, binary = true): Promise<Uint8Array> {
-    await this.restoring;
-    return this.call({ kind: 'exportModel', model: this.local(model), format, binary });
+    return this.send({ kind: 'exportModel', model: await this.local(model), format, binary }, false);
   }
 
   async snapshot(model: number): Promise<Uint8Array> {
-    return this.call<Uint8Array>({ kind: 'snapshot', model: this.local(model) });
+    return this.send<Uint8Array>({ kind: 'snapshot', model: await this.local(model) }, false);
   }
 
   async release(model: number): Promise<void> {

@@ -69,8 +69,12 @@ export class CoreMesh {
   }
 
   /** Runs a registered operation on this mesh (atomically: on error or cancel it is unchanged). */
-  run(operation: string, params: Record<string, ParamValue> = {}, progress?: ProgressCallback,
-      references: Record<string, CoreMesh> = {}): RunInfo {
+  run(
+    operation: string,
+    params: Record<string, ParamValue> = {},
+    progress?: ProgressCallback,
+    references: Record<string, CoreMesh> = {},
+  ): RunInfo {
     const callback = progress ? (f: number, stage: string) => progress(f, stage) === true : undefined;
     const others: Record<string, WasmMesh> = {};
     for (const [name, mesh] of Object.entries(references)) others[name] = mesh.live;
@@ -144,9 +148,14 @@ export class Core {
    * A mesh from flat arrays: positions (3 per vertex), faceOffsets (the start of each face in
    * indices, plus the end; empty for triangles), indices.
    */
-  meshFromArrays(positions: ArrayLike<number>, indices: ArrayLike<number> = [], faceOffsets: ArrayLike<number> = []): CoreMesh {
+  meshFromArrays(
+    positions: ArrayLike<number>,
+    indices: ArrayLike<number> = [],
+    faceOffsets: ArrayLike<number> = [],
+  ): CoreMesh {
     if (positions.length % 3 !== 0) throw new PolylabError('positions must hold 3 numbers per vertex', 'input');
-    const p = positions instanceof Float64Array || positions instanceof Float32Array ? positions : Float64Array.from(positions);
+    const p =
+      positions instanceof Float64Array || positions instanceof Float32Array ? positions : Float64Array.from(positions);
     const i = indices instanceof Uint32Array ? indices : Uint32Array.from(indices);
     const o = faceOffsets instanceof Uint32Array ? faceOffsets : Uint32Array.from(faceOffsets);
     return new CoreMesh(call(() => this.module.Mesh.fromArrays(p, o, i)));

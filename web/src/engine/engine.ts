@@ -51,11 +51,21 @@ export interface Engine {
   loadBytes(bytes: Uint8Array, name: string, options?: LoadOptions): Promise<LoadedModel>;
   loadSample(name: string, options?: LoadOptions): Promise<LoadedModel>;
   loadSnapshot(bytes: Uint8Array, options?: LoadOptions): Promise<LoadedModel>;
-  run(model: number, operation: string, params: Record<string, ParamValue>, options?: RunOptions & LoadOptions): Promise<RunResult>;
+  run(
+    model: number,
+    operation: string,
+    params: Record<string, ParamValue>,
+    options?: RunOptions & LoadOptions,
+  ): Promise<RunResult>;
   field(model: number, name: string): Promise<Float32Array>;
   vectorField(model: number, name: string): Promise<Float32Array>;
   /** Sets a scalar field; returns the model's updated statistics. */
-  setField(model: number, name: string, values: Float32Array | Float64Array, location: FieldLocation): Promise<MeshStats>;
+  setField(
+    model: number,
+    name: string,
+    values: Float32Array | Float64Array,
+    location: FieldLocation,
+  ): Promise<MeshStats>;
   exportModel(model: number, format: FileFormat, binary?: boolean): Promise<Uint8Array>;
   /** An exact image of the model, to pass to another run as a reference. */
   snapshot(model: number): Promise<Uint8Array>;
@@ -91,17 +101,28 @@ export class LocalEngine implements Engine {
     return this.adopt(this.core.meshFromSnapshot(bytes), options);
   }
 
-  async run(model: number, operation: string, params: Record<string, ParamValue>, options: RunOptions & LoadOptions = {}): Promise<RunResult> {
+  async run(
+    model: number,
+    operation: string,
+    params: Record<string, ParamValue>,
+    options: RunOptions & LoadOptions = {},
+  ): Promise<RunResult> {
     const mesh = this.get(model);
     if (options.signal?.aborted) throw new PolylabError('cancelled', 'cancelled');
     const references: Record<string, CoreMesh> = {};
     let info: RunInfo;
     try {
-      for (const [name, bytes] of Object.entries(options.references ?? {})) references[name] = this.core.meshFromSnapshot(bytes);
-      info = mesh.run(operation, params, (fraction, stage) => {
-        options.onProgress?.(fraction, stage);
-        return options.signal?.aborted === true || options.shouldCancel?.() === true;
-      }, references);
+      for (const [name, bytes] of Object.entries(options.references ?? {}))
+        references[name] = this.core.meshFromSnapshot(bytes);
+      info = mesh.run(
+        operation,
+        params,
+        (fraction, stage) => {
+          options.onProgress?.(fraction, stage);
+          return options.signal?.aborted === true || options.shouldCancel?.() === true;
+        },
+        references,
+      );
     } finally {
       for (const r of Object.values(references)) r.delete();
     }
@@ -118,7 +139,12 @@ export class LocalEngine implements Engine {
     return this.get(model).vectorField(name);
   }
 
-  async setField(model: number, name: string, values: Float32Array | Float64Array, location: FieldLocation): Promise<MeshStats> {
+  async setField(
+    model: number,
+    name: string,
+    values: Float32Array | Float64Array,
+    location: FieldLocation,
+  ): Promise<MeshStats> {
     const mesh = this.get(model);
     mesh.setField(name, values, location);
     return mesh.stats();
@@ -155,7 +181,12 @@ export class LocalEngine implements Engine {
   }
 
   private describe(model: number, mesh: CoreMesh, options: LoadOptions): LoadedModel {
-    return { model, stats: mesh.stats(), arrays: mesh.arrays(), snapshot: options.snapshot ? mesh.snapshot() : undefined };
+    return {
+      model,
+      stats: mesh.stats(),
+      arrays: mesh.arrays(),
+      snapshot: options.snapshot ? mesh.snapshot() : undefined,
+    };
   }
 
   private adopt(mesh: CoreMesh, options: LoadOptions): LoadedModel {

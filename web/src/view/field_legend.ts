@@ -28,7 +28,8 @@ export class FieldLegend {
 
     const bar = this.bar.getContext('2d');
     if (bar) {
-      const w = this.bar.width, h = this.bar.height;
+      const w = this.bar.width,
+        h = this.bar.height;
       const rgb = [0, 0, 0];
       for (let x = 0; x < w; ++x) {
         colormapColor(map, x / (w - 1), rgb);
@@ -38,7 +39,8 @@ export class FieldLegend {
     }
     const g = this.histogramCanvas.getContext('2d');
     if (g) {
-      const w = this.histogramCanvas.width, h = this.histogramCanvas.height;
+      const w = this.histogramCanvas.width,
+        h = this.histogramCanvas.height;
       const bins = 48;
       const counts = histogram(values, range.lo, range.hi, bins);
       const top = Math.max(1, ...counts);

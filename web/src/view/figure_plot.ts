@@ -15,9 +15,13 @@ export function drawFigurePlot(canvas: HTMLCanvasElement, title: string, values:
   g.clearRect(0, 0, width, height);
   const positive = values.filter((v) => v > 0 && Number.isFinite(v));
   if (values.length < 2 || positive.length === 0) return;
-  const lo = Math.log10(Math.min(...positive)), hi = Math.log10(Math.max(...positive));
+  const lo = Math.log10(Math.min(...positive)),
+    hi = Math.log10(Math.max(...positive));
   const span = Math.max(hi - lo, 1e-9);
-  const left = 4 * ratio, right = width - 4 * ratio, top = 14 * ratio, bottom = height - 4 * ratio;
+  const left = 4 * ratio,
+    right = width - 4 * ratio,
+    top = 14 * ratio,
+    bottom = height - 4 * ratio;
   g.strokeStyle = AXIS;
   g.lineWidth = ratio;
   g.strokeRect(left, top, right - left, bottom - top);

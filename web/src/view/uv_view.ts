@@ -23,13 +23,17 @@ export class UvView {
   private draw(): number {
     const canvas = this.canvas;
     const ratio = Math.min(window.devicePixelRatio || 1, 2);
-    const size = Math.max(1, Math.round(Math.min(canvas.clientWidth, canvas.clientHeight || canvas.clientWidth) * ratio));
+    const size = Math.max(
+      1,
+      Math.round(Math.min(canvas.clientWidth, canvas.clientHeight || canvas.clientWidth) * ratio),
+    );
     if (canvas.width !== size || canvas.height !== size) canvas.width = canvas.height = size;
     const g = canvas.getContext('2d');
     if (!g) return 0;
     g.fillStyle = BACKGROUND;
     g.fillRect(0, 0, size, size);
-    const margin = 0.04 * size, scale = size - 2 * margin;
+    const margin = 0.04 * size,
+      scale = size - 2 * margin;
     // UV (0, 0) at the bottom left, as in texture space.
     const x = (u: number) => margin + u * scale;
     const y = (v: number) => margin + (1 - v) * scale;
@@ -43,7 +47,12 @@ export class UvView {
     g.beginPath();
     for (let t = 0; t < n; ++t) {
       const o = 6 * t;
-      const u0 = uv[o], v0 = uv[o + 1], u1 = uv[o + 2], v1 = uv[o + 3], u2 = uv[o + 4], v2 = uv[o + 5];
+      const u0 = uv[o],
+        v0 = uv[o + 1],
+        u1 = uv[o + 2],
+        v1 = uv[o + 3],
+        u2 = uv[o + 4],
+        v2 = uv[o + 5];
       if ((u1 - u0) * (v2 - v0) - (v1 - v0) * (u2 - u0) <= 0) flipped.push(t);
       g.moveTo(x(u0), y(v0));
       g.lineTo(x(u1), y(v1));

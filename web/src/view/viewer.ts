@@ -27,7 +27,8 @@ const CHECKER_SQUARES = 16; // squares along each side of the unit UV square
 
 /** A checkerboard texture: 2x2 texels repeated, sampled without smoothing. */
 function createCheckerTexture(): THREE.DataTexture {
-  const light = [236, 238, 242, 255], dark = [70, 84, 110, 255];
+  const light = [236, 238, 242, 255],
+    dark = [70, 84, 110, 255];
   const texels = new Uint8Array([...light, ...dark, ...dark, ...light]);
   const texture = new THREE.DataTexture(texels, 2, 2, THREE.RGBAFormat);
   texture.wrapS = texture.wrapT = THREE.RepeatWrapping;
@@ -59,7 +60,10 @@ function createSurfaceMaterial(): THREE.MeshStandardMaterial {
     shader.uniforms.backColor = { value: back };
     shader.fragmentShader = shader.fragmentShader
       .replace('#include <common>', '#include <common>\nuniform vec3 backColor;')
-      .replace('vec4 diffuseColor = vec4( diffuse, opacity );', 'vec4 diffuseColor = vec4( gl_FrontFacing ? diffuse : backColor, opacity );');
+      .replace(
+        'vec4 diffuseColor = vec4( diffuse, opacity );',
+        'vec4 diffuseColor = vec4( gl_FrontFacing ? diffuse : backColor, opacity );',
+      );
   };
   return material;
 }
@@ -181,11 +185,26 @@ export class Viewer {
       if (m.arrays.triangles.length > 0) {
         geometry.setAttribute('normal', new THREE.BufferAttribute(m.arrays.normals, 3));
         geometry.setIndex(new THREE.BufferAttribute(m.arrays.triangles, 1));
-        object = new THREE.Mesh(geometry, new THREE.MeshStandardMaterial({
-          color: m.color, roughness: 0.6, transparent: true, opacity: 0.55, side: THREE.DoubleSide, depthWrite: false,
-        }));
+        object = new THREE.Mesh(
+          geometry,
+          new THREE.MeshStandardMaterial({
+            color: m.color,
+            roughness: 0.6,
+            transparent: true,
+            opacity: 0.55,
+            side: THREE.DoubleSide,
+            depthWrite: false,
+          }),
+        );
       } else {
-        object = new THREE.Points(geometry, new THREE.PointsMaterial({ color: m.color, size: this.settings.pointSize * this.renderer.getPixelRatio(), sizeAttenuation: false }));
+        object = new THREE.Points(
+          geometry,
+          new THREE.PointsMaterial({
+            color: m.color,
+            size: this.settings.pointSize * this.renderer.getPixelRatio(),
+            sizeAttenuation: false,
+          }),
+        );
       }
       object.visible = m.visible;
       this.sceneGroup.add(object);
@@ -199,12 +218,18 @@ export class Viewer {
    */
   pick(clientX: number, clientY: number, on: 'model' | 'scene'): number[] | null {
     const rect = this.canvas.getBoundingClientRect();
-    const ndc = new THREE.Vector2(((clientX - rect.left) / rect.width) * 2 - 1, -((clientY - rect.top) / rect.height) * 2 + 1);
+    const ndc = new THREE.Vector2(
+      ((clientX - rect.left) / rect.width) * 2 - 1,
+      -((clientY - rect.top) / rect.height) * 2 + 1,
+    );
     this.raycaster.setFromCamera(ndc, this.camera);
     // A few pixels at the target's distance, for picking points.
     const distance = this.camera.position.distanceTo(this.controls.target);
-    this.raycaster.params.Points = { threshold: (4 / rect.height) * 2 * distance * Math.tan(THREE.MathUtils.degToRad(this.camera.fov) / 2) };
-    const objects = on === 'model' ? (this.surface ? [this.surface] : []) : this.sceneGroup.children.filter((c) => c.visible);
+    this.raycaster.params.Points = {
+      threshold: (4 / rect.height) * 2 * distance * Math.tan(THREE.MathUtils.degToRad(this.camera.fov) / 2),
+    };
+    const objects =
+      on === 'model' ? (this.surface ? [this.surface] : []) : this.sceneGroup.children.filter((c) => c.visible);
     const hit = this.raycaster.intersectObjects(objects, false)[0];
     return hit ? [hit.point.x, hit.point.y, hit.point.z] : null;
   }
@@ -218,7 +243,10 @@ export class Viewer {
       (object.material as THREE.Material).dispose();
     }
     const dot = (p: number[], color: number) => {
-      const mesh = new THREE.Mesh(new THREE.SphereGeometry(size, 12, 8), new THREE.MeshBasicMaterial({ color, depthTest: false }));
+      const mesh = new THREE.Mesh(
+        new THREE.SphereGeometry(size, 12, 8),
+        new THREE.MeshBasicMaterial({ color, depthTest: false }),
+      );
       mesh.position.set(p[0], p[1], p[2]);
       mesh.renderOrder = 2;
       this.markers.add(mesh);
@@ -227,8 +255,10 @@ export class Viewer {
       dot(pair.from, 0x4fa8ff);
       if (!pair.to) continue;
       dot(pair.to, 0xf0a35e);
-      const line = new THREE.Line(new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(...pair.from), new THREE.Vector3(...pair.to)]),
-        new THREE.LineBasicMaterial({ color: 0xffffff, depthTest: false }));
+      const line = new THREE.Line(
+        new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(...pair.from), new THREE.Vector3(...pair.to)]),
+        new THREE.LineBasicMaterial({ color: 0xffffff, depthTest: false }),
+      );
       line.renderOrder = 2;
       this.markers.add(line);
     }
@@ -258,17 +288,20 @@ export class Viewer {
   private refreshSurface(): void {
     if (!this.surface || !this.indexed || !this.arrays) return;
     const a = this.arrays;
-    const colors = this.fieldColors, location = this.fieldLocation;
+    const colors = this.fieldColors,
+      location = this.fieldLocation;
     const own = a.colors.length === a.positions.length && a.colors.length > 0 ? a.colors : null;
     const textured = this.settings.checker && a.uvs.length > 0 && a.triangles.length > 0;
     let geometry = this.indexed;
     const vertexColors = colors && location === 'vertex' ? colors : colors ? null : own;
     if ((colors && location === 'face' && a.triangles.length > 0) || textured) {
       const n = a.triangles.length;
-      const positions = new Float32Array(3 * n), normals = new Float32Array(3 * n);
+      const positions = new Float32Array(3 * n),
+        normals = new Float32Array(3 * n);
       const rgb = colors || vertexColors ? new Float32Array(3 * n) : null;
       for (let c = 0; c < n; ++c) {
-        const v = a.triangles[c], f = a.triangleFaces[Math.floor(c / 3)];
+        const v = a.triangles[c],
+          f = a.triangleFaces[Math.floor(c / 3)];
         for (let k = 0; k < 3; ++k) {
           positions[3 * c + k] = a.positions[3 * v + k];
           normals[3 * c + k] = a.normals[3 * v + k];
@@ -304,7 +337,10 @@ export class Viewer {
    * directions (they have no sign), starting at the vertex for normals; at most `limit`
    * vertices, evenly spread, for large models.
    */
-  showDirections(fields: { directions: Float32Array; color: number; length: number; centred: boolean }[], limit = 60000): void {
+  showDirections(
+    fields: { directions: Float32Array; color: number; length: number; centred: boolean }[],
+    limit = 60000,
+  ): void {
     if (this.directions) {
       this.model.remove(this.directions);
       this.directions.geometry.dispose();
@@ -315,16 +351,23 @@ export class Viewer {
     if (!a || fields.length === 0) return this.requestRender();
     const n = a.positions.length / 3;
     const stride = Math.max(1, Math.ceil(n / limit));
-    const positions: number[] = [], colors: number[] = [];
+    const positions: number[] = [],
+      colors: number[] = [];
     const color = new THREE.Color();
     for (const field of fields) {
       color.set(field.color);
       for (let v = 0; v < n; v += stride) {
-        const dx = field.directions[3 * v], dy = field.directions[3 * v + 1], dz = field.directions[3 * v + 2];
+        const dx = field.directions[3 * v],
+          dy = field.directions[3 * v + 1],
+          dz = field.directions[3 * v + 2];
         if (dx === 0 && dy === 0 && dz === 0) continue;
         const length = field.length;
         for (const s of field.centred ? [-0.5, 0.5] : [0, 1]) {
-          positions.push(a.positions[3 * v] + s * length * dx, a.positions[3 * v + 1] + s * length * dy, a.positions[3 * v + 2] + s * length * dz);
+          positions.push(
+            a.positions[3 * v] + s * length * dx,
+            a.positions[3 * v + 1] + s * length * dy,
+            a.positions[3 * v + 2] + s * length * dz,
+          );
           colors.push(color.r, color.g, color.b);
         }
       }
@@ -341,7 +384,7 @@ export class Viewer {
     for (const child of [...this.model.children]) {
       this.model.remove(child);
       if (child instanceof THREE.Mesh || child instanceof THREE.LineSegments || child instanceof THREE.Points) {
-        child.geometry.dispose();
+        (child.geometry as THREE.BufferGeometry).dispose();
       }
     }
     this.indexed?.dispose();
@@ -370,7 +413,8 @@ export class Viewer {
 
   /** Camera position, target and vertical field of view, for links. */
   getCamera(): number[] {
-    const p = this.camera.position, t = this.controls.target;
+    const p = this.camera.position,
+      t = this.controls.target;
     return [p.x, p.y, p.z, t.x, t.y, t.z, this.camera.fov];
   }
 
@@ -430,7 +474,8 @@ export class Viewer {
   }
 
   private resize(container: HTMLElement): void {
-    const w = Math.max(1, container.clientWidth), h = Math.max(1, container.clientHeight);
+    const w = Math.max(1, container.clientWidth),
+      h = Math.max(1, container.clientHeight);
     this.renderer.setSize(w, h, false);
     this.canvas.style.width = '100%';
     this.canvas.style.height = '100%';

@@ -1,0 +1,75 @@
+// WorkerEngine (the page's engine) against the real worker handler behind a fake Worker in
+// Node: cancelling by restart, then restoring every model under its own handle.
+import { readFileSync } from 'node:fs';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { WorkerEngine } from '../../web/src/engine/client';
+import { loadCore, type Core } from '../../web/src/engine/core';
+import { LocalEngine } from '../../web/src/engine/engine';
+import type { RequestMessage, ResponseMessage } from '../../web/src/engine/protocol';
+import { answer } from '../../web/src/engine/worker_handler';
+
+let core: Core;
+
+beforeAll(async () => {
+  core = await loadCore({
+    wasmBinary: readFileSync(new URL('../../web/src/engine/generated/polylab.wasm', import.meta.url)),
+  });
+});
+
+/** A Worker whose messages are answered by worker_handler.ts one macrotask later. Terminating
+ * drops what it has not answered yet, as a real worker's termination does. */
+class FakeWorker {
+  onmessage: ((event: MessageEvent<ResponseMessage>) => void) | null = null;
+  onerror: ((event: ErrorEvent) => void) | null = null;
+  private engine = new LocalEngine(core);
+  private terminated = false;
+
+  postMessage(message: RequestMessage): void {
+    const copy = structuredClone(message);
+    setTimeout(() => {
+      if (this.terminated) return;
+      void answer(this.engine, copy, (response) => {
+        if (!this.terminated) setTimeout(() => this.onmessage?.({ data: response } as MessageEvent<ResponseMessage>));
+      });
+    });
+  }
+
+  terminate(): void {
+    this.terminated = true;
+    this.engine.dispose();
+  }
+}
+
+describe('WorkerEngine', () => {
+  it('cancels by restarting the worker and keeps every model, even when asked at once after', async () => {
+    const engine = new WorkerEngine(() => new FakeWorker() as unknown as Worker);
+    expect(engine.cancelMode).toBe('restart');
+    // Two models, the first released: after a restart the second one has another worker handle.
+    const first = await engine.loadSample('sphere');
+    const second = await engine.loadSample('torus', { snapshot: true });
+    await engine.release(first.model);
+    const abort = new AbortController();
+    let asked: Promise<[Uint8Array, Uint8Array]> | null = null;
+    const run = engine.run(
+      second.model,
+      'smooth.taubin',
+      { iterations: 50 },
+      {
+        signal: abort.signal,
+        onProgress: () => {
+          if (asked) return;
+          abort.abort();
+          // Asked in the same tick as the cancel: must wait for the restore, not use a stale handle.
+          asked = Promise.all([engine.snapshot(second.model), engine.exportModel(second.model, 'off')]);
+        },
+      },
+    );
+    await expect(run).rejects.toMatchObject({ code: 'cancelled' });
+    expect(asked).not.toBeNull();
+    const [snapshot, stats] = await asked!;
+    expect(engine.restarts).toBe(1);
+    expect(snapshot).toEqual(second.snapshot);
+    expect(new TextDecoder().decode(stats.slice(0, 3))).toBe('OFF');
+    engine.dispose();
+  });
+});
