@@ -87,9 +87,11 @@ else()
   target_link_libraries(polylab_core PUBLIC Eigen3::Eigen nanoflann::nanoflann
                                             nlohmann_json::nlohmann_json)
 
-  add_executable(polylab ${CMAKE_SOURCE_DIR}/cli/main.cpp)
+  # The CLI fetches http(s) models with libcurl (the wasm build fetches through the browser).
+  find_package(CURL REQUIRED)
+  add_executable(polylab ${CMAKE_SOURCE_DIR}/cli/main.cpp ${CMAKE_SOURCE_DIR}/cli/fetch_url.cpp)
   target_compile_options(polylab PRIVATE ${POLYLAB_WARNINGS})
-  target_link_libraries(polylab PRIVATE polylab_core)
+  target_link_libraries(polylab PRIVATE polylab_core CURL::libcurl)
 
   enable_testing()
   find_package(GTest REQUIRED)

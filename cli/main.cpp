@@ -10,9 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "cli/fetch_url.h"
 #include "core/error.h"
 #include "core/io/io.h"
 #include "core/mesh/stats.h"
+#include "core/ops/boundary_schema.h"
 #include "core/ops/registry.h"
 #include "core/samples/samples.h"
 
@@ -30,8 +32,10 @@ const char* const kUsage =
     "  polylab run OP1 --param ... --then OP2 --param ... IN OUT\n"
     "                                 a pipeline of operations\n"
     "  polylab samples                list the built-in samples (use them as sample:NAME)\n"
+    "  polylab schema                 the JSON schema of stats, operations and results\n"
     "\n"
-    "FILE and IN may be a file (.obj .off .ply .stl .gltf .glb .xyz) or sample:NAME.\n"
+    "FILE and IN may be a file (.obj .off .ply .stl .gltf .glb .xyz), sample:NAME or an\n"
+    "http(s):// address.\n"
     "Options: --ascii writes PLY and STL as text; --quiet hides progress.\n";
 
 struct Loaded {
@@ -41,6 +45,13 @@ struct Loaded {
 
 Loaded load_input(const std::string& arg) {
   if (arg.rfind("sample:", 0) == 0) return {make_sample(arg.substr(7)), {}};
+  if (is_url(arg)) {
+    const std::string address = url_address(arg);
+    const std::string name = url_file_name(address);
+    BuildResult r = read_mesh(fetch_url(address), name);
+    for (const std::string& w : r.report.warnings) std::cerr << name << ": warning: " << w << "\n";
+    return {std::move(r.mesh), r.report};
+  }
   std::string base_dir = ".";
   const size_t slash = arg.find_last_of('/');
   if (slash != std::string::npos) base_dir = arg.substr(0, slash);
@@ -125,7 +136,7 @@ int command_ops(const std::vector<std::string>& args) {
       std::cout << "\n" << topic << "\n";
     }
     std::cout << "  " << op.name << "  " << op.description << " [" << input_kind_name(op.input)
-              << "]\n";
+              << "]\n      after " << op.reference << "\n";
     for (const ParamSpec& p : op.params)
       std::cout << "      " << param_summary(p) << "\n        " << p.help << "\n";
   }
@@ -248,6 +259,10 @@ int main(int argc, char** argv) {
     if (command == "samples") return command_samples();
     if (command == "ops") return command_ops(args);
     if (command == "run") return command_run(args);
+    if (command == "schema" && args.empty()) {
+      std::cout << boundary_schema().dump(2) << "\n";
+      return 0;
+    }
     std::fprintf(stderr, "polylab: unknown command '%s'\n%s", command.c_str(), kUsage);
     return 2;
   } catch (const std::exception& e) {

@@ -118,7 +118,7 @@ async function browserLoad(file) {
 }
 
 buildNative();
-buildWasm();
+await buildWasm();
 ninja(nativeDir, 'polylab_bench');
 ninja(wasmDir, 'polylab_bench');
 const native = runCases(join(nativeDir, 'polylab_bench'), [filter]);

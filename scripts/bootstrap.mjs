@@ -20,6 +20,7 @@ const DEBIAN_PACKAGES = [
   'emscripten',
   'chromium',
   'clang-format',
+  'libcurl4-openssl-dev',
 ];
 
 function log(message) {

@@ -5,6 +5,7 @@ import { spawnSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { writeBoundaryTypes } from './generate_types.mjs';
 
 export const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 export const nativeDir = join(root, 'build', 'native');
@@ -26,7 +27,7 @@ export function buildNative() {
   run('ninja', ['-C', nativeDir]);
 }
 
-export function buildWasm() {
+export async function buildWasm() {
   // Emscripten 3.1.6 on Debian needs acorn from Debian's node modules (TOOLCHAIN.md).
   const env = { ...process.env, NODE_PATH: '/usr/share/nodejs', EM_FROZEN_CACHE: '1' };
   if (!existsSync(join(wasmDir, 'build.ninja'))) {
@@ -47,10 +48,11 @@ export function buildWasm() {
     );
   }
   run('ninja', ['-C', wasmDir], env);
+  await writeBoundaryTypes(join(root, 'web', 'src', 'engine', 'generated'));
 }
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const targets = process.argv.slice(2);
   if (targets.length === 0 || targets.includes('native')) buildNative();
-  if (targets.length === 0 || targets.includes('wasm')) buildWasm();
+  if (targets.length === 0 || targets.includes('wasm')) await buildWasm();
 }

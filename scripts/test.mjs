@@ -8,7 +8,7 @@ import { buildNative, buildWasm, nativeDir, root } from './build.mjs';
 
 const started = Date.now();
 buildNative();
-buildWasm();
+await buildWasm();
 
 // The project's own C++ (third-party code comes from packages and is not in the tree).
 function cppSources(dir) {

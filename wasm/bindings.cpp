@@ -25,6 +25,7 @@
 #include "core/mesh/measures.h"
 #include "core/mesh/stats.h"
 #include "core/mesh/triangulate.h"
+#include "core/ops/boundary_schema.h"
 #include "core/ops/registry.h"
 #include "core/parametrization/atlas.h"
 #include "core/samples/samples.h"
@@ -177,16 +178,7 @@ class Mesh {
         throw InputError("there is no model '" + other +
                          "' to use here; use original, previous or sample:NAME");
       };
-      const OpResult r = run_operation(model_, op, values, progress, &resolver);
-      nlohmann::ordered_json out;
-      out["figures"] = r.figures;
-      out["fields"] = nlohmann::ordered_json::array();
-      for (const FieldInfo& f : r.fields)
-        out["fields"].push_back(
-            {{"name", f.name},
-             {"location", f.location == FieldLocation::Vertex ? "vertex" : "face"}});
-      out["seconds"] = r.seconds;
-      return out.dump();
+      return run_result_json(run_operation(model_, op, values, progress, &resolver)).dump();
     });
   }
 
@@ -366,12 +358,29 @@ class Mesh {
   Model model_;
 };
 
-std::string samples_json() {
-  nlohmann::json out = nlohmann::json::array();
-  for (const SampleInfo& s : list_samples())
-    out.push_back(
-        {{"name", s.name}, {"description", s.description}, {"pointCloud", s.point_cloud}});
-  return out.dump();
+// The registry's parser on the web's behalf (forms, links, scripts), so parameters are checked
+// by one implementation. `given` is a JSON object; as_text reads its values as the text of a
+// form or a link (every value a string), else as JSON values. Returns every parameter's value,
+// defaults filled in, as JSON.
+std::string parse_params(const std::string& operation, const std::string& given, bool as_text) {
+  return guarded([&] {
+    const Operation& op = registry().get(operation);
+    nlohmann::json object;
+    try {
+      object = given.empty() ? nlohmann::json::object() : nlohmann::json::parse(given);
+    } catch (const nlohmann::json::exception&) {
+      throw InputError(operation + ": the parameters are not valid JSON");
+    }
+    if (!as_text) return op.parse(object).to_json().dump();
+    if (!object.is_object()) throw InputError(operation + ": parameters must be NAME: text");
+    std::vector<std::pair<std::string, std::string>> pairs;
+    for (auto it = object.begin(); it != object.end(); ++it) {
+      if (!it.value().is_string())
+        throw InputError(operation + ": parameter '" + it.key().substr(0, 64) + "' must be text");
+      pairs.emplace_back(it.key(), it.value().get<std::string>());
+    }
+    return op.parse(pairs).to_json().dump();
+  });
 }
 
 }  // namespace
@@ -399,7 +408,11 @@ EMSCRIPTEN_BINDINGS(polylab) {
       .function("edges", &Mesh::edges)
       .function("seams", &Mesh::seams)
       .function("exportBytes", &Mesh::export_bytes);
-  function("samplesJson", &samples_json);
+  function(
+      "samplesJson", +[] { return samples_json().dump(); });
+  function(
+      "schemaJson", +[] { return boundary_schema().dump(); });
+  function("parseParams", &parse_params);
   function(
       "operationsJson", +[] { return operations_json().dump(); });
   function(

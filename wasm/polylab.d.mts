@@ -40,6 +40,11 @@ export interface PolylabWasmModule {
   Mesh: WasmMeshStatic;
   samplesJson(): string;
   operationsJson(): string;
+  /** The boundary schema (core/ops/boundary_schema.h) as JSON. */
+  schemaJson(): string;
+  /** The registry's parameter check: given (JSON object; values as text when asText) -> every
+   * parameter's value, defaults filled in, as JSON. Throws InputError naming what is wrong. */
+  parseParams(operation: string, given: string, asText: boolean): string;
   /** Mesh objects created and not yet deleted. */
   liveMeshCount(): number;
   HEAPU8: Uint8Array;

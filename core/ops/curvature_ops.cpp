@@ -12,6 +12,9 @@ namespace polylab {
 void register_curvature_operations(Registry& r) {
   r.add({"curvature.mean",
          "Mean curvature field from the cotangent Laplace-Beltrami operator",
+         "Meyer, Desbrun, Schröder and Barr 2003, \"Discrete differential-geometry operators for "
+         "triangulated 2-manifolds\"",
+         Effect::Measures,
          InputKind::Mesh,
          {},
          [](Model& m, const ParamValues&, OpContext& ctx) {
@@ -22,6 +25,9 @@ void register_curvature_operations(Registry& r) {
 
   r.add({"curvature.gaussian",
          "Gaussian curvature field from the angle defect (and the Gauss-Bonnet total)",
+         "Meyer, Desbrun, Schröder and Barr 2003, \"Discrete differential-geometry operators for "
+         "triangulated 2-manifolds\" (angle defect)",
+         Effect::Measures,
          InputKind::Mesh,
          {},
          [](Model& m, const ParamValues&, OpContext& ctx) {
@@ -35,6 +41,9 @@ void register_curvature_operations(Registry& r) {
 
   r.add({"curvature.principal",
          "Principal curvatures and directions, shape index and curvedness (quadric fit)",
+         "Goldfeather and Interrante 2004, \"A novel cubic-order algorithm for approximating "
+         "principal direction vectors\"; Bærentzen et al. 2012, sec. 8.4",
+         Effect::Measures,
          InputKind::Mesh,
          {ParamSpec::integer("ring", 2, 1, 5, "Rings of neighbours each local quadric is fitted to",
                              "rings")},

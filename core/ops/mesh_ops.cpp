@@ -14,6 +14,9 @@ namespace polylab {
 void register_mesh_operations(Registry& r) {
   r.add({"mesh.triangulate",
          "Split polygons into triangles (least area, then best angles)",
+         "Minimum-area triangulation by dynamic programming (Klincsek 1980, \"Minimal "
+         "triangulations of polygonal domains\")",
+         Effect::Rebuilds,
          InputKind::Mesh,
          {},
          [](Model& m, const ParamValues&, OpContext& ctx) {
@@ -25,6 +28,9 @@ void register_mesh_operations(Registry& r) {
 
   r.add({"mesh.normals",
          "Recompute vertex normals from the faces",
+         "Angle-weighted vertex normals (Thürmer and Wüthrich 1998, \"Computing vertex normals "
+         "from polygonal facets\")",
+         Effect::Measures,
          InputKind::Mesh,
          {ParamSpec::choice(
              "weighting", {"angle", "area"}, "angle",
@@ -36,6 +42,9 @@ void register_mesh_operations(Registry& r) {
 
   r.add({"mesh.clean",
          "Merge duplicate vertices, drop degenerate faces and unused vertices",
+         "Vertex welding and degenerate-face removal, as in MeshLab's cleaning filters (Cignoni et "
+         "al. 2008, \"MeshLab: an open-source mesh processing tool\")",
+         Effect::Rebuilds,
          InputKind::Any,
          {ParamSpec::number(
              "merge_distance_ratio", 0.0, 0.0, 0.1,
@@ -55,6 +64,9 @@ void register_mesh_operations(Registry& r) {
 
   r.add({"mesh.largest_component",
          "Keep only the connected component with the most faces",
+         "Connected components by union-find (Tarjan 1975, \"Efficiency of a good but not linear "
+         "set union algorithm\")",
+         Effect::Rebuilds,
          InputKind::Mesh,
          {},
          [](Model& m, const ParamValues&, OpContext& ctx) {
@@ -66,12 +78,18 @@ void register_mesh_operations(Registry& r) {
 
   r.add({"mesh.flip_orientation",
          "Reverse every face (and the stored normals)",
+         "Orientation of a halfedge mesh (Bærentzen et al. 2012, Guide to Computational Geometry "
+         "Processing, ch. 5)",
+         Effect::Reshapes,
          InputKind::Any,
          {},
          [](Model& m, const ParamValues&, OpContext&) { flip_orientation(m.mesh); }});
 
   r.add({"mesh.normalize",
          "Centre at the origin and scale into the unit box",
+         "A similarity transform into the unit box (Bærentzen et al. 2012, Guide to Computational "
+         "Geometry Processing, ch. 5)",
+         Effect::Reshapes,
          InputKind::Any,
          {},
          [](Model& m, const ParamValues&, OpContext& ctx) {
@@ -82,6 +100,9 @@ void register_mesh_operations(Registry& r) {
 
   r.add({"mesh.transform",
          "Apply a 4x4 (or 3x4) matrix: the pose of a model, as register.* reports it",
+         "Homogeneous coordinates for rigid and affine motions (Bærentzen et al. 2012, Guide to "
+         "Computational Geometry Processing, ch. 15)",
+         Effect::Reshapes,
          InputKind::Any,
          {ParamSpec::text("matrix", "1 0 0 0 0 1 0 0 0 0 1 0",
                           "12 or 16 numbers, row-major (commas or spaces)")},
@@ -111,6 +132,8 @@ void register_mesh_operations(Registry& r) {
 
   r.add({"mesh.fill_holes",
          "Close boundary loops with refined, faired patches (Liepa 2003)",
+         "Liepa 2003, \"Filling holes in meshes\" (SGP)",
+         Effect::Rebuilds,
          InputKind::Mesh,
          {ParamSpec::integer(
               "max_hole_edges", 500, 3, 2000,

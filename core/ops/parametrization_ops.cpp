@@ -43,9 +43,11 @@ void parametrize_and_measure(Model& m, OpContext& ctx, const ChartFlattener& fla
 }
 
 void add_fixed_boundary(Registry& r, const char* name, const char* description,
-                        FlatteningWeights weights) {
+                        const char* reference, FlatteningWeights weights) {
   r.add({name,
          description,
+         reference,
+         Effect::Measures,
          InputKind::Mesh,
          {boundary_param()},
          [weights](Model& m, const ParamValues& p, OpContext& ctx) {
@@ -60,14 +62,22 @@ void add_fixed_boundary(Registry& r, const char* name, const char* description,
 
 void register_parametrization_operations(Registry& r) {
   add_fixed_boundary(r, "param.tutte", "Tutte embedding (uniform weights), fixed convex boundary",
+                     "Tutte 1963, \"How to draw a graph\"; Floater and Hormann 2005, \"Surface "
+                     "parameterization: a tutorial and survey\"",
                      FlatteningWeights::Uniform);
   add_fixed_boundary(r, "param.mean_value",
                      "Floater's mean-value (shape-preserving) weights, fixed convex boundary",
-                     FlatteningWeights::MeanValue);
+                     "Floater 2003, \"Mean value coordinates\"", FlatteningWeights::MeanValue);
   add_fixed_boundary(r, "param.harmonic", "Harmonic map (cotangent weights), fixed convex boundary",
+                     "Eck et al. 1995, \"Multiresolution analysis of arbitrary meshes\"; Pinkall "
+                     "and Polthier 1993, \"Computing discrete minimal surfaces and their "
+                     "conjugates\"",
                      FlatteningWeights::Cotangent);
   r.add({"param.lscm",
          "Least-squares conformal map, free boundary (two far-apart pinned vertices)",
+         "Lévy, Petitjean, Ray and Maillot 2002, \"Least squares conformal maps for automatic "
+         "texture atlas generation\"",
+         Effect::Measures,
          InputKind::Mesh,
          {},
          [](Model& m, const ParamValues&, OpContext& ctx) {
@@ -77,6 +87,9 @@ void register_parametrization_operations(Registry& r) {
          }});
   r.add({"param.arap",
          "As-rigid-as-possible (local/global), free boundary, started from LSCM or mean-value",
+         "Liu, Zhang, Xu, Gotsman and Gortler 2008, \"A local/global approach to mesh "
+         "parameterization\"",
+         Effect::Measures,
          InputKind::Mesh,
          {ParamSpec::integer("iterations", 20, 1, 1000, "Local/global iterations"),
           ParamSpec::choice("init", {"lscm", "mean_value"}, "lscm", "The starting map")},

@@ -25,6 +25,9 @@ void register_pointcloud_operations(Registry& r) {
   r.add({"points.scan",
          "Simulated single-view range scan of this mesh: the first hits of a grid of rays from "
          "a viewpoint, with range noise, dropouts and no returns at grazing angles",
+         "Simulated range scanning by ray casting (Curless and Levoy 1996, \"A volumetric method "
+         "for building complex models from range images\", for the scanner model)",
+         Effect::Rebuilds,
          InputKind::Mesh,
          {ParamSpec::number("viewpoint_x", 0, -1e30, 1e30,
                             "Scanner position x; with no viewpoint given, the scanner stands "
@@ -70,6 +73,9 @@ void register_pointcloud_operations(Registry& r) {
   r.add({"points.sample",
          "Sample points from a mesh surface, or subsample a point cloud, at random or as a "
          "Poisson-disc (blue-noise) set",
+         "Uniform area sampling (Turk 1992, \"Re-tiling polygonal surfaces\"); Yuksel 2015, "
+         "\"Sample elimination for generating Poisson disk sample sets\"",
+         Effect::Rebuilds,
          InputKind::Any,
          {ParamSpec::integer("count", 10000, 1, 5000000, "Points to produce", "points"),
           ParamSpec::choice("method", {"random", "poisson_disc"}, "poisson_disc",
@@ -105,6 +111,9 @@ void register_pointcloud_operations(Registry& r) {
 
   r.add({"points.downsample",
          "Voxel-grid downsampling: one averaged point per occupied cell",
+         "Voxel-grid filtering, as in PCL (Rusu and Cousins 2011, \"3D is here: Point Cloud "
+         "Library (PCL)\")",
+         Effect::Rebuilds,
          InputKind::PointCloud,
          {ParamSpec::number("voxel_ratio", 0.01, 1e-5, 0.5, "Cell size",
                             "fraction of the bbox diagonal")},
@@ -119,6 +128,9 @@ void register_pointcloud_operations(Registry& r) {
 
   r.add({"points.remove_outliers",
          "Statistical (mean neighbour distance) or radius (neighbour count) outlier removal",
+         "Rusu, Marton, Blodow, Dolha and Beetz 2008, \"Towards 3D point cloud based object maps "
+         "for household environments\"",
+         Effect::Rebuilds,
          InputKind::PointCloud,
          {ParamSpec::choice("method", {"statistical", "radius"}, "statistical",
                             "statistical: far from its k neighbours; radius: too few neighbours"),
@@ -148,6 +160,9 @@ void register_pointcloud_operations(Registry& r) {
   r.add({"points.normals",
          "Normals by PCA over neighbours, oriented consistently over a minimum spanning tree "
          "(Hoppe et al.) or toward a viewpoint",
+         "Hoppe, DeRose, Duchamp, McDonald and Stuetzle 1992, \"Surface reconstruction from "
+         "unorganized points\"",
+         Effect::Measures,
          InputKind::PointCloud,
          {ParamSpec::integer("k", 12, 3, 200, "Neighbours per point"),
           ParamSpec::choice("orient", {"mst", "viewpoint", "none"}, "mst",

@@ -208,6 +208,7 @@ void register_reconstruction_operations(Registry& r) {
   r.add({"recon.poisson",
          "Screened Poisson reconstruction (Kazhdan and Hoppe 2013) on an adaptive octree, "
          "extracted crack-free by dual marching cubes; density_trim opens it where data is thin",
+         "Kazhdan and Hoppe 2013, \"Screened Poisson surface reconstruction\"", Effect::Rebuilds,
          InputKind::PointCloud,
          with_point_options(
              {ParamSpec::integer("depth", PoissonParams{}.depth, 2, 10,
@@ -253,7 +254,9 @@ void register_reconstruction_operations(Registry& r) {
   r.add({"recon.rbf",
          "RBF implicit surface through the oriented points (greedy centre reduction), then "
          "marching cubes",
-         InputKind::PointCloud,
+         "Carr, Beatson, Cherrie, Mitchell, Fright, McCallum and Evans 2001, \"Reconstruction and "
+         "representation of 3D objects with radial basis functions\"",
+         Effect::Rebuilds, InputKind::PointCloud,
          with_point_options(
              {ParamSpec::choice("kernel", {"linear", "cubic"}, "cubic",
                                 "Polyharmonic kernel: r (biharmonic) or r^3 (triharmonic)"),
@@ -286,7 +289,8 @@ void register_reconstruction_operations(Registry& r) {
   r.add({"recon.level_set",
          "Level-set reconstruction: the points' signed distance evolved toward the points with "
          "curvature regularization, then marching cubes",
-         InputKind::PointCloud,
+         "Zhao, Osher and Fedkiw 2001, \"Fast surface reconstruction using the level set method\"",
+         Effect::Rebuilds, InputKind::PointCloud,
          with_point_options(
              {resolution_param(128),
               ParamSpec::integer("iterations", LevelSetParams{}.iterations, 0, 1000,
@@ -313,7 +317,10 @@ void register_reconstruction_operations(Registry& r) {
   r.add({"iso.marching_cubes",
          "Marching cubes (asymptotic decider: crack-free, manifold) of the points' signed "
          "distance or an analytic field",
-         InputKind::Any, with_point_options({resolution_param(96), field_param()}, true),
+         "Lorensen and Cline 1987, \"Marching cubes\"; Nielson and Hamann 1991, \"The asymptotic "
+         "decider\"",
+         Effect::Rebuilds, InputKind::Any,
+         with_point_options({resolution_param(96), field_param()}, true),
          [](Model& m, const ParamValues& p, OpContext& ctx) {
            OrientedPoints pts;
            const ScalarGrid grid = field_grid(m, p, ctx, &pts);
@@ -326,7 +333,9 @@ void register_reconstruction_operations(Registry& r) {
   r.add({"iso.dual_contouring",
          "Dual contouring (one vertex per cell at the QEF minimum of the edge crossings): "
          "sharper features than marching cubes",
-         InputKind::Any, with_point_options({resolution_param(96), field_param()}, true),
+         "Ju, Losasso, Schaefer and Warren 2002, \"Dual contouring of Hermite data\"",
+         Effect::Rebuilds, InputKind::Any,
+         with_point_options({resolution_param(96), field_param()}, true),
          [](Model& m, const ParamValues& p, OpContext& ctx) {
            OrientedPoints pts;
            const ScalarGrid grid = field_grid(m, p, ctx, &pts);

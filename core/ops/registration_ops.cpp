@@ -121,6 +121,9 @@ void register_registration_operations(Registry& r) {
       {"register.icp",
        "Align this model to a target by ICP (point-to-point or point-to-plane, trimmed for "
        "partial overlap)",
+       "Besl and McKay 1992, \"A method for registration of 3-D shapes\"; Chen and Medioni 1992 "
+       "(point-to-plane)",
+       Effect::Reshapes,
        InputKind::Any,
        {target_param(),
         ParamSpec::choice("metric", {"point_to_point", "point_to_plane"}, "point_to_plane",
@@ -164,6 +167,9 @@ void register_registration_operations(Registry& r) {
   r.add({"register.coarse",
          "Coarse alignment to a target: centroids and principal axes, the best of the axis sign "
          "choices after a short ICP",
+         "Principal-axes alignment (Bærentzen et al. 2012, Guide to Computational Geometry "
+         "Processing, ch. 15)",
+         Effect::Reshapes,
          InputKind::Any,
          {target_param()},
          [](Model& m, const ParamValues& p, OpContext& ctx) {
@@ -179,6 +185,9 @@ void register_registration_operations(Registry& r) {
 
   r.add({"register.pairs",
          "Align by three or more corresponding point pairs (closed-form absolute orientation)",
+         "Horn 1987, \"Closed-form solution of absolute orientation using unit quaternions\"; "
+         "Umeyama 1991",
+         Effect::Reshapes,
          InputKind::Any,
          {ParamSpec::text("pairs", "",
                           "Pairs 'x y z > x y z' separated by ';': a point of this model, then "
@@ -202,6 +211,9 @@ void register_registration_operations(Registry& r) {
   r.add({"points.merge",
          "Merge another model's points into this cloud (aligned scans into one), optionally "
          "voxel-downsampled",
+         "Merging registered range scans (Bærentzen et al. 2012, Guide to Computational Geometry "
+         "Processing, ch. 15)",
+         Effect::Rebuilds,
          InputKind::Any,
          {ParamSpec::model("other", "The model whose points are added"),
           ParamSpec::choice("align", {"none", "icp", "coarse_icp"}, "none",

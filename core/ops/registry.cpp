@@ -19,6 +19,31 @@ const char* input_kind_name(InputKind kind) {
   return "";
 }
 
+const char* effect_name(Effect effect) {
+  switch (effect) {
+    case Effect::Measures:
+      return "measures";
+    case Effect::Reshapes:
+      return "reshapes";
+    case Effect::Rebuilds:
+      return "rebuilds";
+  }
+  return "";
+}
+
+std::vector<std::string> field_names(const HalfedgeMesh& mesh) {
+  std::vector<std::string> names;
+  for (const std::string& name : mesh.vertex_property_names()) {
+    if (name.rfind("v:", 0) != 0 || name == "v:point" || name == "v:normal") continue;
+    if (mesh.get_vertex_property<double>(name) || mesh.get_vertex_property<Vec3>(name))
+      names.push_back(name.substr(2));
+  }
+  for (const std::string& name : mesh.face_property_names())
+    if (name.rfind("f:", 0) == 0 && mesh.get_face_property<double>(name))
+      names.push_back(name.substr(2));
+  return names;
+}
+
 const Model& OpContext::model_parameter(const std::string& name) const {
   if (name.empty()) throw InputError("this operation needs another model; none was given");
   if (!resolver_ || !*resolver_)
@@ -29,6 +54,15 @@ const Model& OpContext::model_parameter(const std::string& name) const {
 void Registry::add(Operation operation) {
   if (find(operation.name))
     throw Error("internal: operation '" + operation.name + "' registered twice");
+  if (operation.description.empty() || operation.reference.empty())
+    throw Error("internal: operation '" + operation.name + "' needs a description and a reference");
+  for (const std::string& kept : operation.keeps) {
+    bool text = false;
+    for (const ParamSpec& p : operation.params) text |= p.name == kept && p.type == ParamType::Text;
+    if (!text || operation.effect != Effect::Reshapes)
+      throw Error("internal: " + operation.name + " keeps the field named by '" + kept +
+                  "', which must be a text parameter of an operation that reshapes");
+  }
   operations_.push_back(std::move(operation));
 }
 
@@ -122,6 +156,33 @@ nlohmann::ordered_json field_summary(const HalfedgeMesh& mesh, const FieldInfo& 
   return j;
 }
 
+namespace {
+
+// Removes the fields a change of geometry made stale (see Effect) and returns their names.
+std::vector<std::string> drop_stale_fields(HalfedgeMesh& mesh, const Operation& operation,
+                                           const ParamValues& params,
+                                           const std::vector<FieldInfo>& written) {
+  std::vector<std::string> dropped;
+  if (operation.effect == Effect::Measures) return dropped;
+  auto kept = [&](const std::string& name) {
+    for (const FieldInfo& f : written)
+      if (f.name == name) return true;
+    if (operation.effect == Effect::Reshapes)
+      for (const std::string& param : operation.keeps)
+        if (params.text(param) == name) return true;
+    return false;
+  };
+  for (const std::string& name : field_names(mesh)) {
+    if (kept(name)) continue;
+    mesh.remove_vertex_property("v:" + name);
+    mesh.remove_face_property("f:" + name);
+    dropped.push_back(name);
+  }
+  return dropped;
+}
+
+}  // namespace
+
 OpResult run_operation(Model& model, const Operation& operation, const ParamValues& params,
                        Progress& progress, const ModelResolver* resolver) {
   const bool cloud = model.mesh.n_faces() == 0;
@@ -140,6 +201,7 @@ OpResult run_operation(Model& model, const Operation& operation, const ParamValu
   progress.step(1.0, "done");
 
   OpResult result;
+  result.dropped_fields = drop_stale_fields(work.mesh, operation, params, context.fields());
   result.figures = std::move(context.figures);
   result.fields = context.fields();
   for (const FieldInfo& f : result.fields) {
@@ -162,12 +224,27 @@ nlohmann::ordered_json operations_json() {
     j["name"] = op.name;
     j["topic"] = op.topic();
     j["description"] = op.description;
+    j["reference"] = op.reference;
+    j["effect"] = effect_name(op.effect);
     j["input"] = input_kind_name(op.input);
     j["params"] = nlohmann::ordered_json::array();
     for (const ParamSpec& p : op.params) j["params"].push_back(param_spec_json(p));
+    j["keeps"] = op.keeps;
     list.push_back(std::move(j));
   }
   return list;
+}
+
+nlohmann::ordered_json run_result_json(const OpResult& r) {
+  nlohmann::ordered_json out;
+  out["figures"] = r.figures;
+  out["fields"] = nlohmann::ordered_json::array();
+  for (const FieldInfo& f : r.fields)
+    out["fields"].push_back(
+        {{"name", f.name}, {"location", f.location == FieldLocation::Vertex ? "vertex" : "face"}});
+  out["dropped_fields"] = r.dropped_fields;
+  out["seconds"] = r.seconds;
+  return out;
 }
 
 }  // namespace polylab

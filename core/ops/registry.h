@@ -27,6 +27,17 @@ const char* input_kind_name(InputKind kind);
 
 enum class FieldLocation { Vertex, Face };
 
+/// What an operation does to the model, which decides the fields still valid after it. A field
+/// describes the geometry it was computed on (curvature, a distance, a density), so when the
+/// geometry changes the field goes, unless the operation says it carries it over.
+enum class Effect {
+  Measures,  // reads the geometry and adds fields, figures, normals or UVs: every field stays
+  Reshapes,  // same vertices and faces, new positions or orientation: fields are dropped but
+             // those named by the parameters in Operation::keeps (a selection stays a selection)
+  Rebuilds,  // new vertices or faces: every field is dropped but those the operation wrote
+};
+const char* effect_name(Effect effect);
+
 /// A scalar field an operation left on the model: the double property v:NAME or f:NAME.
 struct FieldInfo {
   std::string name;
@@ -63,10 +74,14 @@ class OpContext {
 struct Operation {
   std::string name;         // "topic.action", e.g. "smooth.taubin"
   std::string description;  // one line
+  std::string reference;    // the method's source: authors, year, title (or a book section)
+  Effect effect = Effect::Rebuilds;
   InputKind input = InputKind::Mesh;
   std::vector<ParamSpec> params;
   /// Runs on the model in place. It may throw; run_operation() keeps the caller's model intact.
   std::function<void(Model&, const ParamValues&, OpContext&)> run;
+  /// Reshapes only: Text parameters whose value names a field that stays valid (a selection).
+  std::vector<std::string> keeps = {};
 
   std::string topic() const { return name.substr(0, name.find('.')); }
   ParamValues parse(const std::vector<std::pair<std::string, std::string>>& text) const {
@@ -96,6 +111,8 @@ const Registry& registry();
 struct OpResult {
   nlohmann::ordered_json figures;  // the operation's figures plus min/max/mean/median per field
   std::vector<FieldInfo> fields;
+  /// Fields (scalar and direction) the model had before and lost because its geometry changed.
+  std::vector<std::string> dropped_fields;
   double seconds = 0;
 };
 
@@ -107,8 +124,16 @@ OpResult run_operation(Model& model, const Operation& operation, const ParamValu
 /// min, max, mean, median of a scalar field (NaN values ignored).
 nlohmann::ordered_json field_summary(const HalfedgeMesh& mesh, const FieldInfo& field);
 
-/// The registry as JSON: [{name, topic, description, input, params: [...]}, ...].
+/// The registry as JSON: [{name, topic, description, reference, effect, input, params, keeps}].
 nlohmann::ordered_json operations_json();
+
+/// A run's result as the bindings pass it on: {figures, fields: [{name, location}],
+/// dropped_fields, seconds}.
+nlohmann::ordered_json run_result_json(const OpResult& result);
+
+/// The names of the model's fields: scalar fields (double properties v:NAME, f:NAME) and
+/// direction fields (Vec3 properties v:NAME other than positions and normals).
+std::vector<std::string> field_names(const HalfedgeMesh& mesh);
 
 // Topic registration functions; registry.cpp calls each once.
 void register_mesh_operations(Registry& registry);

@@ -24,6 +24,8 @@ ParamSpec reference_param() {
 void register_simplification_operations(Registry& r) {
   r.add({"simplify.qem",
          "Quadric edge collapse (Garland-Heckbert) to a face count or an error bound",
+         "Garland and Heckbert 1997, \"Surface simplification using quadric error metrics\"",
+         Effect::Rebuilds,
          InputKind::Mesh,
          {ParamSpec::integer("target_faces", 0, 0, 100000000, "Faces to keep (0: use target_ratio)",
                              "faces"),
@@ -73,6 +75,9 @@ void register_simplification_operations(Registry& r) {
 
   r.add({"optimize.flips",
          "Edge flips that improve the triangulation while keeping the shape",
+         "Edge-flip optimization (Dyn, Hormann, Kim and Levin 2001, \"Optimizing 3D triangulations "
+         "using discrete curvature analysis\")",
+         Effect::Rebuilds,
          InputKind::Mesh,
          {ParamSpec::choice(
               "energy", {"min_angle", "valence", "dihedral"}, "min_angle",
@@ -98,6 +103,8 @@ void register_simplification_operations(Registry& r) {
 
   r.add({"remesh.isotropic",
          "Isotropic remeshing (Botsch-Kobbelt): even edge lengths, valence 6, on the surface",
+         "Botsch and Kobbelt 2004, \"A remeshing approach to multiresolution modeling\"",
+         Effect::Rebuilds,
          InputKind::Mesh,
          {ParamSpec::number("edge_length_ratio", 0.01, 0.0005, 0.5, "Target edge length",
                             "fraction of the bbox diagonal"),
@@ -124,6 +131,8 @@ void register_simplification_operations(Registry& r) {
 
   r.add({"measure.distance",
          "Hausdorff and RMS distance to another mesh (Metro-style sampling)",
+         "Cignoni, Rocchini and Scopigno 1998, \"Metro: measuring error on simplified surfaces\"",
+         Effect::Measures,
          InputKind::Mesh,
          {reference_param(), ParamSpec::integer("samples", 100000, 1000, 10000000,
                                                 "Points sampled on each surface", "points")},
@@ -144,6 +153,8 @@ void register_simplification_operations(Registry& r) {
 
   r.add({"measure.quality",
          "Triangle quality (minimum angle, aspect ratio) and valence figures",
+         "Triangle shape measures (Shewchuk 2002, \"What is a good linear finite element?\")",
+         Effect::Measures,
          InputKind::Mesh,
          {},
          [](Model& m, const ParamValues&, OpContext& ctx) {

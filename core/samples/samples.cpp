@@ -314,4 +314,12 @@ HalfedgeMesh make_sample(const std::string& name) {
   throw InputError("unknown sample '" + name + "'; the samples are: " + known);
 }
 
+nlohmann::ordered_json samples_json() {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const SampleInfo& s : list_samples())
+    out.push_back(
+        {{"name", s.name}, {"description", s.description}, {"pointCloud", s.point_cloud}});
+  return out;
+}
+
 }  // namespace polylab

@@ -2,6 +2,8 @@
 // and the web sample menu share.
 #pragma once
 
+#include <nlohmann/json.hpp>
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -57,6 +59,9 @@ struct SampleInfo {
 };
 /// Every built-in sample, in menu order.
 const std::vector<SampleInfo>& list_samples();
+
+/// The samples as JSON for the web menu: [{name, description, pointCloud}].
+nlohmann::ordered_json samples_json();
 
 /// Makes a built-in sample by name; throws InputError naming the known samples otherwise.
 HalfedgeMesh make_sample(const std::string& name);

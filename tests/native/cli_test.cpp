@@ -2,11 +2,19 @@
 // fixed by OPERATIONS.md.
 #include <gtest/gtest.h>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <array>
+#include <atomic>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
 
 namespace {
 
@@ -29,6 +37,67 @@ Result run_cli(const std::string& args) {
 std::string temp_path(const std::string& name) {
   return testing::TempDir() + "polylab_cli_" + name;
 }
+
+// A minimal HTTP/1.0 server on 127.0.0.1 for the CLI's downloads: serves `files` by path
+// (404 otherwise), one connection at a time, until destroyed.
+class LocalHttpServer {
+ public:
+  explicit LocalHttpServer(std::map<std::string, std::string> files) : files_(std::move(files)) {
+    listener_ = socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    address.sin_port = 0;
+    bind(listener_, reinterpret_cast<sockaddr*>(&address), sizeof(address));
+    socklen_t length = sizeof(address);
+    getsockname(listener_, reinterpret_cast<sockaddr*>(&address), &length);
+    port_ = ntohs(address.sin_port);
+    listen(listener_, 8);
+    thread_ = std::thread([this] { serve(); });
+  }
+  ~LocalHttpServer() {
+    stopping_ = true;
+    shutdown(listener_, SHUT_RDWR);
+    close(listener_);
+    thread_.join();
+  }
+  std::string url(const std::string& path) const {
+    return "http://127.0.0.1:" + std::to_string(port_) + path;
+  }
+
+ private:
+  void serve() {
+    while (!stopping_) {
+      const int client = accept(listener_, nullptr, nullptr);
+      if (client < 0) return;
+      std::string request;
+      char buffer[4096];
+      ssize_t n;
+      while (request.find("\r\n\r\n") == std::string::npos &&
+             (n = read(client, buffer, sizeof(buffer))) > 0)
+        request.append(buffer, size_t(n));
+      const size_t start = request.find(' ') + 1;
+      const std::string path = request.substr(start, request.find(' ', start) - start);
+      const auto it = files_.find(path.substr(0, path.find('?')));
+      const std::string body = it == files_.end() ? "not found" : it->second;
+      const std::string response =
+          std::string(it == files_.end() ? "HTTP/1.0 404 Not Found" : "HTTP/1.0 200 OK") +
+          "\r\nContent-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
+      for (size_t sent = 0; sent < response.size();) {
+        const ssize_t k = write(client, response.data() + sent, response.size() - sent);
+        if (k <= 0) break;
+        sent += size_t(k);
+      }
+      close(client);
+    }
+  }
+
+  std::map<std::string, std::string> files_;
+  int listener_ = -1;
+  int port_ = 0;
+  std::atomic<bool> stopping_{false};
+  std::thread thread_;
+};
 
 }  // namespace
 
@@ -103,6 +172,44 @@ TEST(Cli, OpsListsEveryOperationWithItsParameters) {
       EXPECT_EQ(op["params"][0]["choices"], nlohmann::json::array({"angle", "area"}));
     }
   EXPECT_TRUE(found);
+}
+
+TEST(Cli, ModelsComeFromHttpAddresses) {
+  const std::string tetrahedron =
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+  LocalHttpServer server({{"/models/tet%20one.obj", tetrahedron}});
+  const Result info = run_cli("info '" + server.url("/models/tet%20one.obj?v=2") + "' --json");
+  ASSERT_EQ(info.status, 0) << info.out;
+  const auto stats = nlohmann::json::parse(info.out);
+  EXPECT_EQ(stats["faces"], 4);
+  EXPECT_EQ(stats["genus"], 0);
+  // The older link form url:ADDRESS, and an address as a reference model.
+  const Result distance = run_cli("run measure.distance sample:cube --param reference=url:" +
+                                  server.url("/models/tet%20one.obj") + " --json");
+  ASSERT_EQ(distance.status, 0) << distance.out;
+  EXPECT_GT(nlohmann::json::parse(distance.out)["hausdorff_ratio"].get<double>(), 0.01);
+  const Result missing = run_cli("info " + server.url("/models/gone.obj"));
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_NE(missing.out.find("HTTP 404"), std::string::npos) << missing.out;
+  const Result nameless = run_cli("info " + server.url("/"));
+  EXPECT_EQ(nameless.status, 1);
+  EXPECT_NE(nameless.out.find("does not end in a file name"), std::string::npos) << nameless.out;
+}
+
+TEST(Cli, SchemaDescribesWhatInfoAndOpsPrint) {
+  const Result r = run_cli("schema");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto schema = nlohmann::json::parse(r.out);
+  std::vector<std::string> stats_keys;
+  for (const auto& member : schema["types"]["MeshStats"]["type"]["object"])
+    stats_keys.push_back(member["name"]);
+  const auto info = nlohmann::json::parse(run_cli("info sample:cube --json").out);
+  for (const std::string& key : stats_keys) {
+    if (key == "volume") continue;  // closed meshes only
+    EXPECT_TRUE(info.contains(key)) << key;
+  }
+  EXPECT_EQ(info.size(), stats_keys.size());
+  EXPECT_NE(run_cli("ops").out.find("after Taubin 1995"), std::string::npos);
 }
 
 TEST(Cli, RunAndPipelines) {

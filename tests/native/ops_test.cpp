@@ -1,6 +1,7 @@
 // The operation registry: names and schemas, parameter validation, atomic execution.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include "core/mesh/build.h"
@@ -112,6 +113,8 @@ TEST(RunOperation, FailureOrCancelLeavesTheModelIdentical) {
   // An operation that changes the mesh, then fails halfway.
   Operation broken{"test.broken",
                    "changes the mesh then throws",
+                   "a test",
+                   Effect::Rebuilds,
                    InputKind::Mesh,
                    {},
                    [](Model& m, const ParamValues&, OpContext&) {
@@ -129,6 +132,8 @@ TEST(RunOperation, FailureOrCancelLeavesTheModelIdentical) {
   // A cancel requested while it runs.
   Operation slow{"test.slow",
                  "steps through a long loop",
+                 "a test",
+                 Effect::Reshapes,
                  InputKind::Any,
                  {},
                  [](Model& m, const ParamValues&, OpContext& ctx) {
@@ -152,6 +157,8 @@ TEST(RunOperation, ChecksTheInputKindAndSummarizesFields) {
   Model model{make_grid(4, 4), {}};
   Operation field{"test.field",
                   "writes a vertex field",
+                  "a test",
+                  Effect::Measures,
                   InputKind::Mesh,
                   {},
                   [](Model& m, const ParamValues&, OpContext& ctx) {
@@ -225,4 +232,94 @@ TEST(RunOperation, TransformAppliesAMatrixAndKeepsFacesOutward) {
                             progress);
             }).find("singular"),
             std::string::npos);
+}
+
+namespace {
+
+// Runs `name` with text parameters on the model (other models resolve to `other`).
+OpResult run(Model& model, const std::string& name,
+             const std::vector<std::pair<std::string, std::string>>& params = {},
+             const Model* other = nullptr) {
+  const Operation& op = registry().get(name);
+  const ModelResolver resolver = [&](const std::string&) -> const Model& { return *other; };
+  Progress progress;
+  return run_operation(model, op, op.parse(params), progress, other ? &resolver : nullptr);
+}
+
+std::set<std::string> fields_of(const HalfedgeMesh& mesh) {
+  const std::vector<std::string> names = field_names(mesh);
+  return {names.begin(), names.end()};
+}
+
+}  // namespace
+
+TEST(FieldsFollowGeometry, AnOperationThatRebuildsDropsTheFieldsItDoesNotWrite) {
+  Model model{make_icosphere(1.0, 3), {}};
+  run(model, "curvature.principal");
+  run(model, "curvature.mean");
+  EXPECT_EQ(fields_of(model.mesh).count("mean_curvature"), 1u);
+  EXPECT_EQ(fields_of(model.mesh).count("principal_direction_max"), 1u);
+  const OpResult r = run(model, "remesh.isotropic", {{"iterations", "2"}});
+  EXPECT_TRUE(fields_of(model.mesh).empty());
+  const std::set<std::string> dropped(r.dropped_fields.begin(), r.dropped_fields.end());
+  EXPECT_EQ(dropped.count("mean_curvature"), 1u);
+  EXPECT_EQ(dropped.count("principal_direction_min"), 1u);
+  // Its own fields stay: a rebuild that writes a field keeps that one.
+  Model cloud{make_sample("points-sphere"), {}};
+  cloud.mesh.add_vertex_property<double>("v:stale");
+  const OpResult k = run(cloud, "points.remove_outliers");
+  EXPECT_EQ(k.dropped_fields, std::vector<std::string>{"stale"});
+  EXPECT_FALSE(cloud.mesh.has_vertex_property("v:stale"));
+}
+
+TEST(FieldsFollowGeometry, SmoothingDropsCurvatureButKeepsItsSelection) {
+  Model model{make_sample("noisy-sphere"), {}};
+  run(model, "curvature.mean");
+  auto selection = model.mesh.add_vertex_property<double>("v:upper");
+  for (VertexId v : model.mesh.vertices()) selection[v] = model.mesh.position(v).z() > 0 ? 1 : 0;
+  const OpResult r = run(model, "smooth.taubin", {{"selection", "upper"}});
+  EXPECT_EQ(r.dropped_fields, std::vector<std::string>{"mean_curvature"});
+  EXPECT_EQ(fields_of(model.mesh), std::set<std::string>{"upper"});
+  // Without a selection parameter naming it, the field is dropped too.
+  const OpResult again = run(model, "smooth.laplacian");
+  EXPECT_EQ(again.dropped_fields, std::vector<std::string>{"upper"});
+}
+
+TEST(FieldsFollowGeometry, EveryOperationIsWhatItDeclares) {
+  // Measures: positions and connectivity untouched, every field kept. Reshapes: the same
+  // faces on the same vertices. Checked over the whole registry, so a wrong declaration fails.
+  const Model sphere{make_icosphere(1.0, 3), {}};
+  Model cloud{make_sample("points-sphere"), {}};
+  for (const Operation& op : registry().all()) {
+    if (op.effect == Effect::Rebuilds || op.name == "register.pairs") continue;
+    Model model = op.input == InputKind::PointCloud ? cloud : sphere;
+    model.mesh.add_vertex_property<double>("v:marker", 1.0);
+    const PolygonSoup before = to_soup(model.mesh);
+    std::vector<std::pair<std::string, std::string>> params;
+    for (const ParamSpec& p : op.params)
+      if (p.type == ParamType::Model) params.emplace_back(p.name, "other");
+    Model other = sphere;
+    for (Vec3& p : other.mesh.positions()) p = 1.1 * p + Vec3(0.05, 0, 0);
+    run(model, op.name, params, &other);
+    const PolygonSoup after = to_soup(model.mesh);
+    EXPECT_EQ(after.face_offsets, before.face_offsets) << op.name;
+    // The same vertices around each face (a flip reverses their order).
+    for (size_t f = 0; f + 1 < std::min(before.face_offsets.size(), after.face_offsets.size());
+         ++f) {
+      auto corners = [f](const PolygonSoup& soup) {
+        std::vector<uint32_t> v(soup.face_vertices.begin() + soup.face_offsets[f],
+                                soup.face_vertices.begin() + soup.face_offsets[f + 1]);
+        std::sort(v.begin(), v.end());
+        return v;
+      };
+      ASSERT_EQ(corners(after), corners(before)) << op.name << ", face " << f;
+    }
+    EXPECT_EQ(after.positions.size(), before.positions.size()) << op.name;
+    if (op.effect == Effect::Measures) {
+      EXPECT_EQ(after.positions, before.positions) << op.name;
+      EXPECT_TRUE(model.mesh.has_vertex_property("v:marker")) << op.name;
+    } else {
+      EXPECT_FALSE(model.mesh.has_vertex_property("v:marker")) << op.name;
+    }
+  }
 }

@@ -2,6 +2,7 @@
 // check, typed errors, and no leaked C++ objects.
 import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { checkBoundary } from '../../web/src/engine/boundary_check';
 import { loadCore, type Core, type CoreMesh } from '../../web/src/engine/core';
 import { LocalEngine } from '../../web/src/engine/engine';
 import { FILE_FORMATS, PolylabError } from '../../web/src/engine/types';
@@ -209,5 +210,55 @@ describe('objects', () => {
     expect(engine.modelCount).toBe(1);
     engine.dispose();
     expect(core.liveObjects()).toBe(before);
+  });
+});
+
+describe('the typed boundary', () => {
+  it('checks what the core sends against the schema the core emits', () => {
+    // Every sample's statistics and the whole catalogue pass the generated checks...
+    for (const s of core.samples())
+      using(core.meshFromSample(s.name), (m) => expect(m.stats().vertices).toBeGreaterThan(0));
+    const ops = core.operations();
+    expect(ops.every((op) => op.reference.length > 0 && ['measures', 'reshapes', 'rebuilds'].includes(op.effect))).toBe(
+      true,
+    );
+    // ...and data that differs from the schema by one key is refused, naming the key.
+    const stats = using(core.meshFromSample('cube'), (m) => JSON.parse(m.live.statsJson()) as Record<string, unknown>);
+    expect(checkBoundary('MeshStats', stats).faces).toBe(stats.faces);
+    const renamed = { ...stats, boundaryLoops: stats.boundary_loops };
+    expect(() => checkBoundary('MeshStats', renamed)).toThrow(/'boundaryLoops' is not in the schema/);
+    const { genus: _genus, ...missing } = stats;
+    expect(() => checkBoundary('MeshStats', missing)).toThrow(/missing 'genus'/);
+    expect(() => checkBoundary('OperationInfo', { ...ops[0], effect: 'moves' })).toThrow(/'moves' is not one of/);
+  });
+
+  it('parses parameters with the core, as text (forms, links) or as JSON values (scripts)', () => {
+    const fromText = core.parseParams('smooth.taubin', { iterations: '12', fix_boundary: 'true' }, true);
+    expect(fromText).toMatchObject({ iterations: 12, fix_boundary: true, lambda: 0.5, selection: '' });
+    expect(core.parseParams('smooth.taubin', { iterations: 12 }, false).iterations).toBe(12);
+    const message = (f: () => unknown) => {
+      try {
+        f();
+      } catch (e) {
+        return (e as PolylabError).message;
+      }
+      return '';
+    };
+    // The same words as the CLI (core/ops/params.cpp), in every way a value can be wrong.
+    expect(message(() => core.parseParams('smooth.taubin', { iterations: '2.5' }, true))).toBe(
+      "smooth.taubin: parameter 'iterations' must be a whole number (got '2.5')",
+    );
+    expect(message(() => core.parseParams('smooth.taubin', { iterations: '5000' }, true))).toBe(
+      "smooth.taubin: parameter 'iterations' must be between 1 and 1000 (got 5000)",
+    );
+    expect(message(() => core.parseParams('smooth.taubin', { iterations: '12' }, false))).toBe(
+      'smooth.taubin: parameter \'iterations\' must be a whole number (got "12")',
+    );
+    expect(message(() => core.parseParams('smooth.taubin', { lamda: '0.5' }, true))).toMatch(
+      /unknown parameter 'lamda'; its parameters are iterations, lambda/,
+    );
+    expect(message(() => core.parseParams('smooth.taubn', {}, true))).toMatch(
+      /unknown operation 'smooth.taubn'; did you mean smooth.taubin/,
+    );
   });
 });

@@ -112,7 +112,12 @@ export class Model implements ModelLike {
     const runOptions: RunOptions = { onProgress: options.onProgress, signal: options.signal, references };
     const result = await this.engine.run(this.loaded.model, operation, values, runOptions);
     this.loaded = result;
-    return { figures: result.figures, fields: result.fields, seconds: result.seconds };
+    return {
+      figures: result.figures,
+      fields: result.fields,
+      dropped_fields: result.dropped_fields,
+      seconds: result.seconds,
+    };
   }
 
   toArrays(): MeshArrays {

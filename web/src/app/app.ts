@@ -318,7 +318,12 @@ export class App {
         this.view = { ...this.view, field: '', checker: true, uv: true };
       await this.show(current.name, result, true);
       this.showFigures(operation, result);
-      info = { figures: result.figures, fields: result.fields, seconds: result.seconds };
+      info = {
+        figures: result.figures,
+        fields: result.fields,
+        dropped_fields: result.dropped_fields,
+        seconds: result.seconds,
+      };
       this.runs++;
     });
     return ok ? info : null;
@@ -642,7 +647,7 @@ export class App {
       dd.dataset.figure = key;
       if (typeof value === 'number') dd.textContent = formatNumber(value);
       else if (Array.isArray(value))
-        dd.textContent = value.map((v) => (typeof v === 'number' ? formatNumber(v) : String(v))).join(', ');
+        dd.textContent = value.map((v) => (typeof v === 'number' ? formatNumber(v) : JSON.stringify(v))).join(', ');
       else if (value && typeof value === 'object') {
         const o = value as Record<string, unknown>;
         dd.textContent =

@@ -16,6 +16,7 @@ import {
   type MeshStats,
   type OperationInfo,
   type ParamValue,
+  type ParamValues,
   type SampleInfo,
 } from './types';
 
@@ -124,6 +125,10 @@ export class WorkerEngine implements Engine {
 
   operations(): Promise<OperationInfo[]> {
     return this.call({ kind: 'operations' });
+  }
+
+  parseParams(operation: string, given: Record<string, unknown>, asText: boolean): Promise<ParamValues> {
+    return this.call({ kind: 'parseParams', operation, given, asText });
   }
 
   async loadBytes(bytes: Uint8Array, name: string, options: LoadOptions = {}): Promise<LoadedModel> {

@@ -1,6 +1,7 @@
 // The only module that touches the wasm module: a thin, typed wrapper with argument checks
 // before entering wasm and typed errors on the way out.
 import createPolylabModule, { type PolylabWasmModule, type WasmMesh } from './generated/polylab.mjs';
+import { checkBoundary, parseBoundary, parseBoundaryList } from './boundary_check';
 import {
   FILE_FORMATS,
   PolylabError,
@@ -10,6 +11,7 @@ import {
   type MeshStats,
   type OperationInfo,
   type ParamValue,
+  type ParamValues,
   type RunInfo,
   type SampleInfo,
 } from './types';
@@ -43,7 +45,10 @@ export class CoreMesh {
   }
 
   stats(): MeshStats {
-    return JSON.parse(call(() => this.live.statsJson())) as MeshStats;
+    return parseBoundary(
+      'MeshStats',
+      call(() => this.live.statsJson()),
+    );
   }
 
   arrays(): MeshArrays {
@@ -78,7 +83,10 @@ export class CoreMesh {
     const callback = progress ? (f: number, stage: string) => progress(f, stage) === true : undefined;
     const others: Record<string, WasmMesh> = {};
     for (const [name, mesh] of Object.entries(references)) others[name] = mesh.live;
-    return JSON.parse(call(() => this.live.run(operation, JSON.stringify(params), callback, others))) as RunInfo;
+    return parseBoundary(
+      'RunInfo',
+      call(() => this.live.run(operation, JSON.stringify(params), callback, others)),
+    );
   }
 
   /** Values of a scalar field, one per vertex or per face. */
@@ -123,7 +131,7 @@ export class Core {
   constructor(readonly module: PolylabWasmModule) {}
 
   samples(): SampleInfo[] {
-    return JSON.parse(this.module.samplesJson()) as SampleInfo[];
+    return parseBoundaryList('SampleInfo', this.module.samplesJson());
   }
 
   meshFromBytes(bytes: Uint8Array, name: string): CoreMesh {
@@ -137,7 +145,19 @@ export class Core {
   }
 
   operations(): OperationInfo[] {
-    return JSON.parse(this.module.operationsJson()) as OperationInfo[];
+    return parseBoundaryList('OperationInfo', this.module.operationsJson());
+  }
+
+  /**
+   * The registry's check of an operation's parameters (the only implementation there is):
+   * `given` as JSON values, or with `asText` as the text of a form or a link. Returns every
+   * parameter's value with the defaults filled in; throws an input error naming what is wrong.
+   */
+  parseParams(operation: string, given: Record<string, unknown>, asText: boolean): ParamValues {
+    const json = call(() => this.module.parseParams(operation, JSON.stringify(given), asText));
+    const values = JSON.parse(json) as Record<string, unknown>;
+    for (const value of Object.values(values)) checkBoundary('ParamValue', value);
+    return values as ParamValues;
   }
 
   meshFromSample(name: string): CoreMesh {

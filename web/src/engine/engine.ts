@@ -10,6 +10,7 @@ import {
   type MeshStats,
   type OperationInfo,
   type ParamValue,
+  type ParamValues,
   type RunInfo,
   type SampleInfo,
 } from './types';
@@ -48,6 +49,8 @@ export interface LoadOptions {
 export interface Engine {
   samples(): Promise<SampleInfo[]>;
   operations(): Promise<OperationInfo[]>;
+  /** The core's check of an operation's parameters (see Core.parseParams). */
+  parseParams(operation: string, given: Record<string, unknown>, asText: boolean): Promise<ParamValues>;
   loadBytes(bytes: Uint8Array, name: string, options?: LoadOptions): Promise<LoadedModel>;
   loadSample(name: string, options?: LoadOptions): Promise<LoadedModel>;
   loadSnapshot(bytes: Uint8Array, options?: LoadOptions): Promise<LoadedModel>;
@@ -87,6 +90,10 @@ export class LocalEngine implements Engine {
 
   async operations(): Promise<OperationInfo[]> {
     return this.core.operations();
+  }
+
+  async parseParams(operation: string, given: Record<string, unknown>, asText: boolean): Promise<ParamValues> {
+    return this.core.parseParams(operation, given, asText);
   }
 
   async loadBytes(bytes: Uint8Array, name: string, options: LoadOptions = {}): Promise<LoadedModel> {

@@ -5,6 +5,7 @@ import type { FieldLocation, FileFormat, ParamValue } from './types';
 export type Request =
   | { kind: 'samples' }
   | { kind: 'operations' }
+  | { kind: 'parseParams'; operation: string; given: Record<string, unknown>; asText: boolean }
   | { kind: 'loadBytes'; bytes: Uint8Array; name: string; options: LoadOptions }
   | { kind: 'loadSample'; name: string; options: LoadOptions }
   | { kind: 'loadSnapshot'; bytes: Uint8Array; options: LoadOptions }

@@ -1,38 +1,25 @@
-// Plain data types shared by the engine, the worker protocol, the API and the UI.
+// Plain data types shared by the engine, the worker protocol, the API and the UI. The types of
+// the JSON the core sends (statistics, the catalogue, run results, samples) are generated from
+// the core's schema (generated/boundary.ts); the flat arrays are the bindings' own.
+import type { ParamValue } from './generated/boundary';
 
-/** Statistics of a model, as computed by the core (core/mesh/stats.h). */
-export interface MeshStats {
-  vertices: number;
-  edges: number;
-  faces: number;
-  components: number;
-  boundary_loops: number;
-  genus: number;
-  euler_characteristic: number;
-  manifold: boolean;
-  point_cloud: boolean;
-  triangle_mesh: boolean;
-  max_face_degree: number;
-  isolated_vertices: number;
-  bbox: { min: number[]; max: number[]; diagonal: number };
-  area: number;
-  volume?: number;
-  edge_length: { min: number; max: number; mean: number; stddev: number };
-  attributes: { normals: boolean; colors: boolean; texcoords: boolean };
-  /** Scalar fields on the model (curvature, distance, ...). */
-  fields: FieldInfo[];
-  /** Direction fields on the vertices (principal directions), by name. */
-  vector_fields: string[];
-  repairs: {
-    non_manifold_edges: number;
-    inconsistent_edges: number;
-    non_manifold_vertices: number;
-    added_vertices: number;
-    degenerate_faces: number;
-  };
-  /** What the file reader skipped or could not read (a file that ends early, unknown elements). */
-  warnings: string[];
-}
+export type {
+  Effect,
+  FieldInfo,
+  FieldLocation,
+  InputKind,
+  JsonValue,
+  MeshStats,
+  OperationInfo,
+  ParamInfo,
+  ParamType,
+  ParamValue,
+  RunInfo,
+  SampleInfo,
+} from './generated/boundary';
+
+/** Parameter values by name, as an operation runs with them. */
+export type ParamValues = Record<string, ParamValue>;
 
 /** Flat arrays ready for a Three.js BufferGeometry. */
 export interface MeshArrays {
@@ -52,53 +39,6 @@ export interface MeshArrays {
   uvs: Float32Array;
   /** 2 vertex indices per texture-seam edge (where corner UVs differ across the edge). */
   seams: Uint32Array;
-}
-
-export type FieldLocation = 'vertex' | 'face';
-
-export interface FieldInfo {
-  name: string;
-  location: FieldLocation;
-}
-
-export type ParamType = 'int' | 'float' | 'bool' | 'choice' | 'text' | 'model';
-export type ParamValue = number | boolean | string;
-
-/** One parameter of an operation, from the core's registry. */
-export interface ParamInfo {
-  name: string;
-  type: ParamType;
-  default: ParamValue;
-  min?: number;
-  max?: number;
-  choices?: string[];
-  unit?: string;
-  help: string;
-}
-
-/** One operation of the core's registry. */
-export interface OperationInfo {
-  name: string;
-  topic: string;
-  description: string;
-  /** What it works on: 'mesh', 'points' or 'any'. */
-  input: 'mesh' | 'points' | 'any';
-  params: ParamInfo[];
-}
-
-/** What an operation reports besides the changed model. */
-export interface RunInfo {
-  /** Figures such as counts and errors; per produced field its min, max, mean and median. */
-  figures: Record<string, unknown>;
-  /** Fields the operation wrote. */
-  fields: FieldInfo[];
-  seconds: number;
-}
-
-export interface SampleInfo {
-  name: string;
-  description: string;
-  pointCloud: boolean;
 }
 
 /** The file formats Polylab reads and writes, by extension. */

@@ -14,6 +14,8 @@ function perform(engine: LocalEngine, id: number, request: Request, post: Post):
       return engine.samples();
     case 'operations':
       return engine.operations();
+    case 'parseParams':
+      return engine.parseParams(request.operation, request.given, request.asText);
     case 'loadBytes':
       return engine.loadBytes(request.bytes, request.name, request.options);
     case 'loadSample':
