@@ -102,8 +102,10 @@ const Operation& Registry::get(const std::string& name) const {
     }
   }
   const bool near = closest && best <= std::max<size_t>(2, closest->name.size() / 3);
-  throw InputError("unknown operation '" + name.substr(0, 64) + "'" +
-                   (near ? "; did you mean " + closest->name + "?" : "; `polylab ops` lists them"));
+  throw InputError(
+      "unknown operation '" + name.substr(0, 64) + "'" +
+      (near ? "; did you mean " + closest->name + "?"
+            : "; the operations reference (`polylab ops`, or R in the lab) lists them"));
 }
 
 const Registry& registry() {

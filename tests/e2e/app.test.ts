@@ -71,7 +71,7 @@ describe('the lab page', () => {
       const data = new DataTransfer();
       data.items.add(new File([text], 'tetra.off'));
       document
-        .getElementById('view')!
+        .getElementById('views')!
         .dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
     }, off);
     await expect.poll(() => stat('vertices').textContent()).toBe('4');

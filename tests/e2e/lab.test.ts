@@ -69,9 +69,11 @@ describe('operations from the panel', () => {
     expect(await page.locator('[data-testid="figures"] [data-figure="holes_filled"]').textContent()).toBe('2');
     expect(await page.locator('[data-testid="field-select"]').inputValue()).toBe('filled');
     expect(await page.locator('[data-testid="legend"]').isVisible()).toBe(true);
+    // The history: the page's first model, the band opened over it, and the step.
     const items = page.locator('[data-testid="history"] li');
-    expect(await items.count()).toBe(2);
-    expect(await items.nth(1).textContent()).toMatch(/mesh\.fill_holes.*max_hole_edges=100/);
+    expect(await items.count()).toBe(3);
+    expect(await items.nth(1).textContent()).toMatch(/open band\.obj/);
+    expect(await items.nth(2).textContent()).toMatch(/mesh\.fill_holes.*max_hole_edges=100/);
 
     await page.click('[data-testid="undo"]');
     await expect.poll(() => stat(page, 'boundary-loops')).toBe('2');
@@ -154,7 +156,7 @@ describe('curvature and smoothing', () => {
     expect(Number(await page.locator('[data-testid="legend-hi"]').textContent())).toBeGreaterThan(0.6);
     await page.check('[data-testid="directions-toggle"]');
     await runFromPanel(page, 'smooth.taubin', { iterations: '5' });
-    expect(await page.locator('[data-testid="history"] li').count()).toBe(3);
+    expect(await page.locator('[data-testid="history"] li').count()).toBe(4); // bunny, torus, two steps
     expect(page.url()).toContain('directions:1');
     await page.close();
   });
@@ -279,10 +281,11 @@ describe('reconstruction from a scan', () => {
     await page.evaluate(() => {
       const seen: string[] = [];
       (window as unknown as { progressSeen: string[] }).progressSeen = seen;
-      new MutationObserver(() => seen.push(document.getElementById('progress-text')!.textContent ?? '')).observe(
-        document.getElementById('progress-text')!,
-        { childList: true, characterData: true, subtree: true },
-      );
+      // Every text the bar showed, also those replaced before the observer ran (its records
+      // keep the text nodes that were added).
+      new MutationObserver((records) => {
+        for (const r of records) for (const n of r.addedNodes) seen.push(n.textContent ?? '');
+      }).observe(document.getElementById('progress-text')!, { childList: true, characterData: true, subtree: true });
     });
   }
 
@@ -365,7 +368,7 @@ describe('reconstruction from a scan', () => {
       );
       expect(await stat(page, 'vertices')).toBe(points);
       expect(await stat(page, 'faces')).toBe('0');
-      expect(await page.locator('[data-testid="history"] li').count()).toBe(1);
+      expect(await page.locator('[data-testid="history"] li').count()).toBe(2); // bunny, the scan
     }
     await page.close();
   });
@@ -474,17 +477,17 @@ describe('registration', () => {
     ).toBeGreaterThan(10);
     await page.locator('[data-testid="scene-visible"]').uncheck();
     expect(page.url()).toContain('scene=sample:points-bunny;hidden');
-    // A file joins the scene too, but a link cannot carry it.
+    // A file joins the scene too: the link names it by content id, and this browser keeps it.
     await page
       .locator('[data-testid="scene-file"]')
       .setInputFiles({ name: 'band.obj', mimeType: 'text/plain', buffer: Buffer.from(bandObj(12, 2)) });
     await expect.poll(() => page.locator('[data-testid="scene-list"] li').count()).toBe(2);
-    expect(page.url()).not.toContain('band.obj');
+    expect(page.url()).toMatch(/scene=file:band\.obj;id=[0-9a-f]{16};bytes=\d+/);
 
     const again = await openPage(page.url());
     await again.waitForFunction(() => window.polylabApp.runs >= 2, null, { timeout: 60_000 });
-    expect(await again.locator('[data-testid="scene-list"] li').count()).toBe(1);
-    expect(await again.locator('[data-testid="scene-visible"]').isChecked()).toBe(false);
+    await expect.poll(() => again.locator('[data-testid="scene-list"] li').count()).toBe(2);
+    expect(await again.locator('[data-testid="scene-visible"]').first().isChecked()).toBe(false);
     expect(Number(await again.locator('[data-testid="figures"] [data-figure="rms_ratio"]').textContent())).toBe(rms);
     await again.close();
     await page.close();
@@ -516,7 +519,7 @@ describe('cancel', () => {
       expect(await page.locator('[data-testid="error"]').textContent()).toMatch(/Cancelled; the model is unchanged/);
       expect(await stat(page, 'vertices')).toBe(vertices);
       expect(await stat(page, 'boundary-loops')).toBe('2');
-      expect(await page.locator('[data-testid="history"] li').count()).toBe(1);
+      expect(await page.locator('[data-testid="history"] li').count()).toBe(2); // bunny, the band
       // The engine still works (after a restart the model was restored from its snapshot).
       await runFromPanel(page, 'mesh.normalize');
       expect(await stat(page, 'vertices')).toBe(vertices);

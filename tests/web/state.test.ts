@@ -1,33 +1,28 @@
 // Shareable links: encoding and decoding of the page state, including hostile hashes.
 import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
-import {
-  decodeState,
-  DEFAULT_VIEW,
-  encodeState,
-  LinkError,
-  validateParams,
-  type LabState,
-} from '../../web/src/app/state';
-import { History } from '../../web/src/app/history';
-import { loadCore } from '../../web/src/engine/core';
-import type { MeshStats, OperationInfo, SampleInfo } from '../../web/src/engine/types';
+import { decodeState, DEFAULT_VIEW, encodeState, LinkError, type LabState } from '../../web/src/app/state';
+import { History, type HistoryEntry } from '../../web/src/app/history';
+import { loadCore, type Core } from '../../web/src/engine/core';
+import type { MeshStats, ParamValues, SampleInfo } from '../../web/src/engine/types';
 
-let operations: OperationInfo[];
+let core: Core;
 let samples: SampleInfo[];
 
 beforeAll(async () => {
-  const core = await loadCore({
+  core = await loadCore({
     wasmBinary: readFileSync(new URL('../../web/src/engine/generated/polylab.wasm', import.meta.url)),
   });
-  operations = core.operations();
   samples = core.samples();
 });
 
-const decode = (hash: string) => decodeState(hash, operations, samples);
-const failure = (hash: string) => {
+// Links check every step's parameters with the core's own parser, as the page does.
+const decode = (hash: string) =>
+  decodeState(hash, samples, (op, given) => Promise.resolve(core.parseParams(op, given, true)));
+const params = (op: string, given: Record<string, unknown>): ParamValues => core.parseParams(op, given, false);
+const failure = async (hash: string) => {
   try {
-    decode(hash);
+    await decode(hash);
   } catch (e) {
     expect(e).toBeInstanceOf(LinkError);
     return (e as Error).message;
@@ -36,19 +31,12 @@ const failure = (hash: string) => {
 };
 
 describe('links', () => {
-  it('round-trip a state with steps, parameters and view settings', () => {
-    const fill = operations.find((o) => o.name === 'mesh.fill_holes')!;
+  it('round-trip a state with steps, parameters and view settings', async () => {
     const state: LabState = {
       model: { kind: 'sample', name: 'noisy-torus' },
       steps: [
-        {
-          op: 'mesh.clean',
-          params: validateParams(
-            operations.find((o) => o.name === 'mesh.clean')!,
-            { merge_distance_ratio: 0.001 },
-          ),
-        },
-        { op: 'mesh.fill_holes', params: validateParams(fill, { max_hole_edges: 42, fair: false }) },
+        { op: 'mesh.clean', params: params('mesh.clean', { merge_distance_ratio: 0.001 }) },
+        { op: 'mesh.fill_holes', params: params('mesh.fill_holes', { max_hole_edges: 42, fair: false }) },
       ],
       view: {
         ...DEFAULT_VIEW,
@@ -65,12 +53,12 @@ describe('links', () => {
     };
     const hash = encodeState(state);
     expect(hash).toMatch(
-      /^model=sample:noisy-torus&step=mesh\.clean;merge_distance_ratio=0\.001&step=mesh\.fill_holes;max_hole_edges=42;refine=true;fair=false&view=/,
+      /^model=sample:noisy-torus&step=mesh\.clean;merge_distance_ratio=0\.001&step=mesh\.fill_holes;fair=false;max_hole_edges=42;refine=true&view=/,
     );
-    expect(decode(`#${hash}`)).toEqual(state);
+    expect(await decode(`#${hash}`)).toEqual(state);
   });
 
-  it('round-trip the scene models and refuse unknown scene settings', () => {
+  it('round-trip the scene models and refuse unknown scene settings', async () => {
     const state: LabState = {
       model: { kind: 'sample', name: 'bunny' },
       steps: [],
@@ -86,72 +74,101 @@ describe('links', () => {
     };
     const hash = encodeState(state);
     expect(hash).toContain('scene=sample:points-bunny;matrix:');
-    expect(decode(`#${hash}`)).toEqual(state);
-    expect(() => decode('#model=sample:bunny&scene=sample:bunny;glowing')).toThrow(/hidden/);
-    expect(() => decode('#model=sample:bunny&scene=sample:bunny;matrix:1,2,3')).toThrow(/16 numbers/);
-    expect(() => decode('#model=sample:bunny&scene=sample:teapot')).toThrow(/unknown sample/);
+    expect(await decode(`#${hash}`)).toEqual(state);
+    await expect(decode('#model=sample:bunny&scene=sample:bunny;glowing')).rejects.toThrow(/only a file takes/);
+    await expect(decode('#model=sample:bunny&scene=sample:bunny;matrix:1,2,3')).rejects.toThrow(/16 numbers/);
+    await expect(decode('#model=sample:bunny&scene=sample:teapot')).rejects.toThrow(/unknown sample/);
   });
 
-  it('encode URLs and odd characters so they survive', () => {
+  it('encode URLs and odd characters so they survive, and read plain addresses', async () => {
     const state: LabState = {
       model: { kind: 'url', url: 'https://example.org/models/a&b;c=d.ply?x=1#frag' },
       steps: [],
       view: { ...DEFAULT_VIEW, camera: [] },
     };
-    expect(decode(encodeState(state))?.model).toEqual(state.model);
+    expect((await decode(encodeState(state)))?.model).toEqual(state.model);
+    // One syntax: the plain address, and the older url: form, name the same model.
+    const plain = await decode('#model=https://example.org/scan.ply&step=mesh.normalize');
+    const older = await decode('#model=url:https%3A%2F%2Fexample.org%2Fscan.ply&step=mesh.normalize');
+    expect(plain?.model).toEqual({ kind: 'url', url: 'https://example.org/scan.ply' });
+    expect(older).toEqual(plain);
+    expect(encodeState(plain!)).toBe('model=https://example.org/scan.ply&step=mesh.normalize');
   });
 
-  it('an empty hash means no state', () => {
-    expect(decode('')).toBeNull();
-    expect(decode('#')).toBeNull();
+  it('round-trip a model from a file by its name, content id and size', async () => {
+    const state: LabState = {
+      model: { kind: 'file', name: 'my scan (2).ply', id: '0123456789abcdef', bytes: 123456 },
+      steps: [{ op: 'mesh.normalize', params: params('mesh.normalize', {}) }],
+      view: { ...DEFAULT_VIEW, camera: [] },
+      scene: [{ model: { kind: 'file', name: 'b.obj', id: 'fedcba9876543210', bytes: 7 }, visible: false }],
+    };
+    const hash = encodeState(state);
+    expect(hash).toMatch(/^model=file:my%20scan%20\(2\)\.ply;id=0123456789abcdef;bytes=123456&/);
+    expect(await decode(hash)).toEqual(state);
   });
 
-  it('reject hostile or broken hashes with a clear message', () => {
-    expect(failure('#model=sample:teapot')).toMatch(/unknown sample 'teapot'; the samples are bunny/);
-    expect(failure('#model=sample:bunny&step=mesh.explode')).toMatch(
-      /step 1 of the link uses an unknown operation 'mesh.explode'/,
+  it('an empty hash means no state', async () => {
+    expect(await decode('')).toBeNull();
+    expect(await decode('#')).toBeNull();
+  });
+
+  it('reject hostile or broken hashes with a clear message', async () => {
+    expect(await failure('#model=sample:teapot')).toMatch(/unknown sample 'teapot'; the samples are bunny/);
+    expect(await failure('#model=sample:bunny&step=mesh.explode')).toMatch(
+      /step 1 of the link: unknown operation 'mesh.explode'/,
     );
-    expect(failure('#model=sample:bunny&step=mesh.fill_holes;max_hole_edges=0')).toMatch(
+    expect(await failure('#model=sample:bunny&step=mesh.fill_holes;max_hole_edges=0')).toMatch(
       /max_hole_edges' must be between 3 and 2000/,
     );
-    expect(failure('#model=sample:bunny&step=mesh.fill_holes;max_hole_edges=1e999')).toMatch(/must be a number/);
-    expect(failure('#model=sample:bunny&step=mesh.fill_holes;max_hole_edges=3.5')).toMatch(/whole number/);
-    expect(failure('#model=sample:bunny&step=mesh.normals;weighting=%3Cscript%3E')).toMatch(
+    expect(await failure('#model=sample:bunny&step=mesh.fill_holes;max_hole_edges=1e999')).toMatch(/whole number/);
+    expect(await failure('#model=sample:bunny&step=mesh.clean;merge_distance_ratio=1e999')).toMatch(/must be a number/);
+    expect(await failure('#model=sample:bunny&step=mesh.fill_holes;max_hole_edges=3.5')).toMatch(/whole number/);
+    expect(await failure('#model=sample:bunny&step=mesh.normals;weighting=%3Cscript%3E')).toMatch(
       /must be one of angle, area/,
     );
-    expect(failure('#model=sample:bunny&step=mesh.normals;evil=1')).toMatch(/unknown parameter 'evil'/);
-    expect(failure('#model=url:javascript:alert(1)')).toMatch(/must start with http/);
-    expect(failure('#model=url:not a url')).toMatch(/not a valid URL/);
-    expect(failure('#model=file:secret.ply')).toMatch(/local file/);
-    expect(failure('#step=mesh.normalize')).toMatch(/does not say which model/);
-    expect(failure('#model=sample:bunny&model=sample:torus')).toMatch(/more than one model/);
-    expect(failure('#model=sample:bunny&admin=1')).toMatch(/unknown part 'admin'/);
-    expect(failure('#model=sample:bunny&view=shading:%3Cimg%20src=x%3E')).toMatch(/shading must be smooth or flat/);
-    expect(failure('#model=sample:bunny&view=field:%3Cb%3E')).toMatch(/field name is not valid/);
-    expect(failure('#model=sample:bunny&view=camera:1,2,3')).toMatch(/camera must be 7 numbers/);
-    expect(failure('#model=sample:bunny&view=clamp:99')).toMatch(/between 0 and 25/);
-    expect(failure('#model=sample:%E0%A4%A')).toMatch(/not properly encoded/);
-    expect(failure(`#model=sample:bunny${'&step=mesh.normalize'.repeat(65)}`)).toMatch(/more than 64 steps/);
-    expect(failure(`#model=sample:bunny&view=field:${'x'.repeat(20000)}`)).toMatch(/too long/);
-    expect(failure('#model=sample:bunny&step')).toMatch(/part without a value/);
-    expect(failure('#model=sample:bunny&step=mesh.normals;weighting')).toMatch(/parameter without a value/);
+    expect(await failure('#model=sample:bunny&step=mesh.normals;evil=1')).toMatch(/unknown parameter 'evil'/);
+    expect(await failure('#model=url:javascript:alert(1)')).toMatch(/must start with http/);
+    expect(await failure('#model=url:not a url')).toMatch(/must start with http/);
+    expect(await failure('#model=ftp://example.org/a.ply')).toMatch(/must start with http/);
+    expect(await failure('#model=file:secret.ply')).toMatch(/needs its id and size/);
+    expect(await failure('#model=file:a.ply;id=0123456789abcdef;bytes=1;owner=me')).toMatch(
+      /unknown setting 'owner=me'/,
+    );
+    expect(await failure('#step=mesh.normalize')).toMatch(/does not say which model/);
+    expect(await failure('#model=sample:bunny&model=sample:torus')).toMatch(/more than one model/);
+    expect(await failure('#model=sample:bunny&admin=1')).toMatch(/unknown part 'admin'/);
+    expect(await failure('#model=sample:bunny&view=shading:%3Cimg%20src=x%3E')).toMatch(
+      /shading must be smooth or flat/,
+    );
+    expect(await failure('#model=sample:bunny&view=field:%3Cb%3E')).toMatch(/field name is not valid/);
+    expect(await failure('#model=sample:bunny&view=camera:1,2,3')).toMatch(/camera must be 7 numbers/);
+    expect(await failure('#model=sample:bunny&view=clamp:99')).toMatch(/between 0 and 25/);
+    expect(await failure('#model=sample:%E0%A4%A')).toMatch(/not properly encoded/);
+    expect(await failure(`#model=sample:bunny${'&step=mesh.normalize'.repeat(65)}`)).toMatch(/more than 64 steps/);
+    expect(await failure(`#model=sample:bunny&view=field:${'x'.repeat(20000)}`)).toMatch(/too long/);
+    expect(await failure('#model=sample:bunny&step')).toMatch(/part without a value/);
+    expect(await failure('#model=sample:bunny&step=mesh.normals;weighting')).toMatch(/parameter without a value/);
   });
 });
 
 describe('history', () => {
   const stats = {} as MeshStats;
-  const entry = (label: string, bytes = 10) => ({
+  let n = 0;
+  const entry = (label: string, bytes = 10, kind: HistoryEntry['kind'] = 'step'): HistoryEntry => ({
+    id: String(++n),
+    kind,
     label,
     detail: '',
     seconds: 0,
     stats,
-    state: { model: { kind: 'sample', name: 'bunny' }, steps: [], view: DEFAULT_VIEW } as LabState,
+    state: { model: { kind: 'sample', name: 'bunny' }, steps: [], view: DEFAULT_VIEW },
     snapshot: new Uint8Array(bytes),
   });
+  const open = (label: string, bytes = 10) => entry(label, bytes, 'open');
 
   it('undoes and redoes over at least 20 steps and drops redone steps on a new one', () => {
     const h = new History();
-    h.reset(entry('open'));
+    h.push(open('open'));
     for (let i = 1; i <= 25; ++i) h.push(entry(`step ${i}`));
     for (let i = 0; i < 25; ++i) expect(h.undo()).toBeDefined();
     expect(h.current?.label).toBe('open');
@@ -164,17 +181,42 @@ describe('history', () => {
     expect(h.go(7)).toBeUndefined();
   });
 
-  it('keeps its memory within the limits, dropping the oldest steps first', () => {
+  it('makes opening a model a step: undo goes back to the model before, "original" follows the segment', () => {
+    const h = new History();
+    h.push(open('open bunny'));
+    h.push(entry('smooth'));
+    h.push(open('open torus'));
+    h.push(entry('simplify'));
+    expect(h.opening()?.label).toBe('open torus');
+    expect(h.previous()?.label).toBe('open torus');
+    h.undo();
+    expect(h.previous()).toBeUndefined(); // an opening has no previous step of its own
+    h.undo();
+    expect(h.current?.label).toBe('smooth');
+    expect(h.opening()?.label).toBe('open bunny');
+    expect(h.previous()?.label).toBe('open bunny');
+  });
+
+  it('keeps its memory within the limits: older models go first, then the oldest steps', () => {
     const h = new History({ maxEntries: 100, maxBytes: 1000 });
-    h.reset(entry('open', 300));
+    h.push(open('open', 300));
     for (let i = 0; i < 10; ++i) h.push(entry(`step ${i}`, 300));
     expect(h.bytes).toBeLessThanOrEqual(1000);
     expect(h.all.length).toBe(3);
     expect(h.all[0].label).toBe('open'); // the opened model stays, for "original"
     expect(h.current?.label).toBe('step 9');
     const g = new History({ maxEntries: 21, maxBytes: 1e9 });
-    g.reset(entry('open'));
+    g.push(open('open'));
     for (let i = 0; i < 40; ++i) g.push(entry(`step ${i}`));
     expect(g.all.length).toBe(21);
+    // A second model: the first one's whole segment goes before any of the current one's steps.
+    const k = new History({ maxEntries: 5, maxBytes: 1e9 });
+    k.push(open('first'));
+    for (let i = 0; i < 3; ++i) k.push(entry(`a${i}`));
+    k.push(open('second'));
+    k.push(entry('b0'));
+    k.push(entry('b1'));
+    expect(k.all.map((e) => e.label)).toEqual(['second', 'b0', 'b1']);
+    expect(k.current?.label).toBe('b1');
   });
 });

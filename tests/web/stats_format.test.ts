@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { formatNumber, formatStats } from '../../web/src/app/stats_format';
+import { formatStats } from '../../web/src/app/stats_format';
+import { formatNumber } from '../../web/src/shared/format';
 import type { MeshStats } from '../../web/src/engine/types';
 
 const base: MeshStats = {

@@ -1,17 +1,20 @@
 import './style.css';
 import { fetchReader, PolylabApi, type ModelLike } from './api/polylab';
 import { App } from './app/app';
+import { WorkspaceStore } from './app/workspace/store';
 import { WorkerEngine } from './engine/client';
 
 const engine = new WorkerEngine();
-const app = new App(engine);
-void app.start();
 
 /** The scripting API for the console: window.polylab.load(...), window.polylab.current. */
 class PagePolylab extends PolylabApi {
+  constructor(private app: App) {
+    super(() => engine, fetchReader);
+  }
+
   /** The model shown on the page; running operations on it updates the view and history. */
   get current(): ModelLike | null {
-    return app.currentModel();
+    return this.app.currentModel();
   }
 }
 
@@ -21,5 +24,8 @@ declare global {
     polylabApp: App;
   }
 }
-window.polylab = new PagePolylab(() => engine, fetchReader);
+
+const app = new App(engine, await WorkspaceStore.open());
+window.polylab = new PagePolylab(app);
 window.polylabApp = app;
+void app.start();

@@ -1,9 +1,9 @@
 // The operation panel, generated from the registry: a list of operations grouped by topic and a
 // parameter form (sliders and number fields within range, checkboxes, choices) with defaults
-// and help. Nothing about an operation is written here: it all comes from OperationInfo.
+// and help. Nothing about an operation is written here: it all comes from OperationInfo, and
+// the form's text is checked by the core's parser (Engine.parseParams), not here.
 import type { OperationInfo, ParamInfo, ParamValue } from '../engine/types';
-import { formatNumber } from './stats_format';
-import { validateParams } from './state';
+import { formatNumber } from '../shared/format';
 
 export class OperationPanel {
   private operations: OperationInfo[] = [];
@@ -15,6 +15,7 @@ export class OperationPanel {
   constructor(
     private select: HTMLSelectElement,
     private description: HTMLElement,
+    private reference: HTMLElement,
     private form: HTMLElement,
   ) {
     this.select.addEventListener('change', () => this.buildForm());
@@ -58,13 +59,11 @@ export class OperationPanel {
     for (const [name, value] of kept) this.writers.get(name)?.(value as ParamValue);
   }
 
-  /** The form's values, checked against the schema (throws with a message naming the field). */
-  values(): Record<string, ParamValue> {
-    const op = this.selected;
-    if (!op) return {};
-    const given: Record<string, unknown> = {};
-    for (const [name, read] of this.readers) given[name] = read();
-    return validateParams(op, given);
+  /** The form's values as text, for the core's parser. */
+  text(): Record<string, string> {
+    const given: Record<string, string> = {};
+    for (const [name, read] of this.readers) given[name] = String(read());
+    return given;
   }
 
   private buildForm(): void {
@@ -75,6 +74,7 @@ export class OperationPanel {
     this.description.textContent = op
       ? `${op.description}.${op.input === 'points' ? ' Works on point clouds.' : op.input === 'mesh' ? ' Works on meshes.' : ''}`
       : '';
+    this.reference.textContent = op ? `Method: ${op.reference}.` : '';
     if (!op) return;
     if (op.params.length === 0) {
       const none = document.createElement('p');

@@ -1,23 +1,28 @@
-// The page state that matters (the model's source, the pipeline of operations, the view) as
-// one serializable object, and its encoding in the URL hash.
+// The page state that matters (the model's source, the pipeline of operations, the view, the
+// scene) as one serializable object, and its encoding in the URL hash.
 //
 // A hash looks like
 //   #model=sample:bunny&step=smooth.taubin;iterations=10;lambda=0.5&step=mesh.normalize
 //    &view=shading:flat;wireframe:1;field:filled
-// Links come from anywhere, so decoding treats them as untrusted data: every field is checked
-// against the operation registry and fixed vocabularies, and failures name what is wrong.
-import type { OperationInfo, ParamInfo, ParamValue, SampleInfo } from '../engine/types';
+// and the model may also be a plain address (model=https://host/scan.ply), the older
+// model=url:https://…, or a file (model=file:scan.ply;id=…;bytes=…), which opens from this
+// browser's store of opened files. Links come from anywhere, so decoding treats them as
+// untrusted: the structure, samples and view are checked here, and every step's parameters by
+// the core's own parser (the `parse` argument), and failures name what is wrong.
+import type { ParamValue, ParamValues, SampleInfo } from '../engine/types';
+import { parseSourceText } from '../shared/source';
+import { COLORMAPS, type Colormap } from '../view/colormap';
 
 export type ModelSource =
-  { kind: 'sample'; name: string } | { kind: 'url'; url: string } | { kind: 'file'; name: string };
+  | { kind: 'sample'; name: string }
+  | { kind: 'url'; url: string }
+  /** A file the user opened: `id` is a hash of its bytes (workspace/content_id.ts). */
+  | { kind: 'file'; name: string; id: string; bytes: number };
 
 export interface Step {
   op: string;
-  params: Record<string, ParamValue>;
+  params: ParamValues;
 }
-
-export const COLORMAPS = ['viridis', 'coolwarm', 'magma', 'grey'] as const;
-export type Colormap = (typeof COLORMAPS)[number];
 
 export interface ViewState {
   shading: 'smooth' | 'flat';
@@ -34,7 +39,7 @@ export interface ViewState {
   normals: boolean;
   /** A checkerboard texture through the model's UVs. */
   checker: boolean;
-  /** The UV layout panel beside the 3D view. */
+  /** The UV layout beside the 3D view. */
   uv: boolean;
   /** Camera position and target (7 numbers with the vertical field of view), or empty. */
   camera: number[];
@@ -56,8 +61,6 @@ export interface LabState {
   scene?: SceneEntry[];
 }
 
-const MAX_SCENE = 8;
-
 export const DEFAULT_VIEW: ViewState = {
   shading: 'smooth',
   wireframe: false,
@@ -73,6 +76,7 @@ export const DEFAULT_VIEW: ViewState = {
 };
 
 const MAX_STEPS = 64;
+const MAX_SCENE = 8;
 const MAX_HASH = 16384;
 
 export class LinkError extends Error {
@@ -82,79 +86,41 @@ export class LinkError extends Error {
   }
 }
 
-/** Checks and completes parameters against an operation's schema (shared by links and forms). */
-export function validateParams(op: OperationInfo, given: Record<string, unknown>): Record<string, ParamValue> {
-  const out: Record<string, ParamValue> = {};
-  for (const p of op.params) out[p.name] = p.default;
-  for (const [name, raw] of Object.entries(given)) {
-    const spec = op.params.find((p) => p.name === name);
-    if (!spec) {
-      const known = op.params.map((p) => p.name).join(', ');
-      throw new LinkError(
-        `${op.name}: unknown parameter '${name.slice(0, 64)}'${known ? `; its parameters are ${known}` : ''}`,
-      );
-    }
-    out[name] = checkValue(op.name, spec, raw);
-  }
-  return out;
-}
+/** The core's check of an operation's parameters given as text (Engine.parseParams). */
+export type ParamParser = (operation: string, given: Record<string, string>) => Promise<ParamValues>;
 
-function checkValue(op: string, spec: ParamInfo, raw: unknown): ParamValue {
-  const fail = (what: string): never => {
-    throw new LinkError(`${op}: parameter '${spec.name}' ${what} (got '${String(raw).slice(0, 64)}')`);
-  };
-  switch (spec.type) {
-    case 'int':
-    case 'float': {
-      const v = typeof raw === 'number' ? raw : typeof raw === 'string' && raw.trim() !== '' ? Number(raw) : NaN;
-      if (!Number.isFinite(v)) fail('must be a number');
-      if (spec.type === 'int' && !Number.isInteger(v)) fail('must be a whole number');
-      if ((spec.min !== undefined && v < spec.min) || (spec.max !== undefined && v > spec.max))
-        fail(`must be between ${spec.min} and ${spec.max}`);
-      return v;
-    }
-    case 'bool':
-      if (raw === true || raw === 'true' || raw === '1') return true;
-      if (raw === false || raw === 'false' || raw === '0') return false;
-      return fail('must be true or false');
-    case 'choice':
-      if (typeof raw === 'string' && spec.choices?.includes(raw)) return raw;
-      return fail(`must be one of ${spec.choices?.join(', ')}`);
-    case 'text':
-    case 'model':
-      if (typeof raw !== 'string' || raw.length > 4096) fail('must be text');
-      return raw as string;
-  }
+/** URI-encodes text but keeps what reads well in an address bar (: / @ ,). */
+function encodeText(s: string): string {
+  return encodeURIComponent(s).replace(/%3A/gi, ':').replace(/%2F/gi, '/').replace(/%40/g, '@').replace(/%2C/gi, ',');
 }
 
 function encodeValue(v: ParamValue): string {
-  return encodeURIComponent(typeof v === 'boolean' ? (v ? 'true' : 'false') : String(v));
+  return encodeText(typeof v === 'boolean' ? (v ? 'true' : 'false') : String(v));
+}
+
+function encodeSource(m: ModelSource): string {
+  if (m.kind === 'sample') return `sample:${encodeText(m.name)}`;
+  if (m.kind === 'url') return encodeText(m.url);
+  return `file:${encodeText(m.name)};id=${m.id};bytes=${m.bytes}`;
 }
 
 /** The hash for a state (without the leading '#'). */
 export function encodeState(state: LabState): string {
-  const parts: string[] = [];
-  const m = state.model;
-  if (m.kind === 'sample') parts.push(`model=sample:${encodeURIComponent(m.name)}`);
-  else if (m.kind === 'url') parts.push(`model=url:${encodeURIComponent(m.url)}`);
-  else parts.push(`model=file:${encodeURIComponent(m.name)}`);
+  const parts: string[] = [`model=${encodeSource(state.model)}`];
   for (const step of state.steps) {
-    const params = Object.entries(step.params).map(([k, v]) => `;${encodeURIComponent(k)}=${encodeValue(v)}`);
-    parts.push(`step=${encodeURIComponent(step.op)}${params.join('')}`);
+    const params = Object.entries(step.params).map(([k, v]) => `;${encodeText(k)}=${encodeValue(v)}`);
+    parts.push(`step=${encodeText(step.op)}${params.join('')}`);
   }
   for (const entry of state.scene ?? []) {
-    const m = entry.model;
-    if (m.kind === 'file') continue; // a local file cannot be opened from a link
-    const where = m.kind === 'sample' ? `sample:${encodeURIComponent(m.name)}` : `url:${encodeURIComponent(m.url)}`;
     const matrix = entry.matrix ? `;matrix:${entry.matrix.map((x) => String(x)).join(',')}` : '';
-    parts.push(`scene=${where}${entry.visible ? '' : ';hidden'}${matrix}`);
+    parts.push(`scene=${encodeSource(entry.model)}${entry.visible ? '' : ';hidden'}${matrix}`);
   }
   const v = state.view;
   const view: string[] = [];
   if (v.shading !== DEFAULT_VIEW.shading) view.push(`shading:${v.shading}`);
   if (v.wireframe) view.push('wireframe:1');
   if (v.pointSize !== DEFAULT_VIEW.pointSize) view.push(`points:${v.pointSize}`);
-  if (v.field) view.push(`field:${encodeURIComponent(v.field)}`);
+  if (v.field) view.push(`field:${encodeText(v.field)}`);
   if (v.colormap !== DEFAULT_VIEW.colormap) view.push(`colormap:${v.colormap}`);
   if (v.clamp !== DEFAULT_VIEW.clamp) view.push(`clamp:${v.clamp}`);
   if (v.directions) view.push('directions:1');
@@ -175,15 +141,15 @@ function decodeComponent(s: string, what: string): string {
 }
 
 /**
- * Parses and validates a hash. `operations` and `samples` come from the engine, so the link is
- * checked against what this build actually offers. Returns null for an empty hash.
+ * Parses and validates a hash against what this build offers: its samples, and its operations
+ * through `parse`. Returns null for an empty hash.
  */
-export function decodeState(hash: string, operations: OperationInfo[], samples: SampleInfo[]): LabState | null {
+export async function decodeState(hash: string, samples: SampleInfo[], parse: ParamParser): Promise<LabState | null> {
   const text = hash.startsWith('#') ? hash.slice(1) : hash;
   if (text.trim() === '') return null;
   if (text.length > MAX_HASH) throw new LinkError('the link is too long');
   let model: ModelSource | null = null;
-  const steps: Step[] = [];
+  const steps: { op: string; given: Record<string, string> }[] = [];
   const scene: SceneEntry[] = [];
   const view: ViewState = { ...DEFAULT_VIEW, camera: [] };
   for (const part of text.split('&')) {
@@ -198,27 +164,10 @@ export function decodeState(hash: string, operations: OperationInfo[], samples: 
       model = parseModel(value, samples);
     } else if (key === 'step') {
       if (steps.length >= MAX_STEPS) throw new LinkError(`the link has more than ${MAX_STEPS} steps`);
-      steps.push(parseStep(value, operations, steps.length + 1));
+      steps.push(parseStep(value, steps.length + 1));
     } else if (key === 'scene') {
       if (scene.length >= MAX_SCENE) throw new LinkError(`the link has more than ${MAX_SCENE} scene models`);
-      const [where, ...flags] = value.split(';');
-      const entry: SceneEntry = { model: parseModel(where, samples), visible: true };
-      for (const f of flags) {
-        if (f === 'hidden') entry.visible = false;
-        else if (f.startsWith('matrix:')) {
-          const m = f
-            .slice(7)
-            .split(',')
-            .map((x) => (x.trim() === '' ? NaN : Number(x)));
-          if (m.length !== 16 || !m.every(Number.isFinite))
-            throw new LinkError("a scene model's matrix needs 16 numbers");
-          entry.matrix = m;
-        } else
-          throw new LinkError(
-            `a scene model's setting must be 'hidden' or 'matrix:...', not '${decodeComponent(f, 'scene').slice(0, 40)}'`,
-          );
-      }
-      scene.push(entry);
+      scene.push(parseSceneEntry(value, samples));
     } else if (key === 'view') {
       parseView(value, view);
     } else {
@@ -226,52 +175,79 @@ export function decodeState(hash: string, operations: OperationInfo[], samples: 
     }
   }
   if (!model) throw new LinkError('the link does not say which model to open');
-  return scene.length > 0 ? { model, steps, view, scene } : { model, steps, view };
-}
-
-function parseModel(value: string, samples: SampleInfo[]): ModelSource {
-  const colon = value.indexOf(':');
-  const kind = colon < 0 ? '' : value.slice(0, colon);
-  const rest = decodeComponent(value.slice(colon + 1), 'model');
-  if (kind === 'sample') {
-    if (!samples.some((s) => s.name === rest))
-      throw new LinkError(
-        `the link names an unknown sample '${rest.slice(0, 40)}'; the samples are ${samples.map((s) => s.name).join(', ')}`,
-      );
-    return { kind: 'sample', name: rest };
-  }
-  if (kind === 'url') {
-    let url: URL;
+  const checked: Step[] = [];
+  for (const [i, step] of steps.entries()) {
     try {
-      url = new URL(rest);
-    } catch {
-      throw new LinkError(`the link's model URL is not a valid URL`);
+      checked.push({ op: step.op, params: await parse(step.op, step.given) });
+    } catch (e) {
+      throw new LinkError(`step ${i + 1} of the link: ${(e as Error).message}`);
     }
-    if (url.protocol !== 'https:' && url.protocol !== 'http:')
-      throw new LinkError('a model URL must start with http:// or https://');
-    return { kind: 'url', url: url.href };
   }
-  if (kind === 'file')
-    throw new LinkError(`the link refers to a local file ('${rest.slice(0, 40)}') that cannot be opened from a link`);
-  throw new LinkError("the link's model must be sample:NAME or url:ADDRESS");
+  return scene.length > 0 ? { model, steps: checked, view, scene } : { model, steps: checked, view };
 }
 
-function parseStep(value: string, operations: OperationInfo[], index: number): Step {
+/** A model named in a link: sample:NAME, an http(s) address (plain or url:), or file:NAME;… */
+function parseModel(value: string, samples: SampleInfo[]): ModelSource {
+  const [head, ...flags] = value.split(';');
+  const text = decodeComponent(head, 'model');
+  if (text.startsWith('file:')) return parseFile(text.slice(5), flags);
+  if (flags.length > 0) throw new LinkError("the link's model has settings only a file takes");
+  const source = parseSourceText(text);
+  if (!source) {
+    if (text.startsWith('url:') || /^[a-z]+:\/\//i.test(text))
+      throw new LinkError('a model address must start with http:// or https://');
+    throw new LinkError("the link's model must be sample:NAME, an http(s):// address or file:NAME");
+  }
+  if (source.kind === 'sample' && !samples.some((s) => s.name === source.name))
+    throw new LinkError(
+      `the link names an unknown sample '${source.name.slice(0, 40)}'; the samples are ${samples.map((s) => s.name).join(', ')}`,
+    );
+  return source;
+}
+
+function parseFile(name: string, flags: string[]): ModelSource {
+  let id = '';
+  let bytes = NaN;
+  for (const f of flags) {
+    if (f.startsWith('id=') && /^[0-9a-f]{16,64}$/.test(f.slice(3))) id = f.slice(3);
+    else if (f.startsWith('bytes=') && /^\d{1,13}$/.test(f.slice(6))) bytes = Number(f.slice(6));
+    else throw new LinkError(`the link's file has an unknown setting '${decodeComponent(f, 'file').slice(0, 40)}'`);
+  }
+  if (!id || !Number.isFinite(bytes) || name.length === 0 || name.length > 255)
+    throw new LinkError(`the link's file '${name.slice(0, 40)}' needs its id and size`);
+  return { kind: 'file', name, id, bytes };
+}
+
+function parseSceneEntry(value: string, samples: SampleInfo[]): SceneEntry {
+  // The model's own settings (a file's id and size) come first, then the scene's.
+  const parts = value.split(';');
+  const sceneFlags = parts.filter((p) => p === 'hidden' || p.startsWith('matrix:'));
+  const model = parseModel(parts.filter((p) => !sceneFlags.includes(p)).join(';'), samples);
+  const entry: SceneEntry = { model, visible: true };
+  for (const f of sceneFlags) {
+    if (f === 'hidden') entry.visible = false;
+    else {
+      const m = f
+        .slice(7)
+        .split(',')
+        .map((x) => (x.trim() === '' ? NaN : Number(x)));
+      if (m.length !== 16 || !m.every(Number.isFinite)) throw new LinkError("a scene model's matrix needs 16 numbers");
+      entry.matrix = m;
+    }
+  }
+  return entry;
+}
+
+function parseStep(value: string, index: number): { op: string; given: Record<string, string> } {
   const [rawName, ...rawParams] = value.split(';');
-  const name = decodeComponent(rawName, 'operation');
-  const op = operations.find((o) => o.name === name);
-  if (!op) throw new LinkError(`step ${index} of the link uses an unknown operation '${name.slice(0, 64)}'`);
+  const op = decodeComponent(rawName, 'operation');
   const given: Record<string, string> = {};
   for (const raw of rawParams) {
     const eq = raw.indexOf('=');
-    if (eq <= 0) throw new LinkError(`step ${index} (${name}) has a parameter without a value`);
+    if (eq <= 0) throw new LinkError(`step ${index} (${op.slice(0, 64)}) has a parameter without a value`);
     given[decodeComponent(raw.slice(0, eq), 'parameter')] = decodeComponent(raw.slice(eq + 1), 'parameter');
   }
-  try {
-    return { op: name, params: validateParams(op, given) };
-  } catch (e) {
-    throw new LinkError(`step ${index} of the link: ${(e as Error).message}`);
-  }
+  return { op, given };
 }
 
 function parseView(value: string, view: ViewState): void {
@@ -323,5 +299,16 @@ function parseView(value: string, view: ViewState): void {
       default:
         throw new LinkError(`the link has an unknown view setting '${key.slice(0, 40)}'`);
     }
+  }
+}
+
+/** A short name for a source, for titles and the history ("bunny", "scan.ply"). */
+export function describeSource(source: ModelSource): string {
+  if (source.kind === 'sample') return source.name;
+  if (source.kind === 'file') return source.name;
+  try {
+    return decodeURIComponent(new URL(source.url).pathname.split('/').pop() || source.url);
+  } catch {
+    return source.url;
   }
 }

@@ -1,13 +1,6 @@
 // Text for the statistics panel: pure functions, so they are tested in Node.
 import type { MeshStats } from '../engine/types';
-
-export function formatNumber(v: number): string {
-  if (!Number.isFinite(v)) return String(v);
-  if (Number.isInteger(v)) return v.toLocaleString('en-US');
-  const a = Math.abs(v);
-  if (a !== 0 && (a < 1e-3 || a >= 1e6)) return v.toExponential(3);
-  return Number(v.toPrecision(4)).toString();
-}
+import { formatNumber } from '../shared/format';
 
 export interface StatsText {
   /** Text per data-testid. */

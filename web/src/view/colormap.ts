@@ -1,6 +1,9 @@
 // Colour maps for scalar fields, with percentile clamping and histograms. Pure functions, so
 // they are tested in Node.
-import type { Colormap } from '../app/state';
+
+/** The colour maps a field can be shown in. */
+export const COLORMAPS = ['viridis', 'coolwarm', 'magma', 'grey'] as const;
+export type Colormap = (typeof COLORMAPS)[number];
 
 // Control points (evenly spaced in [0, 1]) of each map; colours are interpolated linearly.
 // viridis and magma after van der Walt and Smith's matplotlib maps; coolwarm after Moreland 2009.

@@ -1,57 +1,49 @@
-// The legend of a scalar field: a histogram of its values over the colour range, the colour
-// bar beneath, and the range's ends as numbers.
-import type { Colormap } from '../app/state';
-import { formatNumber } from '../app/stats_format';
-import { colormapColor, histogram, type FieldRange } from './colormap';
+// The legend of a field shown in colour, over the 3D view: its name, the colour bar, and the
+// values at the bar's ends (the field's histogram is a plot of its own, in the colour panel).
+import { formatNumber } from '../shared/format';
+import { colormapColor, type Colormap, type FieldRange } from './colormap';
 
 export class FieldLegend {
-  constructor(
-    private root: HTMLElement,
-    private title: HTMLElement,
-    private histogramCanvas: HTMLCanvasElement,
-    private bar: HTMLCanvasElement,
-    private lo: HTMLElement,
-    private hi: HTMLElement,
-  ) {}
+  private root = document.createElement('div');
+  private title = document.createElement('div');
+  private bar = document.createElement('canvas');
+  private lo = document.createElement('span');
+  private hi = document.createElement('span');
+
+  constructor(container: HTMLElement) {
+    this.root.className = 'legend';
+    this.root.dataset.testid = 'legend';
+    this.root.hidden = true;
+    this.title.className = 'legend-title';
+    this.bar.width = 240;
+    this.bar.height = 10;
+    this.lo.dataset.testid = 'legend-lo';
+    this.hi.dataset.testid = 'legend-hi';
+    const labels = document.createElement('div');
+    labels.className = 'legend-labels';
+    labels.append(this.lo, this.hi);
+    this.root.append(this.title, this.bar, labels);
+    container.appendChild(this.root);
+  }
 
   hide(): void {
     this.root.hidden = true;
   }
 
-  show(name: string, values: ArrayLike<number>, range: FieldRange, map: Colormap, clamp: number): void {
+  show(name: string, range: FieldRange, map: Colormap, clamp: number): void {
     this.root.hidden = false;
     this.title.textContent = clamp > 0 ? `${name} (${clamp}% clipped at each end)` : name;
     this.lo.textContent = formatNumber(range.lo);
     this.hi.textContent = formatNumber(range.hi);
     this.lo.title = `minimum ${formatNumber(range.min)}`;
     this.hi.title = `maximum ${formatNumber(range.max)}`;
-
-    const bar = this.bar.getContext('2d');
-    if (bar) {
-      const w = this.bar.width,
-        h = this.bar.height;
-      const rgb = [0, 0, 0];
-      for (let x = 0; x < w; ++x) {
-        colormapColor(map, x / (w - 1), rgb);
-        bar.fillStyle = `rgb(${rgb.map((c) => Math.round(c * 255)).join(',')})`;
-        bar.fillRect(x, 0, 1, h);
-      }
-    }
-    const g = this.histogramCanvas.getContext('2d');
-    if (g) {
-      const w = this.histogramCanvas.width,
-        h = this.histogramCanvas.height;
-      const bins = 48;
-      const counts = histogram(values, range.lo, range.hi, bins);
-      const top = Math.max(1, ...counts);
-      g.clearRect(0, 0, w, h);
-      const rgb = [0, 0, 0];
-      for (let b = 0; b < bins; ++b) {
-        const bh = Math.round((counts[b] / top) * (h - 2));
-        colormapColor(map, (b + 0.5) / bins, rgb);
-        g.fillStyle = `rgb(${rgb.map((c) => Math.round(c * 255)).join(',')})`;
-        g.fillRect(Math.floor((b * w) / bins), h - bh, Math.ceil(w / bins) - 1, bh);
-      }
+    const g = this.bar.getContext('2d');
+    if (!g) return;
+    const rgb = [0, 0, 0];
+    for (let x = 0; x < this.bar.width; ++x) {
+      colormapColor(map, x / (this.bar.width - 1), rgb);
+      g.fillStyle = `rgb(${rgb.map((c) => Math.round(c * 255)).join(',')})`;
+      g.fillRect(x, 0, 1, this.bar.height);
     }
   }
 }

@@ -4,19 +4,9 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { FieldLocation, MeshArrays } from '../engine/types';
+import type { DirectionOverlay, PointPair, SceneModelDisplay, ViewSettings } from './display';
 
-export type Shading = 'smooth' | 'flat';
-
-export interface ViewSettings {
-  shading: Shading;
-  wireframe: boolean;
-  /** Point size in CSS pixels, for point clouds. */
-  pointSize: number;
-  /** A checkerboard texture through the model's UVs, if it has them. */
-  checker: boolean;
-}
-
-export const DEFAULT_VIEW: ViewSettings = { shading: 'smooth', wireframe: false, pointSize: 2, checker: false };
+const DEFAULT_SETTINGS: ViewSettings = { shading: 'smooth', wireframe: false, pointSize: 2, checker: false };
 
 const FRONT_COLOR = 0xaebbd0;
 const BACK_COLOR = 0xb5654f; // back faces show where orientation is flipped or a hole opens
@@ -91,8 +81,10 @@ export class Viewer {
   private directions: THREE.LineSegments | null = null;
   private indexed: THREE.BufferGeometry | null = null; // the model's own geometry
   private arrays: MeshArrays | null = null;
-  private settings: ViewSettings = { ...DEFAULT_VIEW };
+  private settings: ViewSettings = { ...DEFAULT_SETTINGS };
   private frameRequested = false;
+  /** The camera is where fitView put it: a resize frames the model again. */
+  private framed = false;
   /** Called after the user moves the camera (for the link's view state). */
   onCameraChange: (() => void) | null = null;
 
@@ -124,6 +116,7 @@ export class Viewer {
     this.controls = new OrbitControls(this.camera, this.canvas);
     this.controls.enableDamping = false;
     this.controls.addEventListener('change', () => this.requestRender());
+    this.controls.addEventListener('start', () => (this.framed = false));
     this.controls.addEventListener('end', () => this.onCameraChange?.());
 
     new ResizeObserver(() => this.resize(container)).observe(container);
@@ -171,7 +164,7 @@ export class Viewer {
    * Shows the scene's other models beside the edited one, each in one flat colour (points for
    * clouds), semi-transparent surfaces so that the edited model shows through.
    */
-  setScene(models: { arrays: MeshArrays; color: number; visible: boolean }[]): void {
+  setScene(models: SceneModelDisplay[]): void {
     for (const child of [...this.sceneGroup.children]) {
       this.sceneGroup.remove(child);
       const object = child as THREE.Mesh | THREE.Points;
@@ -235,7 +228,7 @@ export class Viewer {
   }
 
   /** Draws picked pairs: a dot on the model, a dot on the scene model, and a line between. */
-  setPairMarkers(pairs: { from: number[]; to?: number[] }[], size: number): void {
+  setPairMarkers(pairs: PointPair[], size: number): void {
     for (const child of [...this.markers.children]) {
       this.markers.remove(child);
       const object = child as THREE.Mesh | THREE.Line;
@@ -337,10 +330,7 @@ export class Viewer {
    * directions (they have no sign), starting at the vertex for normals; at most `limit`
    * vertices, evenly spread, for large models.
    */
-  showDirections(
-    fields: { directions: Float32Array; color: number; length: number; centred: boolean }[],
-    limit = 60000,
-  ): void {
+  showDirections(fields: DirectionOverlay[], limit = 60000): void {
     if (this.directions) {
       this.model.remove(this.directions);
       this.directions.geometry.dispose();
@@ -420,6 +410,7 @@ export class Viewer {
 
   setCamera(v: number[]): void {
     if (v.length !== 7) return;
+    this.framed = false;
     this.camera.position.set(v[0], v[1], v[2]);
     this.controls.target.set(v[3], v[4], v[5]);
     this.camera.fov = v[6];
@@ -431,14 +422,18 @@ export class Viewer {
     this.requestRender();
   }
 
-  /** Frames the model: centred, filling the view with a margin. */
+  /**
+   * Frames the model: centred, its bounding sphere inside the view with a margin, whatever the
+   * view's shape (the narrower of the vertical and horizontal fields of view decides).
+   */
   fitView(): void {
     const box = new THREE.Box3().setFromObject(this.model);
     if (box.isEmpty()) return this.requestRender();
     const sphere = box.getBoundingSphere(new THREE.Sphere());
     const radius = Math.max(sphere.radius, 1e-9);
-    const fov = THREE.MathUtils.degToRad(this.camera.fov);
-    const distance = (radius / Math.sin(fov / 2)) * 1.08;
+    const vertical = THREE.MathUtils.degToRad(this.camera.fov);
+    const horizontal = 2 * Math.atan(Math.tan(vertical / 2) * this.camera.aspect);
+    const distance = (radius / Math.sin(Math.min(vertical, horizontal) / 2)) * 1.04;
     const direction = new THREE.Vector3(0.35, 0.25, 1).normalize();
     this.controls.target.copy(sphere.center);
     this.camera.position.copy(sphere.center).addScaledVector(direction, distance);
@@ -446,6 +441,7 @@ export class Viewer {
     this.camera.far = distance * 100;
     this.camera.updateProjectionMatrix();
     this.controls.update();
+    this.framed = true;
     this.requestRender();
   }
 
@@ -481,6 +477,7 @@ export class Viewer {
     this.canvas.style.height = '100%';
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
+    if (this.framed) this.fitView();
     this.requestRender();
   }
 }

@@ -1,0 +1,39 @@
+// The views Polylab has, registered in one place: a new view is one module and one entry here.
+import { iterationSeries } from './display';
+import { ModelView } from './model_view';
+import { ConvergencePlot, FieldHistogram } from './plots';
+import { ViewRegistry } from './registry';
+import { UvView } from './uv_view';
+
+export function builtinViews(): ViewRegistry {
+  const views = new ViewRegistry();
+  views.register({
+    id: 'model',
+    title: '3D view',
+    slot: 'main',
+    when: () => true,
+    create: (container) => new ModelView(container),
+  });
+  views.register({
+    id: 'uv',
+    title: 'UV layout',
+    slot: 'main',
+    when: (d) => d.uv && (d.model?.arrays.uvs.length ?? 0) > 0,
+    create: (container) => new UvView(container),
+  });
+  views.register({
+    id: 'convergence',
+    title: 'Convergence',
+    slot: 'result',
+    when: (d) => iterationSeries(d.result) !== null,
+    create: (container) => new ConvergencePlot(container, 'figure-plot'),
+  });
+  views.register({
+    id: 'histogram',
+    title: 'Histogram of the field',
+    slot: 'fields',
+    when: (d) => d.field !== null,
+    create: (container) => new FieldHistogram(container, 'histogram'),
+  });
+  return views;
+}

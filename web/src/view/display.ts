@@ -1,0 +1,93 @@
+// What the views show, as one plain object the app derives from its state: the model and its
+// arrays, the view settings, the field in colour, overlays, the scene, the last result. Views
+// are functions of it (they redraw what changed), so a new view needs nothing but this and its
+// registration (builtin_views.ts).
+import type { FieldLocation, MeshArrays, MeshStats, RunInfo } from '../engine/types';
+import type { Colormap } from './colormap';
+
+export type Shading = 'smooth' | 'flat';
+
+export interface ViewSettings {
+  shading: Shading;
+  wireframe: boolean;
+  /** Point size in CSS pixels, for point clouds. */
+  pointSize: number;
+  /** A checkerboard texture through the model's UVs, if it has them. */
+  checker: boolean;
+}
+
+export interface DisplayedModel {
+  /** Changes whenever the geometry does (a new object per load, run or restore). */
+  arrays: MeshArrays;
+  stats: MeshStats;
+  name: string;
+  /** Changes when a different model is opened (views fit it then; a run keeps the camera). */
+  opening: number;
+}
+
+/** A scalar field shown in colour. */
+export interface DisplayedField {
+  name: string;
+  location: FieldLocation;
+  values: Float32Array;
+  colormap: Colormap;
+  /** Percent clipped at each end of the range. */
+  clamp: number;
+}
+
+/** Segments drawn at the vertices: directions (centred, no sign) or normals (from the vertex). */
+export interface DirectionOverlay {
+  directions: Float32Array;
+  color: number;
+  length: number;
+  centred: boolean;
+}
+
+export interface SceneModelDisplay {
+  arrays: MeshArrays;
+  color: number;
+  visible: boolean;
+}
+
+export interface PointPair {
+  from: number[];
+  to?: number[];
+}
+
+export interface Display {
+  model: DisplayedModel | null;
+  settings: ViewSettings;
+  field: DisplayedField | null;
+  overlays: DirectionOverlay[];
+  scene: SceneModelDisplay[];
+  /** Point pairs being picked, and the size of their markers (model units). */
+  pairs: PointPair[];
+  pairSize: number;
+  /** The UV layout is asked for (shown when the model has UVs). */
+  uv: boolean;
+  /** The last operation's result, for its plots. */
+  result: { operation: string; info: RunInfo } | null;
+}
+
+export const EMPTY_DISPLAY: Display = {
+  model: null,
+  settings: { shading: 'smooth', wireframe: false, pointSize: 2, checker: false },
+  field: null,
+  overlays: [],
+  scene: [],
+  pairs: [],
+  pairSize: 0,
+  uv: false,
+  result: null,
+};
+
+/** The per-iteration series of a result worth plotting (ICP's RMS, say), or null. */
+export function iterationSeries(result: Display['result']): { name: string; values: number[] } | null {
+  if (!result) return null;
+  for (const [key, value] of Object.entries(result.info.figures)) {
+    if (!key.endsWith('_per_iteration') || !Array.isArray(value) || value.length < 2) continue;
+    const values = value.map(Number);
+    if (values.every(Number.isFinite)) return { name: key.replace(/_per_iteration$/, '').replace(/_/g, ' '), values };
+  }
+  return null;
+}
