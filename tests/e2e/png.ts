@@ -67,15 +67,44 @@ export function decodePng(png: Uint8Array): Image {
   return { width, height, data: out };
 }
 
-/** Share of pixels that differ from the corner pixel (the background), and distinct colours. */
-export function coverage(image: Image): { foreground: number; colors: number } {
+/**
+ * Share of pixels that differ from the corner pixel (the background), distinct colours, and
+ * the box the foreground pixels span, as fractions of the width and height.
+ */
+export function coverage(image: Image): {
+  foreground: number;
+  colors: number;
+  box: { left: number; right: number; top: number; bottom: number };
+} {
   const d = image.data;
   const bg = [d[0], d[1], d[2]];
   let fg = 0;
   const colors = new Set<number>();
+  let left = image.width,
+    right = -1,
+    top = image.height,
+    bottom = -1;
   for (let i = 0; i < d.length; i += 4) {
-    if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) > 24) fg++;
+    if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) > 24) {
+      fg++;
+      const p = i / 4,
+        x = p % image.width,
+        y = Math.floor(p / image.width);
+      left = Math.min(left, x);
+      right = Math.max(right, x);
+      top = Math.min(top, y);
+      bottom = Math.max(bottom, y);
+    }
     colors.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
   }
-  return { foreground: fg / (d.length / 4), colors: colors.size };
+  return {
+    foreground: fg / (d.length / 4),
+    colors: colors.size,
+    box: {
+      left: left / image.width,
+      right: (right + 1) / image.width,
+      top: top / image.height,
+      bottom: (bottom + 1) / image.height,
+    },
+  };
 }

@@ -27,6 +27,27 @@ function cappedSphereObj(n: number, rings: number): string {
 }
 
 describe('Polylab API in Node', () => {
+  it('loads from an address, plain or in the url: form, and names the model after its file', async () => {
+    const { createServer } = await import('node:http');
+    const off = 'OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n';
+    const server = createServer((req, res) =>
+      req.url === '/models/tetra%20one.off' ? res.end(off) : res.writeHead(404).end(),
+    );
+    await new Promise<void>((resolve) => server.listen(0, '127.0.0.1', resolve));
+    const base = `http://127.0.0.1:${(server.address() as { port: number }).port}`;
+    try {
+      for (const source of [`${base}/models/tetra%20one.off`, `url:${base}/models/tetra%20one.off`]) {
+        const model = await Polylab.load(source);
+        expect(model.name).toBe('tetra one.off');
+        expect(model.stats().faces).toBe(4);
+        await model.dispose();
+      }
+      await expect(Polylab.load(`${base}/missing.off`)).rejects.toThrow(/HTTP 404/);
+    } finally {
+      server.close();
+    }
+  });
+
   it('loads samples, runs operations, reports stats, arrays and exports', async () => {
     const model = await Polylab.load('sample:bunny');
     expect(model.name).toBe('bunny');

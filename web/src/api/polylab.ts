@@ -20,6 +20,8 @@ import {
   type SampleInfo,
 } from '../engine/types';
 
+import { parseSourceText, urlFileName } from '../shared/source';
+
 export { PolylabError } from '../engine/types';
 export type {
   ErrorCode,
@@ -34,8 +36,8 @@ export type {
   SampleInfo,
 } from '../engine/types';
 
-/** Where a model comes from: 'sample:NAME' (or a bare sample name), an http(s) URL, a file
- * path (Node only), or the file's bytes. */
+/** Where a model comes from: 'sample:NAME' (or a bare sample name), an http(s) URL (also as
+ * url:https://…, the older link form), a file path (Node only), or the file's bytes. */
 export type Source = string | Uint8Array | ArrayBuffer | Blob;
 
 /** Options for running an operation. */
@@ -186,7 +188,9 @@ export class PolylabApi {
           'input',
         );
       }
-      const { bytes, name } = await this.reader(source);
+      // The one syntax for models (shared/source.ts): a plain address or the older url: form.
+      const address = parseSourceText(source);
+      const { bytes, name } = await this.reader(address?.kind === 'url' ? address.url : source);
       return new Model(engine, await engine.loadBytes(bytes, options.name ?? name), options.name ?? name);
     }
     const bytes =
@@ -232,6 +236,6 @@ export const fetchReader: SourceReader = async (source) => {
     );
   }
   if (!response.ok) throw new PolylabError(`cannot fetch ${url.href}: HTTP ${response.status}`, 'io');
-  const name = decodeURIComponent(url.pathname.split('/').pop() || 'model.ply');
+  const name = urlFileName(url.href);
   return { bytes: new Uint8Array(await response.arrayBuffer()), name };
 };

@@ -47,7 +47,12 @@ export class Help {
   private sheet = dialog('shortcuts', 'Keyboard shortcuts');
   private search = make('input', {
     testid: 'ops-search',
-    attributes: { type: 'search', placeholder: 'Find an operation, a parameter or a method', 'aria-label': 'Find' },
+    attributes: {
+      type: 'text',
+      role: 'searchbox',
+      placeholder: 'Find an operation, a parameter or a method',
+      'aria-label': 'Find',
+    },
   });
 
   constructor(operations: OperationInfo[], table: Shortcut[]) {
