@@ -5,7 +5,6 @@
 // in the browser's workspace store.
 import type { ModelLike } from '../api/polylab';
 import type { Engine, RunResult } from '../engine/engine';
-import { checkBoundary } from '../engine/boundary_check';
 import {
   PolylabError,
   type FileFormat,
@@ -14,7 +13,6 @@ import {
   type RunInfo,
   type SampleInfo,
 } from '../engine/types';
-import { parseSourceText } from '../shared/source';
 import { builtinViews } from '../view/builtin_views';
 import type { Display, PointPair } from '../view/display';
 import type { ModelView } from '../view/model_view';
@@ -23,13 +21,13 @@ import { element } from './dom';
 import { ExportPanel } from './export_panel';
 import { FieldPanel } from './field_panel';
 import { Help } from './help';
-import { newId, type HistoryEntry } from './history';
 import { HistoryPanel } from './history_panel';
 import { bindKeys, shortcuts } from './keys';
 import { Layout } from './layout';
 import { Links } from './links';
 import { Notices } from './notices';
 import { OperationPanel } from './op_panel';
+import { Opening } from './opening';
 import { Picking } from './picking';
 import { ResultPanel } from './result_panel';
 import { ScenePanel } from './scene_panel';
@@ -39,11 +37,9 @@ import { StatsPanel } from './stats_panel';
 import { TaskRunner, type Outcome } from './task_runner';
 import { ViewControls } from './view_controls';
 import { ViewStateModel } from './view_state';
-import { contentId } from './workspace/content_id';
-import { decodeWorkspaceFile, encodeWorkspaceFile, isWorkspaceFile } from './workspace/file';
 import { Persistence } from './workspace/persistence';
 import type { WorkspaceStore } from './workspace/store';
-import { filesOf, type SavedFile, type Workspace } from './workspace/workspace';
+import type { Workspace } from './workspace/workspace';
 
 const NO_PAIRS: PointPair[] = [];
 
@@ -80,6 +76,7 @@ export class App {
   private links!: Links;
   private help!: Help;
   private persistence: Persistence;
+  private opening: Opening;
 
   constructor(
     private engine: Engine,
@@ -108,8 +105,8 @@ export class App {
     });
     this.result = new ResultPanel(() => void this.moveTo(this.session.history.position - 1));
     this.scene = new ScenePanel(engine, this.session, this.tasks, {
-      fileBytes: (source) => this.fileBytes(source),
-      fileSource: (file) => this.fileSource(file),
+      fileBytes: (source) => this.opening.fileBytes(source),
+      fileSource: (file) => this.opening.fileSource(file),
       showAlignment: (key, result) => this.showResult(`register.icp of ${key}`, result, false),
       showError: (error) => this.notices.error(error),
     });
@@ -123,9 +120,14 @@ export class App {
     });
     new ExportPanel(engine, this.session, this.tasks, {
       screenshot: () => this.model.viewer.screenshot(),
-      workspaceFile: () => this.workspaceFile(),
+      workspaceFile: () => this.opening.workspaceFile(),
     });
     this.persistence = new Persistence(store, () => this.workspace());
+    this.opening = new Opening(this.persistence, this.session.history, this.notices, {
+      open: (source, bytes) => this.open(source, bytes),
+      restore: (workspace) => this.restoreWorkspace(workspace),
+      workspace: () => this.workspace(),
+    });
 
     this.view.changed.subscribe(() => this.changed());
     this.fields.changed.subscribe(() => this.refresh());
@@ -140,7 +142,6 @@ export class App {
         element<HTMLButtonElement>(id).disabled = busy;
       this.historyPanel.show(busy);
     });
-    this.bindOpening();
     element('op-run').addEventListener('click', () => void this.runFromPanel());
     element('op-help').addEventListener('click', () => this.help.showOperations(this.operationPanel.selected?.name));
     element('copy-link').addEventListener('click', () => void this.links.copy(this.state));
@@ -181,13 +182,14 @@ export class App {
     bindKeys(table);
     this.links = new Links(this.engine, this.samples, {
       open: (source, bytes) => this.open(source, bytes),
-      fileBytes: (source) => this.fileBytes(source),
+      fileBytes: (source) => this.opening.fileBytes(source),
       setScene: (entries) => this.setScene(entries),
       run: (operation, params, label) => this.run(operation, params, { label }),
       setView: (view) => this.setView(view),
       showError: (error) => this.notices.error(error),
       showInfo: (message) => this.notices.info(message),
     });
+    this.opening.links = this.links;
     window.addEventListener('hashchange', () => {
       if (!this.links.isCurrent(location.hash)) void this.links.open(location.hash);
     });
@@ -312,7 +314,7 @@ export class App {
   private async setScene(entries: SceneEntry[]): Promise<boolean> {
     this.scene.clear();
     for (const entry of entries) {
-      const bytes = entry.model.kind === 'file' ? await this.fileBytes(entry.model) : undefined;
+      const bytes = entry.model.kind === 'file' ? await this.opening.fileBytes(entry.model) : undefined;
       const outcome = await this.scene.add(entry.model, { visible: entry.visible, bytes, matrix: entry.matrix });
       if (!outcome.ok) return false;
     }
@@ -369,81 +371,12 @@ export class App {
     return { ...entry.state, view: { ...this.view.value }, ...(scene.length > 0 ? { scene } : {}) };
   }
 
-  // --- files and the workspace
-
-  private bindOpening(): void {
-    const fileInput = element<HTMLInputElement>('file-input');
-    fileInput.addEventListener('change', () => {
-      const file = fileInput.files?.[0];
-      fileInput.value = '';
-      if (file) void this.openFile(file);
-    });
-    const samples = element<HTMLSelectElement>('sample-select');
-    samples.addEventListener('change', () => {
-      if (samples.value) void this.open({ kind: 'sample', name: samples.value });
-    });
-    element<HTMLFormElement>('open-url-form').addEventListener('submit', (event) => {
-      event.preventDefault();
-      const input = element<HTMLInputElement>('open-url');
-      const source = parseSourceText(input.value);
-      if (source?.kind !== 'url')
-        return this.notices.error(new PolylabError('an address must start with http:// or https://', 'input'));
-      void this.open(source).then((outcome) => {
-        if (outcome.ok) input.value = '';
-      });
-    });
-    const views = element('views');
-    views.addEventListener('dragover', (event) => {
-      event.preventDefault();
-      views.classList.add('dragging');
-    });
-    views.addEventListener('dragleave', () => views.classList.remove('dragging'));
-    views.addEventListener('drop', (event) => {
-      event.preventDefault();
-      views.classList.remove('dragging');
-      const file = event.dataTransfer?.files[0];
-      if (file) void this.openFile(file);
-    });
-  }
-
-  /** Opens a file the user gave: a workspace file, the file a pending link waits for, or a model. */
-  async openFile(file: File): Promise<boolean> {
-    const bytes = new Uint8Array(await file.arrayBuffer());
-    if (isWorkspaceFile(bytes)) return this.importWorkspace(bytes);
-    const { source } = await this.fileSource(file, bytes);
-    if (source.kind !== 'file') return false;
-    const waiting = this.links?.claim(source.name, source.id);
-    if (waiting) return this.links.replay({ ...waiting, model: source }, bytes);
-    return (await this.open(source, bytes)).ok;
-  }
-
-  /** A file as a model source, its bytes kept in the browser's store by content id. */
-  private async fileSource(file: File, read?: Uint8Array): Promise<{ source: ModelSource; bytes: Uint8Array }> {
-    const bytes = read ?? new Uint8Array(await file.arrayBuffer());
-    const id = contentId(bytes);
-    await this.persistence.saveFile({ id, name: file.name, bytes });
-    return { source: { kind: 'file', name: file.name, id, bytes: bytes.byteLength }, bytes };
-  }
-
-  private async fileBytes(source: ModelSource & { kind: 'file' }): Promise<Uint8Array | undefined> {
-    return (await this.persistence.file(source.id))?.bytes;
-  }
+  // --- the workspace
 
   private workspace(): Workspace | null {
     const h = this.session.history;
     if (h.all.length === 0) return null;
     return { entries: [...h.all], position: h.position, scene: this.scene.saved, view: { ...this.view.value } };
-  }
-
-  private async workspaceFile(): Promise<Uint8Array> {
-    const workspace = this.workspace();
-    if (!workspace) throw new PolylabError('there is nothing to save yet', 'input');
-    const files: SavedFile[] = [];
-    for (const id of filesOf(workspace)) {
-      const file = await this.persistence.file(id);
-      if (file) files.push(file);
-    }
-    return encodeWorkspaceFile(workspace, files);
   }
 
   /** Brings back a saved workspace exactly: history, scene, view. */
@@ -455,46 +388,8 @@ export class App {
     await this.showCurrent();
     await this.model.viewer.nextFrame();
     this.loads++;
+    this.persistence.schedule();
     return true;
-  }
-
-  /**
-   * Opens a workspace file: everything in it is checked (each state as a link is, each model's
-   * statistics against the core's schema) before anything changes; its history is appended
-   * after the current entry, so the work before it stays reachable by undo.
-   */
-  private async importWorkspace(bytes: Uint8Array): Promise<boolean> {
-    let imported: Workspace;
-    let files: SavedFile[];
-    try {
-      ({ workspace: imported, files } = decodeWorkspaceFile(bytes));
-      for (const [i, entry] of imported.entries.entries()) {
-        try {
-          await this.links.decode(`#${encodeState(entry.state)}`);
-          checkBoundary('MeshStats', entry.stats);
-        } catch (error) {
-          throw new PolylabError(
-            `this workspace file cannot be opened: step ${i + 1}: ${(error as Error).message}`,
-            'input',
-          );
-        }
-      }
-    } catch (error) {
-      this.notices.error(new PolylabError((error as Error).message, 'input'));
-      return false;
-    }
-    for (const file of files) if (contentId(file.bytes) === file.id) await this.persistence.saveFile(file);
-    const h = this.session.history;
-    const kept = h.all.slice(0, h.position + 1);
-    const entries: HistoryEntry[] = [...kept, ...imported.entries.map((e) => ({ ...e, id: newId() }))];
-    const ok = await this.restoreWorkspace({
-      entries,
-      position: kept.length + imported.position,
-      scene: imported.scene.map((m) => ({ ...m, snapshotId: newId() })),
-      view: imported.view,
-    });
-    if (ok) this.persistence.schedule();
-    return ok;
   }
 
   // --- for scripts and tests
