@@ -85,7 +85,8 @@ export class Opening {
   async fileSource(file: File, read?: Uint8Array): Promise<{ source: ModelSource; bytes: Uint8Array }> {
     const bytes = read ?? new Uint8Array(await file.arrayBuffer());
     const id = contentId(bytes);
-    await this.persistence.saveFile({ id, name: file.name, bytes });
+    // Kept in this page at once; the browser's store writes it meanwhile (opening need not wait).
+    void this.persistence.saveFile({ id, name: file.name, bytes });
     return { source: { kind: 'file', name: file.name, id, bytes: bytes.byteLength }, bytes };
   }
 

@@ -47,9 +47,15 @@ export class Persistence {
     return this.chain;
   }
 
-  async saveFile(file: SavedFile): Promise<void> {
+  /** Keeps a file: in this page at once, and in the store in turn with the saves (flush waits). */
+  saveFile(file: SavedFile): Promise<void> {
     this.files.set(file.id, file);
-    await this.store?.saveFile(file).catch((error: unknown) => console.warn('Polylab could not keep the file:', error));
+    const store = this.store;
+    if (!store) return Promise.resolve();
+    this.chain = this.chain
+      .then(() => store.saveFile(file))
+      .catch((error: unknown) => console.warn('Polylab could not keep the file in this browser:', error));
+    return this.chain;
   }
 
   async file(id: string): Promise<SavedFile | undefined> {
