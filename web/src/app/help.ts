@@ -5,6 +5,7 @@ import type { OperationInfo, ParamInfo } from '../engine/types';
 import { formatNumber } from '../shared/format';
 import { button, make } from './dom';
 import type { Shortcut } from './keys';
+import { shownRange } from './op_panel';
 
 const INPUT: Record<OperationInfo['input'], string> = {
   mesh: 'Works on meshes.',
@@ -13,7 +14,7 @@ const INPUT: Record<OperationInfo['input'], string> = {
 };
 
 function effectText(op: OperationInfo): string {
-  if (op.effect === 'measures') return 'Measures: the geometry stays as it is, and so do the fields.';
+  if (op.effect === 'measures') return 'Leaves the geometry as it is, and the fields with it.';
   if (op.effect === 'reshapes')
     return op.keeps.length > 0
       ? `Moves the vertices: fields that described the old shape are dropped; the field named by ${op.keeps.join(', ')} stays.`
@@ -24,7 +25,8 @@ function effectText(op: OperationInfo): string {
 function rangeText(p: ParamInfo): string {
   const parts: string[] = [p.type];
   if (p.choices) parts.push(p.choices.join(' | '));
-  if (p.min !== undefined && p.max !== undefined) parts.push(`${formatNumber(p.min)} to ${formatNumber(p.max)}`);
+  const range = shownRange(p);
+  if (range) parts.push(`${formatNumber(range.min)} to ${formatNumber(range.max)}`);
   if (p.unit) parts.push(p.unit);
   return parts.join(', ');
 }

@@ -5,6 +5,15 @@
 import type { OperationInfo, ParamInfo, ParamValue } from '../engine/types';
 import { formatNumber } from '../shared/format';
 
+/**
+ * A parameter's range as a user reads it, or null when it has none worth showing (the core
+ * bounds free coordinates by huge numbers only to keep them finite).
+ */
+export function shownRange(p: ParamInfo): { min: number; max: number } | null {
+  if (p.min === undefined || p.max === undefined) return null;
+  return Math.max(Math.abs(p.min), Math.abs(p.max)) >= 1e12 ? null : { min: p.min, max: p.max };
+}
+
 export class OperationPanel {
   private operations: OperationInfo[] = [];
   /** Choices for parameters naming another model. */
@@ -126,7 +135,8 @@ export class OperationPanel {
       if (p.max !== undefined) number.max = String(p.max);
       const line = document.createElement('div');
       line.className = 'param-line';
-      if (p.min !== undefined && p.max !== undefined) {
+      const range = shownRange(p);
+      if (range) {
         // The slider spans the range; for wide ranges of positive values it is logarithmic so
         // small values stay reachable.
         const slider = document.createElement('input');
@@ -134,11 +144,11 @@ export class OperationPanel {
         slider.dataset.testid = `${id}-slider`;
         slider.setAttribute('aria-label', `${p.name} slider`);
         slider.tabIndex = -1;
-        const log = p.min > 0 && p.max / p.min > 1000;
+        const log = range.min > 0 && range.max / range.min > 1000;
         const toSlider = (v: number) => (log ? Math.log(v) : v);
         const fromSlider = (s: number) => (log ? Math.exp(s) : s);
-        slider.min = String(toSlider(p.min));
-        slider.max = String(toSlider(p.max));
+        slider.min = String(toSlider(range.min));
+        slider.max = String(toSlider(range.max));
         slider.step = p.type === 'int' && !log ? '1' : 'any';
         slider.value = String(toSlider(Number(p.default)));
         slider.addEventListener('input', () => {
@@ -148,7 +158,7 @@ export class OperationPanel {
         });
         number.addEventListener('input', () => {
           const v = Number(number.value);
-          if (Number.isFinite(v)) slider.value = String(toSlider(Math.min(p.max!, Math.max(p.min!, v))));
+          if (Number.isFinite(v)) slider.value = String(toSlider(Math.min(range.max, Math.max(range.min, v))));
         });
         line.appendChild(slider);
         this.writers.set(p.name, (v) => {
@@ -160,8 +170,7 @@ export class OperationPanel {
       }
       line.appendChild(number);
       row.appendChild(line);
-      if (p.min !== undefined && p.max !== undefined)
-        help.textContent += ` · ${formatNumber(p.min)} to ${formatNumber(p.max)}`;
+      if (range) help.textContent += ` · ${formatNumber(range.min)} to ${formatNumber(range.max)}`;
       this.readers.set(p.name, () => number.value);
     } else {
       const text = document.createElement('input');
