@@ -98,6 +98,7 @@ void register_parametrization_operations(Registry& r) {
            params.iterations = int(p.integer("iterations"));
            const bool from_lscm = p.text("init") == "lscm";
            double before = 0, after = 0;
+           std::vector<double> per_iteration(size_t(params.iterations), 0.0);  // over the charts
            parametrize_and_measure(m, ctx, [&](const HalfedgeMesh& disc, Progress& progress) {
              // The start takes the first fifth of this chart's share of the bar.
              const double begin = progress.range_begin(), end = progress.range_end();
@@ -113,10 +114,13 @@ void register_parametrization_operations(Registry& r) {
              progress.set_range(begin, end);
              before += report.energy_before;
              after += report.energy_after;
+             for (size_t i = 0; i < report.energy_per_iteration.size(); ++i)
+               per_iteration[i] += report.energy_per_iteration[i];
              return uv;
            });
            ctx.figures["energy_before"] = before;
            ctx.figures["energy_after"] = after;
+           ctx.figures["energy_per_iteration"] = per_iteration;
          }});
 }
 

@@ -113,7 +113,10 @@ std::vector<Vec2> flatten_arap(const HalfedgeMesh& disc, std::vector<Vec2> initi
       for (VertexId v : disc.vertices())
         if (const int u = unknown[v.idx()]; u >= 0) uv[v.idx()] = x.row(u).transpose();
       energy = fit_rotations();
-      if (report) report->iterations = it + 1;
+      if (report) {
+        report->iterations = it + 1;
+        report->energy_per_iteration.push_back(energy);
+      }
     }
     if (report) report->energy_after = energy;
   }

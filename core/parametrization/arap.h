@@ -17,6 +17,7 @@ struct ArapParams {
 struct ArapReport {
   double energy_before = 0, energy_after = 0;  // sum of cot-weighted squared edge misfits
   int iterations = 0;
+  std::vector<double> energy_per_iteration;  // after each local/global round (never rises)
 };
 
 /// UV per vertex of a disc (triangles, none degenerate: InputError otherwise), starting from

@@ -57,6 +57,7 @@ const noSidewaysScroll = (page: Page) => page.evaluate(() => document.documentEl
 
 describe('layout', () => {
   for (const [name, width, height, mode, minShare] of [
+    ['small phone', 360, 640, 'narrow', 0.7],
     ['phone', 390, 844, 'narrow', 0.8],
     ['laptop', 800, 600, 'medium', 0.5],
     ['desktop', 1400, 900, 'wide', 0.45],
@@ -117,13 +118,13 @@ describe('layout', () => {
     await page.close();
   });
 
-  it('laptop: the UV layout shares the view area with the 3D view, both drawn', async () => {
+  it('laptop: the UV layout shares the view area with the 3D view, and the energy plot reads out values', async () => {
     const page = await pageAt(800, 600);
     const loads = await page.evaluate(() => window.polylabApp.loads);
     await page.selectOption('[data-testid="sample-select"]', 'torus');
     await page.waitForFunction((n) => window.polylabApp.loads > n, loads);
     await page.click('[data-testid="tab-operate"]');
-    await page.selectOption('[data-testid="op-select"]', 'param.lscm');
+    await page.selectOption('[data-testid="op-select"]', 'param.arap');
     const runs = await page.evaluate(() => window.polylabApp.runs);
     await page.click('[data-testid="op-run"]');
     await page.waitForFunction((n) => window.polylabApp.runs > n, runs, { timeout: 60_000 });
@@ -134,6 +135,18 @@ describe('layout', () => {
     const v = await viewport(page);
     expect(v.pixels.foreground).toBeGreaterThan(0.05);
     expect(await noSidewaysScroll(page)).toBe(true);
+    // ARAP's energy per iteration, with axes; hovering reads out an iteration and its energy.
+    const plot = page.locator('[data-testid="figure-plot"]');
+    await plot.scrollIntoViewIfNeeded();
+    expect(await plot.isVisible()).toBe(true);
+    expect(await plot.locator('.u-axis').count()).toBe(2);
+    expect(await plot.textContent()).toMatch(/iteration.*energy/s);
+    const over = (await plot.locator('.u-over').boundingBox())!;
+    await page.mouse.move(over.x + over.width / 2, over.y + over.height / 2);
+    const readOut = await plot.locator('.u-legend .u-value').allTextContents();
+    expect(readOut.length).toBe(2);
+    expect(Number(readOut[0])).toBeGreaterThan(1);
+    expect(Number(readOut[1].replace(/,/g, ''))).toBeGreaterThan(0);
     await page.screenshot({ path: join(shots, 'laptop-uv.png') });
     await page.close();
   });

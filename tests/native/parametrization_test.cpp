@@ -206,6 +206,13 @@ TEST(Arap, LowersAreaDistortionBelowLscmOnACap) {
   const DistortionReport dl = measure_uv_distortion(with_uvs(cap, lscm));
   const DistortionReport da = measure_uv_distortion(with_uvs(cap, arap));
   EXPECT_LT(report.energy_after, 0.5 * report.energy_before);
+  // Local/global rounds never raise the energy (each step minimizes it over its variables).
+  ASSERT_EQ(report.energy_per_iteration.size(), 20u);
+  EXPECT_LE(report.energy_per_iteration[0], report.energy_before);
+  for (size_t i = 1; i < report.energy_per_iteration.size(); ++i)
+    EXPECT_LE(report.energy_per_iteration[i], report.energy_per_iteration[i - 1] * (1 + 1e-12))
+        << i;
+  EXPECT_EQ(report.energy_per_iteration.back(), report.energy_after);
   EXPECT_LT(da.area_mean, 0.5 * dl.area_mean) << da.area_mean << " vs " << dl.area_mean;
   EXPECT_LT(da.stretch_l2, dl.stretch_l2);
   EXPECT_EQ(da.flipped, 0u);

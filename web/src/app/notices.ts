@@ -18,20 +18,20 @@ export class Notices {
   }
 
   /** The message shown, or '' if none. */
-  get message(): string {
-    return this.root.hidden ? '' : (this.text.textContent ?? '');
-  }
+  message = '';
 
   info(message: string): void {
     this.show(message, true);
   }
 
   clear(): void {
+    this.message = '';
     this.root.hidden = true;
     this.text.textContent = '';
   }
 
   private show(message: string, informational: boolean): void {
+    this.message = message;
     this.text.textContent = message;
     this.root.classList.toggle('info', informational);
     this.root.hidden = false;

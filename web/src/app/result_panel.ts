@@ -5,7 +5,14 @@ import type { JsonValue, RunInfo } from '../engine/types';
 import { formatNumber } from '../shared/format';
 import { element, make } from './dom';
 
-function figureText(value: JsonValue): string {
+function figureText(key: string, value: JsonValue): string {
+  // A series per iteration reads as where it starts and ends; the plot shows all of it.
+  if (key.endsWith('_per_iteration') && Array.isArray(value) && value.length > 1) {
+    const first = value[0],
+      last = value[value.length - 1];
+    if (typeof first === 'number' && typeof last === 'number')
+      return `${value.length} iterations, ${formatNumber(first)} → ${formatNumber(last)}`;
+  }
   if (typeof value === 'number') return formatNumber(value);
   if (Array.isArray(value))
     return value.map((v) => (typeof v === 'number' ? formatNumber(v) : JSON.stringify(v))).join(', ');
@@ -57,7 +64,7 @@ export class ResultPanel {
       dd.classList.toggle('wide', wide);
       rows.push(dt, dd);
     };
-    for (const [key, value] of Object.entries(info.figures)) add(key, figureText(value));
+    for (const [key, value] of Object.entries(info.figures)) add(key, figureText(key, value));
     if (info.dropped_fields.length > 0)
       add('fields_dropped', `${info.dropped_fields.join(', ')} (they described the geometry before)`);
     element('figures').replaceChildren(...rows);
