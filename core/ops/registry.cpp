@@ -119,6 +119,7 @@ const Registry& registry() {
     register_pointcloud_operations(r);
     register_reconstruction_operations(r);
     register_registration_operations(r);
+    register_subdivision_operations(r);
     return r;
   }();
   return instance;

@@ -1,0 +1,126 @@
+// Registration of subdivide.* (OPERATIONS.md): the schemes of core/subdivision/ and the limit
+// surface of Loop and Catmull-Clark.
+#include <cmath>
+#include <string>
+
+#include "core/mesh/measures.h"
+#include "core/ops/op_support.h"
+#include "core/ops/registry.h"
+#include "core/subdivision/catmull_clark.h"
+#include "core/subdivision/limit.h"
+#include "core/subdivision/loop.h"
+#include "core/subdivision/midpoint.h"
+
+namespace polylab {
+
+namespace {
+
+/// Refined meshes grow fast (four times per level): past this the browser runs out of memory.
+constexpr double kMaxFaces = 20e6;
+
+std::vector<ParamSpec> scheme_params() {
+  return {ParamSpec::integer("levels", 1, 1, 8, "Times to subdivide (each multiplies the faces)"),
+          ParamSpec::choice("boundary", {"smooth", "fixed"}, "smooth",
+                            "smooth: boundaries refine as smooth curves; fixed: boundary vertices "
+                            "stay where they are"),
+          ParamSpec::number("crease_angle", 0.0, 0.0, 180.0,
+                            "Edges sharper than this stay sharp creases (0: none)", "degrees")};
+}
+
+SubdivisionParams params_of(const ParamValues& p) {
+  SubdivisionParams s;
+  s.levels = int(p.integer("levels"));
+  s.boundary =
+      p.text("boundary") == "fixed" ? SubdivisionBoundary::Fixed : SubdivisionBoundary::Smooth;
+  s.crease_angle = p.number("crease_angle");
+  return s;
+}
+
+/// InputError before any work when the result would be too large to hold.
+void check_growth(const HalfedgeMesh& mesh, const char* name, int levels, double first,
+                  double then) {
+  const double faces = double(mesh.n_faces()) * first * std::pow(then, levels - 1);
+  if (faces > kMaxFaces)
+    throw InputError(std::string(name) + ": " + std::to_string(levels) + " levels would make " +
+                     std::to_string(int64_t(faces)) + " faces, more than " +
+                     std::to_string(int64_t(kMaxFaces)) + "; use fewer levels");
+}
+
+// The refined model and the figures every scheme reports.
+void adopt(Model& m, OpContext& ctx, HalfedgeMesh refined, int levels) {
+  ctx.figures["levels"] = levels;
+  ctx.figures["faces_before"] = m.mesh.n_faces();
+  m.mesh = std::move(refined);
+  ctx.figures["vertices"] = m.mesh.n_vertices();
+  ctx.figures["faces"] = m.mesh.n_faces();
+}
+
+// Catmull-Clark turns an n-gon into n quads, then every quad into four.
+double corners_per_face(const HalfedgeMesh& mesh) {
+  double corners = 0;
+  for (FaceId f : mesh.faces()) corners += double(mesh.valence(f));
+  return mesh.n_faces() > 0 ? corners / double(mesh.n_faces()) : 4;
+}
+
+}  // namespace
+
+void register_subdivision_operations(Registry& r) {
+  r.add({"subdivide.loop",
+         "Loop subdivision of triangles (creases and boundaries as B-spline curves)",
+         "Loop 1987, \"Smooth subdivision surfaces based on triangles\"; creases after Hoppe et "
+         "al. 1994, \"Piecewise smooth surface reconstruction\"",
+         Effect::Rebuilds, InputKind::Mesh, scheme_params(),
+         [](Model& m, const ParamValues& p, OpContext& ctx) {
+           const SubdivisionParams s = params_of(p);
+           check_growth(m.mesh, "subdivide.loop", s.levels, 4, 4);
+           adopt(m, ctx, subdivide_loop(m.mesh, s, ctx.progress), s.levels);
+         }});
+
+  r.add({"subdivide.catmull_clark",
+         "Catmull-Clark subdivision of any polygons into quads (sharp creases and boundaries)",
+         "Catmull and Clark 1978, \"Recursively generated B-spline surfaces on arbitrary "
+         "topological meshes\"; creases after DeRose, Kass and Truong 1998, \"Subdivision surfaces "
+         "in character animation\"",
+         Effect::Rebuilds, InputKind::Mesh, scheme_params(),
+         [](Model& m, const ParamValues& p, OpContext& ctx) {
+           const SubdivisionParams s = params_of(p);
+           check_growth(m.mesh, "subdivide.catmull_clark", s.levels, corners_per_face(m.mesh), 4);
+           adopt(m, ctx, subdivide_catmull_clark(m.mesh, s, ctx.progress), s.levels);
+         }});
+
+  r.add({"subdivide.midpoint",
+         "Midpoint subdivision: the same shape, finer (triangles 1-to-4, other polygons to quads)",
+         "Linear subdivision (Bærentzen et al. 2012, Guide to Computational Geometry Processing, "
+         "ch. 7)",
+         Effect::Rebuilds, InputKind::Mesh, scheme_params(),
+         [](Model& m, const ParamValues& p, OpContext& ctx) {
+           const SubdivisionParams s = params_of(p);
+           check_growth(m.mesh, "subdivide.midpoint", s.levels,
+                        m.mesh.is_triangle_mesh() ? 4 : corners_per_face(m.mesh), 4);
+           adopt(m, ctx, subdivide_midpoint(m.mesh, s, ctx.progress), s.levels);
+         }});
+
+  r.add({"subdivide.limit",
+         "Move every vertex to its place on the Loop or Catmull-Clark limit surface, with the "
+         "exact limit normals",
+         "Limit and tangent masks from the eigen-analysis of the subdivision matrix (Halstead, "
+         "Kass and DeRose 1993, \"Efficient, fair interpolation using Catmull-Clark surfaces\"; "
+         "Hoppe et al. 1994 for Loop)",
+         Effect::Reshapes,
+         InputKind::Mesh,
+         {ParamSpec::choice("scheme", {"loop", "catmull_clark"}, "loop",
+                            "The surface whose limit to take (Loop: triangles; Catmull-Clark: "
+                            "quads)")},
+         [](Model& m, const ParamValues& p, OpContext& ctx) {
+           const HalfedgeMesh before = m.mesh;
+           const LimitResult limit =
+               limit_surface(m.mesh, p.text("scheme") == "catmull_clark" ? LimitScheme::CatmullClark
+                                                                         : LimitScheme::Loop);
+           m.mesh.positions() = limit.positions;
+           auto normals = m.mesh.vertex_property<Vec3>("v:normal");
+           normals.vector() = limit.normals;
+           report_displacement(before, m.mesh, ctx);
+         }});
+}
+
+}  // namespace polylab

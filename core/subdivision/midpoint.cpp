@@ -1,0 +1,35 @@
+#include "core/subdivision/midpoint.h"
+
+#include "core/mesh/measures.h"
+
+namespace polylab {
+
+namespace {
+
+HalfedgeMesh midpoint_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
+                            Progress& progress) {
+  const bool triangles = m.is_triangle_mesh();
+  Refinement r(m, !triangles);
+  for (VertexId v : m.vertices())
+    if (!m.is_isolated(v)) r.positions[r.vertex(v)] = m.position(v);
+  for (EdgeId e : m.edges())
+    r.positions[r.edge_point(e)] = (m.position(m.vertex(e, 0)) + m.position(m.vertex(e, 1))) / 2;
+  if (triangles) {
+    r.split_triangles();
+  } else {
+    for (FaceId f : m.faces()) r.positions[r.face_point(f)] = face_centroid(m, f);
+    r.split_into_quads();
+  }
+  progress.step(0.4, "midpoints");
+  return r.build(sharp, progress);
+}
+
+}  // namespace
+
+HalfedgeMesh subdivide_midpoint(const HalfedgeMesh& mesh, const SubdivisionParams& params,
+                                Progress& progress) {
+  require_faces(mesh, 0, "Midpoint subdivision");
+  return subdivide_levels(mesh, params, 4, progress, midpoint_level);
+}
+
+}  // namespace polylab

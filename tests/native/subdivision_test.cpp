@@ -1,0 +1,335 @@
+// Subdivision schemes and limit surfaces: element counts per level, topology kept, the limit
+// masks against the closed forms of the box spline and the bicubic B-spline, convergence of
+// the levels to the limit at the rate of the subdivision matrix's eigenvalues, straight
+// creases, fixed boundaries, attributes carried along, and clear refusals.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "core/mesh/build.h"
+#include "core/mesh/topology.h"
+#include "core/ops/registry.h"
+#include "core/samples/samples.h"
+#include "core/subdivision/catmull_clark.h"
+#include "core/subdivision/limit.h"
+#include "core/subdivision/loop.h"
+#include "core/subdivision/midpoint.h"
+#include "test_util.h"
+
+using namespace polylab;
+
+namespace {
+
+Progress quiet;
+
+SubdivisionParams levels(int n, double crease_angle = 0,
+                         SubdivisionBoundary boundary = SubdivisionBoundary::Smooth) {
+  SubdivisionParams p;
+  p.levels = n;
+  p.crease_angle = crease_angle;
+  p.boundary = boundary;
+  return p;
+}
+
+// A torus grid of (n x m) quads whose vertex (i, j) has index j * n + i, optionally split into
+// triangles along one diagonal: every vertex regular (valence 4, or 6 for triangles).
+HalfedgeMesh torus_lattice(int n, int m, bool triangles) {
+  std::vector<Vec3> positions;
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double u = 2 * M_PI * i / n, v = 2 * M_PI * j / m;
+      // An uneven torus, so no mask is helped by symmetry.
+      positions.emplace_back((2 + 0.7 * std::cos(v)) * std::cos(u),
+                             (2.3 + 0.5 * std::cos(v)) * std::sin(u), 0.6 * std::sin(v) + 0.1 * u);
+    }
+  auto id = [&](int i, int j) { return uint32_t(((j + m) % m) * n + (i + n) % n); };
+  std::vector<std::vector<uint32_t>> faces;
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < n; ++i) {
+      if (triangles) {
+        faces.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+        faces.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+      } else {
+        faces.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+      }
+    }
+  return mesh_from_polygons(positions, faces);
+}
+
+// The uniform cubic B-spline basis function, centred at 0 with support [-2, 2].
+double cubic_bspline(double t) {
+  t = std::abs(t);
+  if (t >= 2) return 0;
+  if (t >= 1) return std::pow(2 - t, 3) / 6;
+  return (4 - 6 * t * t + 3 * t * t * t) / 6;
+}
+
+double max_coordinate(const Vec3& p) {
+  return p.cwiseAbs().maxCoeff();
+}
+
+}  // namespace
+
+TEST(Subdivision, ElementCountsPerLevel) {
+  const HalfedgeMesh ico = make_icosphere(1.0, 1);  // 42 vertices, 120 edges, 80 faces
+  ASSERT_EQ(ico.n_faces(), 80u);
+  for (int n = 1; n <= 3; ++n) {
+    const HalfedgeMesh loop = subdivide_loop(ico, levels(n), quiet);
+    EXPECT_EQ(loop.n_faces(), 80u * size_t(std::pow(4, n))) << "Loop x4 per level";
+    const HalfedgeMesh mid = subdivide_midpoint(ico, levels(n), quiet);
+    EXPECT_EQ(mid.n_faces(), loop.n_faces());
+  }
+  EXPECT_EQ(subdivide_loop(ico, levels(1), quiet).n_vertices(), 42u + 120u);  // V + E
+  // Catmull-Clark: F polygons with D corners in all become D quads, then x4 per level.
+  const HalfedgeMesh bunny = make_bunny();
+  const HalfedgeMesh cc1 = subdivide_catmull_clark(bunny, levels(1), quiet);
+  EXPECT_EQ(cc1.n_faces(), 3 * bunny.n_faces());
+  EXPECT_TRUE(cc1.is_quad_mesh());
+  EXPECT_EQ(cc1.n_vertices(), bunny.n_vertices() + bunny.n_edges() + bunny.n_faces());
+  EXPECT_EQ(subdivide_catmull_clark(bunny, levels(2), quiet).n_faces(), 12 * bunny.n_faces());
+  // A mesh of mixed polygons: a cube whose top is one pentagon-split (a quad and a triangle).
+  const HalfedgeMesh mixed = mesh_from_polygons(
+      {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}},
+      {{0, 3, 2, 1}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}, {4, 5, 6}, {4, 6, 7}});
+  EXPECT_EQ(subdivide_catmull_clark(mixed, levels(1), quiet).n_faces(), 5u * 4 + 2 * 3);
+}
+
+TEST(Subdivision, KeepsGenusManifoldnessAndBoundaries) {
+  const HalfedgeMesh torus = make_torus(1.0, 0.4, 24, 12);
+  const HalfedgeMesh torus_quads = make_torus(1.0, 0.4, 24, 12, true);
+  const HalfedgeMesh cylinder = make_cylinder(1.0, 2.0, 16, 4);
+  for (const HalfedgeMesh& m :
+       {subdivide_loop(torus, levels(2), quiet), subdivide_midpoint(torus, levels(2), quiet),
+        subdivide_catmull_clark(torus_quads, levels(2), quiet),
+        subdivide_catmull_clark(torus, levels(1), quiet)}) {
+    EXPECT_MESH_VALID(m);
+    EXPECT_EQ(genus(m), 1);
+    EXPECT_EQ(boundary_loops(m).size(), 0u);
+  }
+  for (const HalfedgeMesh& m : {subdivide_loop(cylinder, levels(2), quiet),
+                                subdivide_catmull_clark(cylinder, levels(2), quiet)}) {
+    EXPECT_MESH_VALID(m);
+    EXPECT_EQ(boundary_loops(m).size(), 2u);
+    EXPECT_EQ(genus(m), 0);
+  }
+}
+
+TEST(SubdivisionLimit, LoopOnARegularPatchIsTheQuarticBoxSpline) {
+  // At a lattice point the quartic box spline of Loop's regular scheme weighs the point 1/2 and
+  // each of its six neighbours 1/12 (its values at the lattice, Loop 1987).
+  const int n = 9, m = 7;
+  const HalfedgeMesh lattice = torus_lattice(n, m, true);
+  const LimitResult limit = limit_surface(lattice, LimitScheme::Loop);
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < n; ++i) {
+      const auto p = [&](int di, int dj) {
+        return lattice.position(VertexId(uint32_t(((j + dj + m) % m) * n + (i + di + n) % n)));
+      };
+      const Vec3 box =
+          0.5 * p(0, 0) + (p(1, 0) + p(-1, 0) + p(0, 1) + p(0, -1) + p(1, 1) + p(-1, -1)) / 12;
+      EXPECT_LT((limit.positions[size_t(j * n + i)] - box).norm(), 1e-12);
+    }
+}
+
+TEST(SubdivisionLimit, CatmullClarkOnARegularPatchIsTheBicubicBSpline) {
+  const int n = 8, m = 6;
+  const HalfedgeMesh lattice = torus_lattice(n, m, false);
+  const LimitResult limit = limit_surface(lattice, LimitScheme::CatmullClark);
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < n; ++i) {
+      // The tensor-product B-spline at the knot (i, j): sum of B(di) B(dj) p(i + di, j + dj).
+      Vec3 surface = Vec3::Zero();
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di)
+          surface +=
+              cubic_bspline(di) * cubic_bspline(dj) *
+              lattice.position(VertexId(uint32_t(((j + dj + m) % m) * n + (i + di + n) % n)));
+      EXPECT_LT((limit.positions[size_t(j * n + i)] - surface).norm(), 1e-12);
+    }
+}
+
+TEST(SubdivisionLimit, LoopLevelsConvergeAtTheSubdominantEigenvalue) {
+  // For a smooth vertex of valence n, the vertex and the mean of its ring refine by the 2x2
+  // matrix [[1 - n beta, n beta], [3/8, 5/8]]: the distance to the limit shrinks by exactly
+  // 5/8 - n beta per level (1/4 at valence 6).
+  EXPECT_NEAR(loop_beta(3), 3.0 / 16, 1e-16);  // Loop's weights at valence 3 and 6
+  EXPECT_NEAR(loop_beta(6), 1.0 / 16, 1e-16);
+  const HalfedgeMesh bunny = make_bunny();
+  const LimitResult limit = limit_surface(bunny, LimitScheme::Loop);
+  std::vector<HalfedgeMesh> meshes{bunny};
+  for (int k = 1; k <= 3; ++k) meshes.push_back(subdivide_loop(meshes.back(), levels(1), quiet));
+  size_t checked = 0;
+  for (VertexId v : bunny.vertices()) {
+    const size_t n = bunny.valence(v);
+    const double lambda = 5.0 / 8.0 - double(n) * loop_beta(n);
+    for (int k = 0; k + 1 < int(meshes.size()); ++k) {
+      // Old vertices keep their indices at every level.
+      const Vec3 d0 = meshes[size_t(k)].position(v) - limit.positions[v.idx()];
+      const Vec3 d1 = meshes[size_t(k + 1)].position(v) - limit.positions[v.idx()];
+      EXPECT_LT((d1 - lambda * d0).norm(), 1e-12) << "vertex " << v.idx() << " level " << k;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 3 * bunny.n_vertices());
+}
+
+TEST(SubdivisionLimit, CatmullClarkLevelsConvergeAtTheSubdominantEigenvalue) {
+  // Around a vertex of valence n in a quad mesh, the vertex, the mean of its edge neighbours
+  // and the mean of its diagonal neighbours refine by a 3x3 matrix; the distance to the limit
+  // shrinks by its largest eigenvalue below 1. An icosahedron and a coarse torus, refined once,
+  // have vertices of valence 3, 4, 5 and 6.
+  for (const HalfedgeMesh& coarse : {make_icosphere(1.0, 0), make_torus(1.0, 0.4, 6, 4)}) {
+    const HalfedgeMesh start = subdivide_catmull_clark(coarse, levels(1), quiet);
+    const LimitResult limit = limit_surface(start, LimitScheme::CatmullClark);
+    std::vector<HalfedgeMesh> meshes{start};
+    for (int k = 1; k <= 6; ++k)
+      meshes.push_back(subdivide_catmull_clark(meshes.back(), levels(1), quiet));
+    for (size_t n = 3; n <= 6; ++n) {
+      const double nn = double(n);
+      Eigen::Matrix3d s;
+      s << (4 * nn - 7) / (4 * nn), 6 / (4 * nn), 1 / (4 * nn), 3.0 / 8, 1.0 / 2, 1.0 / 8, 1.0 / 4,
+          1.0 / 2, 1.0 / 4;
+      double lambda = 0;
+      for (const auto& e : s.eigenvalues())
+        if (std::abs(e.real() - 1) > 1e-9) lambda = std::max(lambda, std::abs(e.real()));
+      double before = 0, after = 0;
+      for (VertexId v : start.vertices()) {
+        if (start.valence(v) != n) continue;
+        before = std::max(before, (meshes[5].position(v) - limit.positions[v.idx()]).norm());
+        after = std::max(after, (meshes[6].position(v) - limit.positions[v.idx()]).norm());
+      }
+      if (before == 0) continue;  // no vertex of this valence here
+      EXPECT_NEAR(after / before, lambda, 0.01 * lambda) << "valence " << n;
+    }
+  }
+}
+
+TEST(SubdivisionLimit, NormalsAreTheSurfaceNormals) {
+  // On a sphere-like mesh the limit normal at a vertex is close to the radial direction, and
+  // on a flat grid it is the plane's normal exactly, boundary included.
+  const LimitResult sphere = limit_surface(make_icosphere(1.0, 3), LimitScheme::Loop);
+  for (size_t i = 0; i < sphere.positions.size(); ++i)
+    EXPECT_GT(sphere.normals[i].dot(sphere.positions[i].normalized()), 0.999);
+  for (const bool quads : {false, true}) {
+    const HalfedgeMesh grid = make_grid(6, 5, 1.0, 1.0, quads);
+    const LimitResult flat =
+        limit_surface(grid, quads ? LimitScheme::CatmullClark : LimitScheme::Loop);
+    for (VertexId v : grid.vertices()) {
+      EXPECT_NEAR(flat.normals[v.idx()].z(), 1.0, 1e-12) << v.idx();
+      EXPECT_NEAR(flat.positions[v.idx()].z(), 0.0, 1e-15);
+    }
+  }
+}
+
+TEST(Subdivision, CreasesOfACubeStayStraight) {
+  // With its edges as creases, a cube stays a cube under both schemes: every vertex on its
+  // surface, the corners where they were. Without creases it rounds.
+  const HalfedgeMesh quads = make_cube(2.0, 2, true);
+  const HalfedgeMesh triangles = make_cube(2.0, 2, false);
+  for (const HalfedgeMesh& m : {subdivide_catmull_clark(quads, levels(3, 30), quiet),
+                                subdivide_loop(triangles, levels(3, 30), quiet)}) {
+    EXPECT_MESH_VALID(m);
+    size_t corners = 0;
+    for (VertexId v : m.vertices()) {
+      EXPECT_NEAR(max_coordinate(m.position(v)), 1.0, 1e-12);
+      corners += (m.position(v).cwiseAbs() - Vec3::Ones()).norm() < 1e-15;
+    }
+    EXPECT_EQ(corners, 8u);
+  }
+  const HalfedgeMesh round = subdivide_catmull_clark(quads, levels(3), quiet);
+  double lowest = 1;
+  for (VertexId v : round.vertices()) lowest = std::min(lowest, max_coordinate(round.position(v)));
+  EXPECT_LT(lowest, 0.9);
+}
+
+TEST(Subdivision, FixedBoundariesStayAndSmoothOnesFollowTheBSpline) {
+  // A bent open grid: with a fixed boundary the boundary vertices do not move; with a smooth
+  // one the boundary is a cubic B-spline of the boundary polygon, so a straight boundary side
+  // stays on its line.
+  HalfedgeMesh grid = make_grid(6, 6, 1.0, 1.0, false);
+  for (VertexId v : grid.vertices()) {
+    Vec3& p = grid.position(v);
+    p.z() = 0.3 * std::sin(3 * p.x()) * std::cos(2 * p.y());
+  }
+  const HalfedgeMesh fixed = subdivide_loop(grid, levels(2, 0, SubdivisionBoundary::Fixed), quiet);
+  for (VertexId v : grid.vertices())
+    if (grid.is_boundary(v)) {
+      EXPECT_EQ(fixed.position(v), grid.position(v));
+    }
+  // On a tube each boundary vertex refines by the cubic B-spline's vertex rule (a + 6 v + b) / 8,
+  // and its limit is (a + 4 v + b) / 6.
+  for (const bool quads : {false, true}) {
+    HalfedgeMesh tube = make_cylinder(1.0, 1.0, 12, 3, quads);
+    for (VertexId v : tube.vertices()) tube.position(v).x() *= 1 + 0.3 * tube.position(v).z();
+    const HalfedgeMesh fine = quads ? subdivide_catmull_clark(tube, levels(1), quiet)
+                                    : subdivide_loop(tube, levels(1), quiet);
+    const LimitResult limit =
+        limit_surface(tube, quads ? LimitScheme::CatmullClark : LimitScheme::Loop);
+    size_t checked = 0;
+    for (VertexId v : tube.vertices()) {
+      if (!tube.is_boundary(v)) continue;
+      Vec3 ends = Vec3::Zero();
+      for (VertexId w : tube.vertices(v))
+        if (tube.is_boundary(tube.find_edge(v, w))) ends += tube.position(w);
+      EXPECT_LT((fine.position(v) - (ends + 6 * tube.position(v)) / 8).norm(), 1e-14);
+      EXPECT_LT((limit.positions[v.idx()] - (ends + 4 * tube.position(v)) / 6).norm(), 1e-14);
+      ++checked;
+    }
+    EXPECT_EQ(checked, 24u);
+  }
+  HalfedgeMesh flat = make_grid(6, 6, 1.0, 1.0, true);
+  const HalfedgeMesh smooth = subdivide_catmull_clark(flat, levels(2), quiet);
+  for (VertexId v : smooth.vertices())
+    if (smooth.is_boundary(v)) {
+      const Vec3& p = smooth.position(v);
+      const double to_side = std::min({p.x(), 1 - p.x(), p.y(), 1 - p.y()});
+      EXPECT_NEAR(to_side, 0.0, 1e-15);
+    }
+}
+
+TEST(Subdivision, CarriesTextureCoordinatesAlong) {
+  // Corner UVs equal to the positions: midpoint subdivision keeps them equal everywhere, and
+  // the other schemes give every corner of the refined mesh a UV inside the square.
+  HalfedgeMesh grid = make_grid(4, 3, 1.0, 1.0, false);
+  auto uv = grid.add_halfedge_property<Vec2>("h:texcoord");
+  for (HalfedgeId h : grid.halfedges())
+    if (!grid.is_boundary(h)) uv[h] = grid.position(grid.to_vertex(h)).head<2>();
+  const HalfedgeMesh mid = subdivide_midpoint(grid, levels(2), quiet);
+  const auto muv = mid.get_halfedge_property<Vec2>("h:texcoord");
+  ASSERT_TRUE(muv);
+  for (HalfedgeId h : mid.halfedges())
+    if (!mid.is_boundary(h)) {
+      EXPECT_LT((muv[h] - mid.position(mid.to_vertex(h)).head<2>()).norm(), 1e-15);
+    }
+  for (const HalfedgeMesh& m :
+       {subdivide_loop(grid, levels(2), quiet), subdivide_catmull_clark(grid, levels(1), quiet)}) {
+    const auto t = m.get_halfedge_property<Vec2>("h:texcoord");
+    ASSERT_TRUE(t);
+    for (HalfedgeId h : m.halfedges())
+      if (!m.is_boundary(h)) {
+        EXPECT_TRUE((t[h].array() >= 0).all() && (t[h].array() <= 1).all());
+      }
+  }
+}
+
+TEST(Subdivision, RefusesWhatItCannotSubdivide) {
+  const HalfedgeMesh quads = make_cube(2.0, 2, true);
+  EXPECT_NE(error_of([&] { subdivide_loop(quads, levels(1), quiet); }).find("mesh.triangulate"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] {
+              limit_surface(make_bunny(), LimitScheme::CatmullClark);
+            }).find("subdivide.catmull_clark"),
+            std::string::npos);
+  // Through the registry: too many levels are refused before any work, the model unchanged.
+  Model model{make_bunny(), {}};
+  const Operation& loop = registry().get("subdivide.loop");
+  EXPECT_NE(error_of([&] {
+              run_operation(
+                  model, loop,
+                  loop.parse(std::vector<std::pair<std::string, std::string>>{{"levels", "8"}}),
+                  quiet);
+            }).find("use fewer levels"),
+            std::string::npos);
+  EXPECT_EQ(model.mesh.n_faces(), 3674u);
+}
