@@ -43,7 +43,7 @@ HalfedgeMesh catmull_clark_level(const HalfedgeMesh& m, std::vector<uint8_t>& sh
       }
       q = (faces / n + 2 * mids / n + (n - 3) * p) / n;
     } else if (c.rule == VertexRule::Crease) {
-      q = 0.75 * p + 0.125 * (m.position(c.crease_ends[0]) + m.position(c.crease_ends[1]));
+      q = crease_vertex_point(m, v, c);
     }
     r.positions[r.vertex(v)] = q;
   }
@@ -58,10 +58,7 @@ HalfedgeMesh catmull_clark_level(const HalfedgeMesh& m, std::vector<uint8_t>& sh
 HalfedgeMesh subdivide_catmull_clark(const HalfedgeMesh& mesh, const SubdivisionParams& params,
                                      Progress& progress) {
   require_faces(mesh, 0, "Catmull-Clark subdivision");
-  return subdivide_levels(mesh, params, 4, progress,
-                          [&](const HalfedgeMesh& m, std::vector<uint8_t>& sharp, Progress& p) {
-                            return catmull_clark_level(m, sharp, params, p);
-                          });
+  return subdivide_levels(mesh, params, 4, progress, catmull_clark_level);
 }
 
 }  // namespace polylab

@@ -28,7 +28,7 @@ HalfedgeMesh loop_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
       const double beta = loop_beta(n);
       q = (1 - double(n) * beta) * p + beta * ring;
     } else if (c.rule == VertexRule::Crease) {
-      q = 0.75 * p + 0.125 * (m.position(c.crease_ends[0]) + m.position(c.crease_ends[1]));
+      q = crease_vertex_point(m, v, c);
     }
     r.positions[r.vertex(v)] = q;
   }
@@ -72,10 +72,7 @@ HalfedgeMesh loop_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
 HalfedgeMesh subdivide_loop(const HalfedgeMesh& mesh, const SubdivisionParams& params,
                             Progress& progress) {
   require_faces(mesh, 3, "Loop subdivision");
-  return subdivide_levels(mesh, params, 4, progress,
-                          [&](const HalfedgeMesh& m, std::vector<uint8_t>& sharp, Progress& p) {
-                            return loop_level(m, sharp, params, p);
-                          });
+  return subdivide_levels(mesh, params, 4, progress, loop_level);
 }
 
 }  // namespace polylab

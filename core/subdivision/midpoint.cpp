@@ -7,7 +7,7 @@ namespace polylab {
 namespace {
 
 HalfedgeMesh midpoint_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
-                            Progress& progress) {
+                            const SubdivisionParams&, Progress& progress) {
   const bool triangles = m.is_triangle_mesh();
   Refinement r(m, !triangles);
   for (VertexId v : m.vertices())

@@ -32,6 +32,11 @@ std::vector<uint8_t> sharp_edges(const HalfedgeMesh& mesh, double crease_angle) 
   return sharp;
 }
 
+Vec3 crease_vertex_point(const HalfedgeMesh& mesh, VertexId v, const VertexClass& c) {
+  return 0.75 * mesh.position(v) +
+         0.125 * (mesh.position(c.crease_ends[0]) + mesh.position(c.crease_ends[1]));
+}
+
 std::vector<VertexClass> classify_vertices(const HalfedgeMesh& mesh,
                                            const std::vector<uint8_t>& sharp,
                                            SubdivisionBoundary boundary) {
@@ -88,7 +93,7 @@ HalfedgeMesh subdivide_levels(const HalfedgeMesh& mesh, const SubdivisionParams&
   const double total = std::pow(growth, params.levels) - 1;
   for (int i = 0; i < params.levels; ++i) {
     stages((std::pow(growth, i) - 1) / total, (std::pow(growth, i + 1) - 1) / total);
-    current = level(current, sharp, progress);
+    current = level(current, sharp, params, progress);
   }
   return current;
 }

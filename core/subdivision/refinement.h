@@ -46,6 +46,9 @@ struct VertexClass {
   bool regular_crease = false;
 };
 
+/// The vertex rule of a crease curve, the cubic B-spline's: 3/4 v + 1/8 of its two crease ends.
+Vec3 crease_vertex_point(const HalfedgeMesh& mesh, VertexId v, const VertexClass& c);
+
 std::vector<VertexClass> classify_vertices(const HalfedgeMesh& mesh,
                                            const std::vector<uint8_t>& sharp,
                                            SubdivisionBoundary boundary);
@@ -99,8 +102,8 @@ class Refinement {
 };
 
 /// One level of a scheme: the refined mesh, with `sharp` (per EdgeId) updated to it.
-using SubdivisionLevel =
-    std::function<HalfedgeMesh(const HalfedgeMesh&, std::vector<uint8_t>& sharp, Progress&)>;
+using SubdivisionLevel = std::function<HalfedgeMesh(
+    const HalfedgeMesh&, std::vector<uint8_t>& sharp, const SubdivisionParams&, Progress&)>;
 
 /// Runs `params.levels` levels, starting from the boundary and the creases of `mesh`, each level
 /// given its share of the bar by the growth of the face count per level.
