@@ -11,7 +11,7 @@ namespace {
 HalfedgeMesh catmull_clark_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
                                  const SubdivisionParams& params, Progress& progress) {
   const std::vector<VertexClass> classes = classify_vertices(m, sharp, params.boundary);
-  Refinement r(m, true);
+  Refinement r(m, Refinement::Split::Quads);
 
   for (FaceId f : m.faces()) r.positions[r.face_point(f)] = face_centroid(m, f);
   progress.step(0.1, "face points");
@@ -49,7 +49,6 @@ HalfedgeMesh catmull_clark_level(const HalfedgeMesh& m, std::vector<uint8_t>& sh
   }
   progress.step(0.4, "vertex points");
 
-  r.split_into_quads();
   return r.build(sharp, progress);
 }
 

@@ -14,7 +14,7 @@ namespace {
 HalfedgeMesh loop_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
                         const SubdivisionParams& params, Progress& progress) {
   const std::vector<VertexClass> classes = classify_vertices(m, sharp, params.boundary);
-  Refinement r(m, false);
+  Refinement r(m, Refinement::Split::Triangles);
 
   for (VertexId v : m.vertices()) {
     if (m.is_isolated(v)) continue;
@@ -63,7 +63,6 @@ HalfedgeMesh loop_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
   }
   progress.step(0.4, "edge points");
 
-  r.split_triangles();
   return r.build(sharp, progress);
 }
 

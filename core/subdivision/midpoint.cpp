@@ -9,17 +9,11 @@ namespace {
 HalfedgeMesh midpoint_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
                             const SubdivisionParams&, Progress& progress) {
   const bool triangles = m.is_triangle_mesh();
-  Refinement r(m, !triangles);
-  for (VertexId v : m.vertices())
-    if (!m.is_isolated(v)) r.positions[r.vertex(v)] = m.position(v);
+  Refinement r(m, triangles ? Refinement::Split::Triangles : Refinement::Split::Quads);
   for (EdgeId e : m.edges())
     r.positions[r.edge_point(e)] = (m.position(m.vertex(e, 0)) + m.position(m.vertex(e, 1))) / 2;
-  if (triangles) {
-    r.split_triangles();
-  } else {
+  if (!triangles)
     for (FaceId f : m.faces()) r.positions[r.face_point(f)] = face_centroid(m, f);
-    r.split_into_quads();
-  }
   progress.step(0.4, "midpoints");
   return r.build(sharp, progress);
 }

@@ -1,16 +1,12 @@
 #include "core/subdivision/refinement.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "core/mesh/build.h"
 #include "core/mesh/measures.h"
 
 namespace polylab {
-
-namespace {
-constexpr uint32_t kNone = UINT32_MAX;
-}
 
 std::vector<uint8_t> sharp_edges(const HalfedgeMesh& mesh, double crease_angle) {
   std::vector<uint8_t> sharp(mesh.edges_size(), 0);
@@ -87,8 +83,10 @@ void require_faces(const HalfedgeMesh& mesh, size_t face_size, const char* schem
 
 HalfedgeMesh subdivide_levels(const HalfedgeMesh& mesh, const SubdivisionParams& params,
                               double growth, Progress& progress, const SubdivisionLevel& level) {
-  std::vector<uint8_t> sharp = sharp_edges(mesh, params.crease_angle);
   HalfedgeMesh current = mesh;
+  // The refinement numbers elements by their index: compact the input first.
+  if (current.has_garbage()) current.garbage_collection();
+  std::vector<uint8_t> sharp = sharp_edges(current, params.crease_angle);
   ProgressStages stages(progress);
   const double total = std::pow(growth, params.levels) - 1;
   for (int i = 0; i < params.levels; ++i) {
@@ -98,58 +96,15 @@ HalfedgeMesh subdivide_levels(const HalfedgeMesh& mesh, const SubdivisionParams&
   return current;
 }
 
-Refinement::Refinement(const HalfedgeMesh& coarse, bool face_points)
-    : coarse_(coarse), face_points_(face_points) {
-  vertex_index_.assign(coarse.vertices_size(), kNone);
-  for (VertexId v : coarse.vertices())
-    if (!coarse.is_isolated(v)) vertex_index_[v.idx()] = n_vertices_++;
-  edge_index_.assign(coarse.edges_size(), kNone);
-  for (EdgeId e : coarse.edges()) edge_index_[e.idx()] = n_edges_++;
-  face_index_.assign(coarse.faces_size(), kNone);
-  for (FaceId f : coarse.faces()) face_index_[f.idx()] = n_faces_++;
+Refinement::Refinement(const HalfedgeMesh& coarse, Split split)
+    : coarse_(coarse),
+      split_(split),
+      n_vertices_(uint32_t(coarse.vertices_size())),
+      n_edges_(uint32_t(coarse.edges_size())),
+      n_faces_(uint32_t(coarse.faces_size())) {
+  // Old vertices start where they are (isolated ones stay there).
   positions.assign(size(), Vec3::Zero());
-}
-
-uint32_t Refinement::corner_vertex(const Corner& c) const {
-  switch (c.kind) {
-    case Corner::AtVertex:
-      return vertex(coarse_.to_vertex(c.h));
-    case Corner::AtEdge:
-      return edge_point(coarse_.edge(c.h));
-    case Corner::AtFace:
-      return face_point(coarse_.face(c.h));
-  }
-  return kNone;
-}
-
-void Refinement::add_face(std::initializer_list<Corner> corners) {
-  for (const Corner& c : corners) {
-    face_vertices_.push_back(corner_vertex(c));
-    corners_.push_back(c);
-  }
-  face_offsets_.push_back(uint32_t(face_vertices_.size()));
-}
-
-void Refinement::split_triangles() {
-  using C = Corner;
-  for (FaceId f : coarse_.faces()) {
-    const HalfedgeId h0 = coarse_.halfedge(f), h1 = coarse_.next(h0), h2 = coarse_.next(h1);
-    // h_i points to corner i; the edge of h_i lies between corners i-1 and i.
-    add_face({{C::AtVertex, h0}, {C::AtEdge, h1}, {C::AtEdge, h0}});
-    add_face({{C::AtVertex, h1}, {C::AtEdge, h2}, {C::AtEdge, h1}});
-    add_face({{C::AtVertex, h2}, {C::AtEdge, h0}, {C::AtEdge, h2}});
-    add_face({{C::AtEdge, h0}, {C::AtEdge, h1}, {C::AtEdge, h2}});
-  }
-}
-
-void Refinement::split_into_quads() {
-  using C = Corner;
-  for (FaceId f : coarse_.faces())
-    for (HalfedgeId h : coarse_.halfedges(f)) {
-      // The quad at the corner h points to: that vertex, the next edge's point, the face
-      // point, this edge's point.
-      add_face({{C::AtVertex, h}, {C::AtEdge, coarse_.next(h)}, {C::AtFace, h}, {C::AtEdge, h}});
-    }
+  std::copy(coarse.positions().begin(), coarse.positions().end(), positions.begin());
 }
 
 namespace {
@@ -160,8 +115,7 @@ template <class T>
 std::vector<T> refine_vertex_attribute(const HalfedgeMesh& coarse, const VertexProperty<T>& p,
                                        const Refinement& r, bool face_points) {
   std::vector<T> out(r.size(), T::Zero());
-  for (VertexId v : coarse.vertices())
-    if (!coarse.is_isolated(v)) out[r.vertex(v)] = p[v];
+  for (VertexId v : coarse.vertices()) out[r.vertex(v)] = p[v];
   for (EdgeId e : coarse.edges())
     out[r.edge_point(e)] = (p[coarse.vertex(e, 0)] + p[coarse.vertex(e, 1)]) / 2;
   if (face_points)
@@ -176,49 +130,146 @@ std::vector<T> refine_vertex_attribute(const HalfedgeMesh& coarse, const VertexP
 
 }  // namespace
 
-HalfedgeMesh Refinement::build(std::vector<uint8_t>& sharp, Progress& progress) const {
-  PolygonSoup soup;
-  soup.positions = positions;
-  soup.face_offsets = face_offsets_;
-  soup.face_vertices = face_vertices_;
-  if (const auto htex = coarse_.get_halfedge_property<Vec2>("h:texcoord")) {
-    // Per corner, within its face: seams between charts stay where they were.
-    soup.corner_texcoords.reserve(corners_.size());
-    for (const Corner& c : corners_) {
-      const HalfedgeId h = c.h;
-      if (c.kind == Corner::AtVertex) {
-        soup.corner_texcoords.push_back(htex[h]);
-      } else if (c.kind == Corner::AtEdge) {
-        soup.corner_texcoords.push_back((htex[coarse_.prev(h)] + htex[h]) / 2);
-      } else {
-        Vec2 sum = Vec2::Zero();
-        double n = 0;
-        for (HalfedgeId g : coarse_.halfedges(coarse_.face(h))) sum += htex[g], n += 1;
-        soup.corner_texcoords.push_back(sum / n);
+HalfedgeMesh Refinement::build(std::vector<uint8_t>& sharp, Progress& progress) {
+  const HalfedgeMesh& m = coarse_;
+  const bool quads = split_ == Split::Quads;
+  const uint32_t nv = n_vertices_, ne = n_edges_, nf = n_faces_;
+  // Every coarse edge splits into two: edge e into 2e (from its first halfedge's tail to the
+  // edge point) and 2e + 1. For a coarse halfedge h, `first` is the half from its tail to the
+  // edge point, `second` the half from the edge point to its head.
+  auto first = [](uint32_t h) { return (h & 1u) ? 2 * h + 1 : 2 * h; };
+  auto second = [](uint32_t h) { return (h & 1u) ? 2 * h - 1 : 2 * h + 2; };
+  // The edges inside the faces: three per triangle, or one per corner (edge point to face
+  // point). `corner` numbers the faces' halfedges, face by face.
+  std::vector<uint32_t> corner;
+  uint32_t corners = 0;
+  if (quads) {
+    corner.assign(m.halfedges_size(), 0);
+    for (FaceId f : m.faces())
+      for (HalfedgeId h : m.halfedges(f)) corner[h.idx()] = corners++;
+  }
+  const uint32_t inner = quads ? corners : 3 * nf;
+  const uint32_t fine_faces = quads ? corners : 4 * nf;
+
+  HalfedgeMesh fine;
+  fine.resize_for_build(size(), 2 * ne + inner, fine_faces);
+  auto& hc = fine.halfedge_connectivity();
+  auto& vc = fine.vertex_connectivity();
+  auto& fc = fine.face_connectivity();
+  auto link = [&](uint32_t a, uint32_t b) {
+    hc[a].next = HalfedgeId(b);
+    hc[b].prev = HalfedgeId(a);
+  };
+  auto cycle = [&](uint32_t face, std::initializer_list<uint32_t> loop) {
+    const uint32_t* l = loop.begin();
+    const size_t n = loop.size();
+    for (size_t i = 0; i < n; ++i) {
+      hc[l[i]].face = FaceId(face);
+      link(l[i], l[(i + 1) % n]);
+    }
+    fc[face].halfedge = HalfedgeId(l[0]);
+  };
+
+  // The halves of the coarse edges, with the boundary threaded through them.
+  for (uint32_t h = 0; h < 2 * ne; ++h) {
+    hc[first(h)].to_vertex = VertexId(nv + (h >> 1));
+    hc[second(h)].to_vertex = m.to_vertex(HalfedgeId(h));
+    if (m.is_boundary(HalfedgeId(h))) {
+      hc[first(h)].face = hc[second(h)].face = FaceId();
+      link(first(h), second(h));
+      link(second(h), first(m.next(HalfedgeId(h)).idx()));
+    }
+  }
+  for (VertexId v : m.vertices())
+    if (!m.is_isolated(v)) vc[v.idx()].halfedge = HalfedgeId(first(m.halfedge(v).idx()));
+  for (EdgeId e : m.edges()) {
+    // The edge point's outgoing halfedge: the boundary one if the edge is on the boundary.
+    const HalfedgeId h = m.is_boundary(m.halfedge(e, 1)) ? m.halfedge(e, 1) : m.halfedge(e, 0);
+    vc[nv + e.idx()].halfedge = HalfedgeId(second(h.idx()));
+  }
+  progress.step(0.6, "refining the connectivity");
+
+  const uint32_t inner_base = 2 * ne;  // edge index of the first inner edge
+  if (!quads) {
+    for (FaceId f : m.faces()) {
+      const HalfedgeId h0 = m.halfedge(f), h1 = m.next(h0), h2 = m.next(h1);
+      const uint32_t h[3] = {h0.idx(), h1.idx(), h2.idx()};
+      // Inner edge i joins the edge points of h_i and h_{i+1}: its halfedge 2k runs
+      // m_{i+1} -> m_i (in the corner triangle at the head of h_i), 2k + 1 back (centre).
+      uint32_t a[3], b[3];
+      for (int i = 0; i < 3; ++i) {
+        const uint32_t k = inner_base + 3 * f.idx() + uint32_t(i);
+        a[i] = 2 * k;
+        b[i] = 2 * k + 1;
+        hc[a[i]].to_vertex = VertexId(nv + (h[i] >> 1));
+        hc[b[i]].to_vertex = VertexId(nv + (h[(i + 1) % 3] >> 1));
+      }
+      for (int i = 0; i < 3; ++i)
+        cycle(4 * f.idx() + uint32_t(i), {first(h[(i + 1) % 3]), a[i], second(h[i])});
+      cycle(4 * f.idx() + 3, {b[0], b[1], b[2]});
+    }
+  } else {
+    for (FaceId f : m.faces()) {
+      const uint32_t centre = nv + ne + f.idx();
+      for (HalfedgeId h : m.halfedges(f)) {
+        // Inner edge of corner h: 2k from h's edge point to the face point, 2k + 1 back.
+        const uint32_t k = inner_base + corner[h.idx()];
+        hc[2 * k].to_vertex = VertexId(centre);
+        hc[2 * k + 1].to_vertex = VertexId(nv + (h.idx() >> 1));
+      }
+      vc[centre].halfedge = HalfedgeId(2 * (inner_base + corner[m.halfedge(f).idx()]) + 1);
+      for (HalfedgeId h : m.halfedges(f)) {
+        // The quad at h's head: to the next edge point, to the face point, back to this edge
+        // point, back to the head.
+        const uint32_t n = m.next(h).idx();
+        cycle(corner[h.idx()], {first(n), 2 * (inner_base + corner[n]),
+                                2 * (inner_base + corner[h.idx()]) + 1, second(h.idx())});
       }
     }
   }
-  if (const auto p = coarse_.get_vertex_property<Vec2>("v:texcoord"))
-    soup.texcoords = refine_vertex_attribute(coarse_, p, *this, face_points_);
-  if (const auto p = coarse_.get_vertex_property<Eigen::Vector3f>("v:color"))
-    soup.colors = refine_vertex_attribute(coarse_, p, *this, face_points_);
-  progress.step(0.5, "building the refined mesh");
+  fine.positions() = std::move(positions);
+  progress.step(0.8, "refining the attributes");
 
-  BuildParams params;
-  params.policy = NonManifoldPolicy::Reject;
-  HalfedgeMesh fine = build_mesh(soup, params).mesh;
-  // Normals a file brought describe the coarse surface: the refined one gets its own.
-  if (coarse_.has_vertex_property("v:normal")) compute_vertex_normals(fine);
-
-  std::vector<uint8_t> fine_sharp(fine.edges_size(), 0);
-  for (EdgeId e : coarse_.edges()) {
-    if (!sharp[e.idx()]) continue;
-    const VertexId mid(edge_point(e));
-    for (int i = 0; i < 2; ++i) {
-      const EdgeId half = fine.find_edge(VertexId(vertex(coarse_.vertex(e, i))), mid);
-      if (half.is_valid()) fine_sharp[half.idx()] = 1;
+  if (const auto htex = m.get_halfedge_property<Vec2>("h:texcoord")) {
+    // Per corner within its face (h:texcoord belongs to the corner at a halfedge's head), so
+    // seams between charts stay where they were.
+    auto fine_tex = fine.add_halfedge_property<Vec2>("h:texcoord", Vec2::Zero());
+    auto mid = [&](HalfedgeId h) -> Vec2 { return (htex[m.prev(h)] + htex[h]) / 2; };
+    for (FaceId f : m.faces()) {
+      Vec2 sum = Vec2::Zero();
+      double count = 0;
+      for (HalfedgeId h : m.halfedges(f)) sum += htex[h], count += 1;
+      for (HalfedgeId h : m.halfedges(f)) {
+        const HalfedgeId n = m.next(h);
+        fine_tex.vector()[first(n.idx())] = mid(n);
+        fine_tex.vector()[second(h.idx())] = htex[h];
+        if (quads) {
+          fine_tex.vector()[2 * (inner_base + corner[n.idx()])] = sum / count;
+          fine_tex.vector()[2 * (inner_base + corner[h.idx()]) + 1] = mid(h);
+        }
+      }
+      if (!quads) {
+        const HalfedgeId h[3] = {m.halfedge(f), m.next(m.halfedge(f)),
+                                 m.next(m.next(m.halfedge(f)))};
+        for (uint32_t i = 0; i < 3; ++i) {
+          const uint32_t k = inner_base + 3 * f.idx() + i;
+          fine_tex.vector()[2 * k] = mid(h[i]);
+          fine_tex.vector()[2 * k + 1] = mid(h[(i + 1) % 3]);
+        }
+      }
     }
   }
+  if (const auto p = m.get_vertex_property<Vec2>("v:texcoord"))
+    fine.add_vertex_property<Vec2>("v:texcoord").vector() =
+        refine_vertex_attribute(m, p, *this, quads);
+  if (const auto p = m.get_vertex_property<Eigen::Vector3f>("v:color"))
+    fine.add_vertex_property<Eigen::Vector3f>("v:color").vector() =
+        refine_vertex_attribute(m, p, *this, quads);
+  // Normals a file brought describe the coarse surface: the refined one gets its own.
+  if (m.has_vertex_property("v:normal")) compute_vertex_normals(fine);
+
+  std::vector<uint8_t> fine_sharp(fine.edges_size(), 0);
+  for (uint32_t e = 0; e < ne; ++e) fine_sharp[2 * e] = fine_sharp[2 * e + 1] = sharp[e];
   sharp = std::move(fine_sharp);
   return fine;
 }

@@ -53,52 +53,36 @@ std::vector<VertexClass> classify_vertices(const HalfedgeMesh& mesh,
                                            const std::vector<uint8_t>& sharp,
                                            SubdivisionBoundary boundary);
 
-/// One refined level under construction. The scheme sets `positions` (old vertices, then edge
-/// points, then face points if it makes them) and adds the faces; build() makes the mesh.
+/// One refined level under construction: the scheme sets `positions` (old vertices, which start
+/// where they are, then edge points, then face points if it makes them); build() makes the refined
+/// mesh directly from the coarse one's connectivity (no polygon soup, no edge matching), in
+/// O(corners).
 class Refinement {
  public:
-  /// What a corner of a new face sits on, and so where its attributes come from.
-  struct Corner {
-    enum Kind : uint8_t { AtVertex, AtEdge, AtFace };
-    Kind kind;
-    /// AtVertex: the corner of face(h) at to_vertex(h). AtEdge: the edge of h, seen from
-    /// face(h). AtFace: face(h).
-    HalfedgeId h;
+  enum class Split {
+    Triangles,  // every triangle into four (Loop, midpoint)
+    Quads,      // every n-gon into n quads around its face point (Catmull-Clark)
   };
 
-  /// Numbers the live elements of `coarse`; `face_points` says whether the scheme adds a
-  /// vertex per face.
-  Refinement(const HalfedgeMesh& coarse, bool face_points);
+  /// `coarse` must have no deleted elements (subdivide_levels sees to it).
+  Refinement(const HalfedgeMesh& coarse, Split split);
 
-  uint32_t vertex(VertexId v) const { return vertex_index_[v.idx()]; }
-  uint32_t edge_point(EdgeId e) const { return n_vertices_ + edge_index_[e.idx()]; }
-  uint32_t face_point(FaceId f) const { return n_vertices_ + n_edges_ + face_index_[f.idx()]; }
-  size_t size() const { return n_vertices_ + n_edges_ + (face_points_ ? n_faces_ : 0); }
+  uint32_t vertex(VertexId v) const { return v.idx(); }
+  uint32_t edge_point(EdgeId e) const { return n_vertices_ + e.idx(); }
+  uint32_t face_point(FaceId f) const { return n_vertices_ + n_edges_ + f.idx(); }
+  size_t size() const { return n_vertices_ + n_edges_ + (split_ == Split::Quads ? n_faces_ : 0); }
 
   /// The refined positions, indexed as above (the scheme fills all of them).
   std::vector<Vec3> positions;
 
-  void add_face(std::initializer_list<Corner> corners);
-
-  /// The faces of the 1-to-4 split of every triangle (Loop, midpoint), by its edge points.
-  void split_triangles();
-  /// The faces of the split of every n-gon into n quads around its face point (Catmull-Clark).
-  void split_into_quads();
-
   /// The refined mesh, and in `sharp` (per EdgeId of the coarse mesh on entry) the sharp edges
   /// of the refined one: the two halves of every sharp edge.
-  HalfedgeMesh build(std::vector<uint8_t>& sharp, Progress& progress) const;
+  HalfedgeMesh build(std::vector<uint8_t>& sharp, Progress& progress);
 
  private:
-  uint32_t corner_vertex(const Corner& c) const;
-
   const HalfedgeMesh& coarse_;
-  bool face_points_;
-  uint32_t n_vertices_ = 0, n_edges_ = 0, n_faces_ = 0;
-  std::vector<uint32_t> vertex_index_, edge_index_, face_index_;
-  std::vector<uint32_t> face_offsets_{0};
-  std::vector<uint32_t> face_vertices_;
-  std::vector<Corner> corners_;
+  Split split_;
+  uint32_t n_vertices_, n_edges_, n_faces_;
 };
 
 /// One level of a scheme: the refined mesh, with `sharp` (per EdgeId) updated to it.
