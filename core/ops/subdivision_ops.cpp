@@ -6,6 +6,7 @@
 #include "core/mesh/measures.h"
 #include "core/ops/op_support.h"
 #include "core/ops/registry.h"
+#include "core/subdivision/butterfly.h"
 #include "core/subdivision/catmull_clark.h"
 #include "core/subdivision/limit.h"
 #include "core/subdivision/loop.h"
@@ -64,41 +65,50 @@ double corners_per_face(const HalfedgeMesh& mesh) {
 
 }  // namespace
 
+/// A face-splitting scheme as an operation: `first` is the face growth of the first level (an
+/// n-gon into n quads), then four per level.
+void add_scheme(Registry& r, std::string name, std::string description, std::string reference,
+                HalfedgeMesh (*subdivide)(const HalfedgeMesh&, const SubdivisionParams&, Progress&),
+                double (*first)(const HalfedgeMesh&)) {
+  const std::string op = name;
+  r.add({std::move(name), std::move(description), std::move(reference), Effect::Rebuilds,
+         InputKind::Mesh, scheme_params(),
+         [op, subdivide, first](Model& m, const ParamValues& p, OpContext& ctx) {
+           const SubdivisionParams s = params_of(p);
+           check_growth(m.mesh, op.c_str(), s.levels, first(m.mesh), 4);
+           adopt(m, ctx, subdivide(m.mesh, s, ctx.progress), s.levels);
+         }});
+}
+
+double four(const HalfedgeMesh&) {
+  return 4;
+}
+
 void register_subdivision_operations(Registry& r) {
-  r.add({"subdivide.loop",
-         "Loop subdivision of triangles (creases and boundaries as B-spline curves)",
-         "Loop 1987, \"Smooth subdivision surfaces based on triangles\"; creases after Hoppe et "
-         "al. 1994, \"Piecewise smooth surface reconstruction\"",
-         Effect::Rebuilds, InputKind::Mesh, scheme_params(),
-         [](Model& m, const ParamValues& p, OpContext& ctx) {
-           const SubdivisionParams s = params_of(p);
-           check_growth(m.mesh, "subdivide.loop", s.levels, 4, 4);
-           adopt(m, ctx, subdivide_loop(m.mesh, s, ctx.progress), s.levels);
-         }});
-
-  r.add({"subdivide.catmull_clark",
-         "Catmull-Clark subdivision of any polygons into quads (sharp creases and boundaries)",
-         "Catmull and Clark 1978, \"Recursively generated B-spline surfaces on arbitrary "
-         "topological meshes\"; creases after DeRose, Kass and Truong 1998, \"Subdivision surfaces "
-         "in character animation\"",
-         Effect::Rebuilds, InputKind::Mesh, scheme_params(),
-         [](Model& m, const ParamValues& p, OpContext& ctx) {
-           const SubdivisionParams s = params_of(p);
-           check_growth(m.mesh, "subdivide.catmull_clark", s.levels, corners_per_face(m.mesh), 4);
-           adopt(m, ctx, subdivide_catmull_clark(m.mesh, s, ctx.progress), s.levels);
-         }});
-
-  r.add({"subdivide.midpoint",
-         "Midpoint subdivision: the same shape, finer (triangles 1-to-4, other polygons to quads)",
-         "Linear subdivision (Bærentzen et al. 2012, Guide to Computational Geometry Processing, "
-         "ch. 7)",
-         Effect::Rebuilds, InputKind::Mesh, scheme_params(),
-         [](Model& m, const ParamValues& p, OpContext& ctx) {
-           const SubdivisionParams s = params_of(p);
-           check_growth(m.mesh, "subdivide.midpoint", s.levels,
-                        m.mesh.is_triangle_mesh() ? 4 : corners_per_face(m.mesh), 4);
-           adopt(m, ctx, subdivide_midpoint(m.mesh, s, ctx.progress), s.levels);
-         }});
+  add_scheme(r, "subdivide.loop",
+             "Loop subdivision of triangles (creases and boundaries as B-spline curves)",
+             "Loop 1987, \"Smooth subdivision surfaces based on triangles\"; creases after Hoppe "
+             "et al. 1994, \"Piecewise smooth surface reconstruction\"",
+             subdivide_loop, four);
+  add_scheme(r, "subdivide.catmull_clark",
+             "Catmull-Clark subdivision of any polygons into quads (sharp creases and boundaries)",
+             "Catmull and Clark 1978, \"Recursively generated B-spline surfaces on arbitrary "
+             "topological meshes\"; creases after DeRose, Kass and Truong 1998, \"Subdivision "
+             "surfaces in character animation\"",
+             subdivide_catmull_clark, corners_per_face);
+  add_scheme(r, "subdivide.butterfly",
+             "Modified butterfly subdivision of triangles: interpolating, every vertex stays",
+             "Zorin, Schröder and Sweldens 1996, \"Interpolating subdivision for meshes with "
+             "arbitrary topology\"",
+             subdivide_butterfly, four);
+  add_scheme(r, "subdivide.midpoint",
+             "Midpoint subdivision: the same shape, finer (triangles 1-to-4, other polygons to "
+             "quads)",
+             "Linear subdivision (Bærentzen et al. 2012, Guide to Computational Geometry "
+             "Processing, ch. 7)",
+             subdivide_midpoint, [](const HalfedgeMesh& m) {
+               return m.is_triangle_mesh() ? 4.0 : corners_per_face(m);
+             });
 
   r.add({"subdivide.limit",
          "Move every vertex to its place on the Loop or Catmull-Clark limit surface, with the "

@@ -11,6 +11,7 @@
 #include "core/mesh/topology.h"
 #include "core/ops/registry.h"
 #include "core/samples/samples.h"
+#include "core/subdivision/butterfly.h"
 #include "core/subdivision/catmull_clark.h"
 #include "core/subdivision/limit.h"
 #include "core/subdivision/loop.h"
@@ -67,6 +68,35 @@ double cubic_bspline(double t) {
 
 double max_coordinate(const Vec3& p) {
   return p.cwiseAbs().maxCoeff();
+}
+
+// Planar discs side by side, one per valence k in [lo, hi]: a centre of valence k (vertex 0 of
+// its disc), a regular ring of k vertices around it, and an outer boundary ring of 2k.
+HalfedgeMesh valence_discs(uint32_t lo, uint32_t hi) {
+  std::vector<Vec3> positions;
+  std::vector<std::vector<uint32_t>> faces;
+  for (uint32_t k = lo; k <= hi; ++k) {
+    const uint32_t c = uint32_t(positions.size());
+    const Vec3 offset(5.0 * k, 0, 0);
+    positions.push_back(offset);
+    for (uint32_t i = 0; i < k; ++i) {
+      const double t = 2 * M_PI * i / k;
+      positions.push_back(offset + Vec3(std::cos(t), std::sin(t), 0));
+    }
+    for (uint32_t j = 0; j < 2 * k; ++j) {
+      const double t = M_PI * j / k;
+      positions.push_back(offset + 2 * Vec3(std::cos(t), std::sin(t), 0));
+    }
+    auto r1 = [&](uint32_t i) { return c + 1 + i % k; };
+    auto r2 = [&](uint32_t j) { return c + 1 + k + j % (2 * k); };
+    for (uint32_t i = 0; i < k; ++i) {
+      faces.push_back({c, r1(i), r1(i + 1)});
+      faces.push_back({r1(i), r2(2 * i), r2(2 * i + 1)});
+      faces.push_back({r1(i), r2(2 * i + 1), r1(i + 1)});
+      faces.push_back({r1(i + 1), r2(2 * i + 1), r2(2 * i + 2)});
+    }
+  }
+  return mesh_from_polygons(positions, faces);
 }
 
 }  // namespace
@@ -332,4 +362,77 @@ TEST(Subdivision, RefusesWhatItCannotSubdivide) {
             }).find("use fewer levels"),
             std::string::npos);
   EXPECT_EQ(model.mesh.n_faces(), 3674u);
+}
+
+TEST(Butterfly, KeepsEveryVertexExactly) {
+  HalfedgeMesh open = make_cylinder(1.0, 1.0, 12, 4);
+  for (const HalfedgeMesh& coarse : {make_bunny(), open}) {
+    const HalfedgeMesh fine = subdivide_butterfly(coarse, levels(2), quiet);
+    EXPECT_MESH_VALID(fine);
+    EXPECT_EQ(fine.n_faces(), 16 * coarse.n_faces());
+    for (VertexId v : coarse.vertices()) EXPECT_EQ(fine.position(v), coarse.position(v));
+  }
+}
+
+TEST(Butterfly, ReproducesCubicsOnARegularGrid) {
+  // Away from the boundary a triangulated grid is the regular lattice (affinely), where the
+  // 8-point butterfly reproduces cubic polynomials: every edge point lies on the cubic.
+  const int n = 10;
+  HalfedgeMesh grid = make_grid(n, n, 1.0, 1.0, false);
+  auto cubic = [](double x, double y) {
+    return 0.3 * x * x * x - 0.7 * x * x * y + 0.2 * y * y * y + 0.5 * x * y - 0.1 * x + 0.4;
+  };
+  for (VertexId v : grid.vertices()) {
+    Vec3& p = grid.position(v);
+    p.z() = cubic(p.x(), p.y());
+  }
+  const HalfedgeMesh fine = subdivide_butterfly(grid, levels(1), quiet);
+  size_t checked = 0;
+  for (EdgeId e : grid.edges()) {
+    const Vec3 a = grid.position(grid.vertex(e, 0)), b = grid.position(grid.vertex(e, 1));
+    // The stencil reaches two cells from the edge: keep to edges well inside.
+    const double lo = 2.0 / n - 1e-9, hi = 1 - 2.0 / n + 1e-9;
+    if (std::min({a.x(), a.y(), b.x(), b.y()}) < lo || std::max({a.x(), a.y(), b.x(), b.y()}) > hi)
+      continue;
+    const Vec3& q = fine.position(VertexId(uint32_t(grid.n_vertices() + e.idx())));
+    EXPECT_NEAR(q.z(), cubic(q.x(), q.y()), 1e-13);
+    EXPECT_LT((q.head<2>() - (a + b).head<2>() / 2).norm(), 1e-15);
+    ++checked;
+  }
+  EXPECT_GT(checked, 100u);
+}
+
+TEST(Butterfly, ReproducesPlanesAroundExtraordinaryVertices) {
+  // Planar discs with interior vertices of valence 3 to 8 and a boundary: every stencil
+  // (regular, extraordinary, boundary, mirrored wings) keeps the refined points in the plane.
+  HalfedgeMesh discs = valence_discs(3, 8);
+  auto plane = [](const Vec3& p) { return 0.3 * p.x() - 0.2 * p.y() + 1; };
+  for (VertexId v : discs.vertices()) discs.position(v).z() = plane(discs.position(v));
+  for (const HalfedgeMesh& fine :
+       {subdivide_butterfly(discs, levels(3), quiet),
+        subdivide_butterfly(discs, levels(2, 0, SubdivisionBoundary::Fixed), quiet)})
+    for (VertexId v : fine.vertices())
+      EXPECT_NEAR(fine.position(v).z(), plane(fine.position(v)), 1e-12);
+}
+
+TEST(Butterfly, ExtraordinaryStencilsAreZorinsWeights) {
+  // One ring vertex raised by 1: the edge point from the centre towards ring vertex 0 rises by
+  // that vertex's weight s_m (Zorin et al. 1996): k = 3: 5/12, -1/12, -1/12; k = 4: 3/8, 0,
+  // -1/8, 0; k >= 5: (1/4 + cos(2 pi m / k) + cos(4 pi m / k) / 2) / k.
+  for (uint32_t k : {3u, 4u, 5u, 7u}) {
+    for (uint32_t raised = 0; raised < k; ++raised) {
+      HalfedgeMesh disc = valence_discs(k, k);
+      disc.position(VertexId(1 + raised)).z() = 1;
+      const HalfedgeMesh fine = subdivide_butterfly(disc, levels(1), quiet);
+      const EdgeId e = disc.find_edge(VertexId(0), VertexId(1));
+      const double got = fine.position(VertexId(uint32_t(disc.n_vertices() + e.idx()))).z();
+      const double t = 2 * M_PI * raised / k;
+      const double want = k == 3   ? (raised == 0 ? 5.0 / 12 : -1.0 / 12)
+                          : k == 4 ? (raised == 0   ? 3.0 / 8
+                                      : raised == 2 ? -1.0 / 8
+                                                    : 0.0)
+                                   : (0.25 + std::cos(t) + 0.5 * std::cos(2 * t)) / k;
+      EXPECT_NEAR(got, want, 1e-15) << "k " << k << " vertex " << raised;
+    }
+  }
 }

@@ -21,7 +21,7 @@ function axis(label: string): uPlot.Axis {
     ticks: { stroke: GRID, width: 1 },
     font: '11px system-ui, sans-serif',
     labelFont: '11px system-ui, sans-serif',
-    size: 44,
+    size: 52,
     labelSize: 16,
     values: (_u, splits) => splits.map((v) => formatNumber(v)),
   };
