@@ -1,5 +1,6 @@
 // Registration of subdivide.* (OPERATIONS.md): the schemes of core/subdivision/ and the limit
 // surface of Loop and Catmull-Clark.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -8,9 +9,11 @@
 #include "core/ops/registry.h"
 #include "core/subdivision/butterfly.h"
 #include "core/subdivision/catmull_clark.h"
+#include "core/subdivision/doo_sabin.h"
 #include "core/subdivision/limit.h"
 #include "core/subdivision/loop.h"
 #include "core/subdivision/midpoint.h"
+#include "core/subdivision/sqrt3.h"
 
 namespace polylab {
 
@@ -66,16 +69,16 @@ double corners_per_face(const HalfedgeMesh& mesh) {
 }  // namespace
 
 /// A face-splitting scheme as an operation: `first` is the face growth of the first level (an
-/// n-gon into n quads), then four per level.
+/// n-gon into n quads), `then` of every further level.
 void add_scheme(Registry& r, std::string name, std::string description, std::string reference,
                 HalfedgeMesh (*subdivide)(const HalfedgeMesh&, const SubdivisionParams&, Progress&),
-                double (*first)(const HalfedgeMesh&)) {
+                double (*first)(const HalfedgeMesh&), double then = 4) {
   const std::string op = name;
   r.add({std::move(name), std::move(description), std::move(reference), Effect::Rebuilds,
          InputKind::Mesh, scheme_params(),
-         [op, subdivide, first](Model& m, const ParamValues& p, OpContext& ctx) {
+         [op, subdivide, first, then](Model& m, const ParamValues& p, OpContext& ctx) {
            const SubdivisionParams s = params_of(p);
-           check_growth(m.mesh, op.c_str(), s.levels, first(m.mesh), 4);
+           check_growth(m.mesh, op.c_str(), s.levels, first(m.mesh), then);
            adopt(m, ctx, subdivide(m.mesh, s, ctx.progress), s.levels);
          }});
 }
@@ -101,6 +104,21 @@ void register_subdivision_operations(Registry& r) {
              "Zorin, Schröder and Sweldens 1996, \"Interpolating subdivision for meshes with "
              "arbitrary topology\"",
              subdivide_butterfly, four);
+  add_scheme(
+      r, "subdivide.sqrt3",
+      "Kobbelt's sqrt(3) subdivision of triangles: triples the faces per level (boundaries and "
+      "creases refine every second level)",
+      "Kobbelt 2000, \"sqrt(3)-subdivision\" (SIGGRAPH)", subdivide_sqrt3,
+      [](const HalfedgeMesh&) { return 3.0; }, 3);
+  add_scheme(r, "subdivide.doo_sabin",
+             "Doo-Sabin subdivision of any polygons: a face per face, edge and vertex (the dual of "
+             "biquadratic B-splines; no creases)",
+             "Doo and Sabin 1978, \"Behaviour of recursive division surfaces near extraordinary "
+             "points\"",
+             subdivide_doo_sabin, [](const HalfedgeMesh& m) {
+               return double(m.n_faces() + m.n_edges() + m.n_vertices()) /
+                      double(std::max<size_t>(1, m.n_faces()));
+             });
   add_scheme(r, "subdivide.midpoint",
              "Midpoint subdivision: the same shape, finer (triangles 1-to-4, other polygons to "
              "quads)",

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/mesh/build.h"
 #include "core/mesh/measures.h"
 
 namespace polylab {
@@ -94,6 +95,21 @@ HalfedgeMesh subdivide_levels(const HalfedgeMesh& mesh, const SubdivisionParams&
     current = level(current, sharp, params, progress);
   }
   return current;
+}
+
+HalfedgeMesh build_from_polygons(const PolygonSoup& soup, const HalfedgeMesh& coarse,
+                                 const std::vector<std::pair<uint32_t, uint32_t>>& sharp_pairs,
+                                 std::vector<uint8_t>& sharp) {
+  BuildParams build;
+  build.policy = NonManifoldPolicy::Reject;
+  HalfedgeMesh fine = build_mesh(soup, build).mesh;
+  if (coarse.has_vertex_property("v:normal")) compute_vertex_normals(fine);
+  sharp.assign(fine.edges_size(), 0);
+  for (const auto& [a, b] : sharp_pairs) {
+    const EdgeId e = fine.find_edge(VertexId(a), VertexId(b));
+    if (e.is_valid()) sharp[e.idx()] = 1;
+  }
+  return fine;
 }
 
 Refinement::Refinement(const HalfedgeMesh& coarse, Split split)

@@ -9,10 +9,12 @@
 
 #include <cstdint>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
 #include "core/mesh/halfedge_mesh.h"
+#include "core/mesh/polygon_soup.h"
 
 namespace polylab {
 
@@ -93,6 +95,13 @@ using SubdivisionLevel = std::function<HalfedgeMesh(
 /// given its share of the bar by the growth of the face count per level.
 HalfedgeMesh subdivide_levels(const HalfedgeMesh& mesh, const SubdivisionParams& params,
                               double growth, Progress& progress, const SubdivisionLevel& level);
+
+/// The refined mesh of a scheme that builds its faces as polygons (sqrt(3), Doo-Sabin): fresh
+/// normals if the coarse mesh had normals, and in `sharp` the refined edges between the vertex
+/// pairs of `sharp_pairs`.
+HalfedgeMesh build_from_polygons(const PolygonSoup& soup, const HalfedgeMesh& coarse,
+                                 const std::vector<std::pair<uint32_t, uint32_t>>& sharp_pairs,
+                                 std::vector<uint8_t>& sharp);
 
 /// Checks that the mesh can be subdivided by a scheme for `face_size`-gons (0: any polygons):
 /// InputError otherwise, naming the face that is not and what to run first.

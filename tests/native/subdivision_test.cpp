@@ -13,9 +13,11 @@
 #include "core/samples/samples.h"
 #include "core/subdivision/butterfly.h"
 #include "core/subdivision/catmull_clark.h"
+#include "core/subdivision/doo_sabin.h"
 #include "core/subdivision/limit.h"
 #include "core/subdivision/loop.h"
 #include "core/subdivision/midpoint.h"
+#include "core/subdivision/sqrt3.h"
 #include "test_util.h"
 
 using namespace polylab;
@@ -435,4 +437,95 @@ TEST(Butterfly, ExtraordinaryStencilsAreZorinsWeights) {
       EXPECT_NEAR(got, want, 1e-15) << "k " << k << " vertex " << raised;
     }
   }
+}
+
+TEST(Sqrt3, TriplesTheFacesAndKeepsTheTopology) {
+  const HalfedgeMesh torus = make_torus(1.0, 0.4, 24, 12);
+  for (int n = 1; n <= 3; ++n) {
+    const HalfedgeMesh fine = subdivide_sqrt3(torus, levels(n), quiet);
+    EXPECT_EQ(fine.n_faces(), torus.n_faces() * size_t(std::pow(3, n)));
+    EXPECT_MESH_VALID(fine);
+    EXPECT_EQ(genus(fine), 1);
+  }
+  // One level: old vertices keep their valence, every centroid has valence 6 (three corners
+  // and three neighbouring centroids, after the flips).
+  const HalfedgeMesh one = subdivide_sqrt3(torus, levels(1), quiet);
+  for (VertexId v : one.vertices())
+    EXPECT_EQ(one.valence(v), v.idx() < torus.n_vertices() ? torus.valence(v) : 6u) << v.idx();
+}
+
+TEST(Sqrt3, RelaxesRegularVerticesByKobbeltsWeights) {
+  // Valence 6: alpha = (4 - 2 cos 60) / 9 = 1/3, so v' = 2/3 v + 1/18 of the ring's sum.
+  const HalfedgeMesh lattice = torus_lattice(9, 7, true);
+  const HalfedgeMesh fine = subdivide_sqrt3(lattice, levels(1), quiet);
+  for (VertexId v : lattice.vertices()) {
+    Vec3 ring = Vec3::Zero();
+    for (VertexId w : lattice.vertices(v)) ring += lattice.position(w);
+    EXPECT_LT((fine.position(v) - (2.0 / 3 * lattice.position(v) + ring / 18)).norm(), 1e-14);
+  }
+}
+
+TEST(Sqrt3, RefinesBoundariesEverySecondLevelAsTernaryBSplines) {
+  // A tube: after one level its boundary is unchanged; after two, each boundary edge is in
+  // three and the old boundary vertices moved by the ternary mask (4 19 4) / 27.
+  HalfedgeMesh tube = make_cylinder(1.0, 1.0, 12, 3);
+  for (VertexId v : tube.vertices()) tube.position(v).x() *= 1 + 0.3 * tube.position(v).z();
+  const HalfedgeMesh one = subdivide_sqrt3(tube, levels(1), quiet);
+  EXPECT_MESH_VALID(one);
+  size_t boundary_before = 0, boundary_one = 0, boundary_two = 0;
+  for (EdgeId e : tube.edges()) boundary_before += tube.is_boundary(e);
+  for (EdgeId e : one.edges()) boundary_one += one.is_boundary(e);
+  EXPECT_EQ(boundary_one, boundary_before);
+  for (VertexId v : tube.vertices())
+    if (tube.is_boundary(v)) {
+      EXPECT_EQ(one.position(v), tube.position(v));
+    }
+  const HalfedgeMesh two = subdivide_sqrt3(tube, levels(2), quiet);
+  EXPECT_MESH_VALID(two);
+  EXPECT_EQ(boundary_loops(two).size(), 2u);
+  for (EdgeId e : two.edges()) boundary_two += two.is_boundary(e);
+  EXPECT_EQ(boundary_two, 3 * boundary_before);
+  for (VertexId v : tube.vertices()) {
+    if (!tube.is_boundary(v)) continue;
+    Vec3 ends = Vec3::Zero();
+    for (VertexId w : tube.vertices(v))
+      if (tube.is_boundary(tube.find_edge(v, w))) ends += tube.position(w);
+    EXPECT_LT((two.position(v) - (19 * tube.position(v) + 4 * ends) / 27).norm(), 1e-14);
+  }
+}
+
+TEST(DooSabin, MakesAFacePerFaceEdgeAndVertex) {
+  const HalfedgeMesh bunny = make_bunny();
+  const HalfedgeMesh one = subdivide_doo_sabin(bunny, levels(1), quiet);
+  EXPECT_MESH_VALID(one);
+  EXPECT_EQ(one.n_faces(), bunny.n_faces() + bunny.n_edges() + bunny.n_vertices());
+  EXPECT_EQ(one.n_vertices(), 3 * bunny.n_faces());  // one per corner
+  EXPECT_EQ(genus(subdivide_doo_sabin(make_torus(1.0, 0.4, 16, 8), levels(2), quiet)), 1);
+  HalfedgeMesh tube = make_cylinder(1.0, 1.0, 12, 3, true);
+  for (const auto boundary : {SubdivisionBoundary::Smooth, SubdivisionBoundary::Fixed}) {
+    const HalfedgeMesh open = subdivide_doo_sabin(tube, levels(2, 0, boundary), quiet);
+    EXPECT_MESH_VALID(open);
+    EXPECT_EQ(boundary_loops(open).size(), 2u);
+  }
+}
+
+TEST(DooSabin, OnQuadsItIsTheBiquadraticBSpline) {
+  // In a quad the corner point is (9 v + 3 (its two neighbours) + the opposite corner) / 16,
+  // the tensor product of Chaikin's 3/4 and 1/4.
+  const HalfedgeMesh lattice = torus_lattice(8, 6, false);
+  const HalfedgeMesh fine = subdivide_doo_sabin(lattice, levels(1), quiet);
+  uint32_t next = 0;
+  for (FaceId f : lattice.faces()) {
+    std::vector<Vec3> p;
+    for (VertexId v : lattice.vertices(f)) p.push_back(lattice.position(v));
+    // The corner points follow the face's halfedges: the first is at the head of halfedge(f).
+    for (int i = 0; i < 4; ++i) {
+      const Vec3 want = (9 * p[size_t(i)] + 3 * (p[size_t((i + 1) % 4)] + p[size_t((i + 3) % 4)]) +
+                         p[size_t((i + 2) % 4)]) /
+                        16;
+      EXPECT_LT((fine.position(VertexId(next++)) - want).norm(), 1e-14);
+    }
+  }
+  EXPECT_NE(error_of([&] { subdivide_doo_sabin(lattice, levels(1, 30), quiet); }).find("crease"),
+            std::string::npos);
 }
