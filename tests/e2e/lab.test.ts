@@ -3,6 +3,7 @@
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { openBrowser, type Browser } from './browser';
+import { coverage, decodePng } from './png';
 
 let browser: Browser;
 
@@ -490,6 +491,48 @@ describe('registration', () => {
     expect(await again.locator('[data-testid="scene-visible"]').first().isChecked()).toBe(false);
     expect(Number(await again.locator('[data-testid="figures"] [data-figure="rms_ratio"]').textContent())).toBe(rms);
     await again.close();
+    await page.close();
+  });
+});
+
+describe('subdivision', () => {
+  it('subdivides, colours the curvature of the result, and browses the levels and the limit', async () => {
+    const page = await openPage(inject('baseUrl'));
+    await runFromPanel(page, 'subdivide.loop', { levels: '2' });
+    expect(await stat(page, 'faces')).toBe('58,784'); // 3,674 x 16
+    expect(await stat(page, 'genus')).toBe('0');
+    const note = page.locator('[data-testid="subdivision-level-note"]');
+    expect(await note.textContent()).toBe('level 2: 58,784 faces');
+    const shown = async () => coverage(decodePng(await page.locator('[data-testid="viewport"]').screenshot()));
+    const level = page.locator('[data-testid="subdivision-level"]');
+    await level.fill('0');
+    await expect.poll(() => note.textContent()).toBe('level 0: 3,674 faces');
+    await level.fill('1');
+    await expect.poll(() => note.textContent()).toBe('level 1: 14,696 faces');
+    expect((await shown()).foreground).toBeGreaterThan(0.08);
+    await page.check('[data-testid="subdivision-limit"]');
+    await expect.poll(() => note.textContent()).toBe('level 1, on the limit surface: 14,696 faces');
+    // The previews are not steps: the model and its history are the subdivision's.
+    expect(await stat(page, 'faces')).toBe('58,784');
+    expect(await page.locator('[data-testid="history"] li').count()).toBe(2);
+    await page.uncheck('[data-testid="subdivision-limit"]');
+    await level.fill('2');
+    await expect.poll(() => note.textContent()).toBe('level 2 (the result)');
+    await runFromPanel(page, 'curvature.mean');
+    expect(await page.locator('[data-testid="field-select"]').inputValue()).toBe('mean_curvature');
+    expect(await page.locator('[data-testid="result-levels"]').isVisible()).toBe(false);
+    expect(browser.errors).toEqual([]);
+    await page.close();
+  });
+
+  it('refuses quads for Loop with a message and keeps the model', async () => {
+    const page = await openPage(inject('baseUrl'));
+    await runFromPanel(page, 'subdivide.catmull_clark');
+    const before = await stat(page, 'faces');
+    await page.selectOption('[data-testid="op-select"]', 'subdivide.loop');
+    await page.click('[data-testid="op-run"]');
+    await expect.poll(() => page.locator('[data-testid="error"]').textContent()).toMatch(/run mesh\.triangulate first/);
+    expect(await stat(page, 'faces')).toBe(before);
     await page.close();
   });
 });

@@ -14,7 +14,7 @@ import {
   type SampleInfo,
 } from '../engine/types';
 import { builtinViews } from '../view/builtin_views';
-import type { Display, PointPair } from '../view/display';
+import type { DirectionOverlay, Display, PointPair } from '../view/display';
 import type { ModelView } from '../view/model_view';
 import { ViewHost } from '../view/view_host';
 import { element } from './dom';
@@ -24,6 +24,7 @@ import { Help } from './help';
 import { HistoryPanel } from './history_panel';
 import { bindKeys, shortcuts } from './keys';
 import { Layout } from './layout';
+import { LevelsPanel } from './levels_panel';
 import { Links } from './links';
 import { Notices } from './notices';
 import { OperationPanel } from './op_panel';
@@ -42,6 +43,7 @@ import type { WorkspaceStore } from './workspace/store';
 import type { Workspace } from './workspace/workspace';
 
 const NO_PAIRS: PointPair[] = [];
+const NO_OVERLAYS: DirectionOverlay[] = [];
 
 /** The state's model, steps and scene as text: two states with the same text are the same work. */
 function workText(state: LabState): string {
@@ -70,6 +72,7 @@ export class App {
   private stats = new StatsPanel();
   private historyPanel: HistoryPanel;
   private result: ResultPanel;
+  private levels: LevelsPanel;
   private scene: ScenePanel;
   private picking: Picking;
   private viewControls: ViewControls;
@@ -104,6 +107,8 @@ export class App {
       go: (index) => void this.moveTo(index),
     });
     this.result = new ResultPanel(() => void this.moveTo(this.session.history.position - 1));
+    this.levels = new LevelsPanel(engine, this.tasks);
+    this.levels.changed.subscribe(() => this.refresh());
     this.scene = new ScenePanel(engine, this.session, this.tasks, {
       fileBytes: (source) => this.opening.fileBytes(source),
       fileSource: (file) => this.opening.fileSource(file),
@@ -221,6 +226,7 @@ export class App {
     if (!outcome.ok) return outcome;
     const engineDone = performance.now();
     this.result.hide();
+    this.levels.clear();
     this.view.set({ camera: [] });
     await this.showCurrent();
     element<HTMLSelectElement>('sample-select').value = source.kind === 'sample' ? source.name : '';
@@ -255,6 +261,13 @@ export class App {
     }
     await this.showCurrent(field);
     this.showResult(operation, info, operation.startsWith('register.'));
+    const step = this.session.history.current?.state.steps.at(-1);
+    this.levels.offer(
+      operation,
+      step?.params ?? {},
+      this.session.history.previous()?.snapshot,
+      this.session.current?.stats.faces ?? 0,
+    );
     this.runs++;
     return outcome;
   }
@@ -266,6 +279,7 @@ export class App {
     const outcome = await this.session.moveTo(index);
     if (outcome.ok) {
       this.result.hide();
+      this.levels.clear();
       await this.showCurrent();
     }
     return outcome;
@@ -351,9 +365,11 @@ export class App {
       model: current
         ? { arrays: current.arrays, stats: current.stats, name: current.name, opening: this.session.opening }
         : null,
+      // A preview's geometry is not the model's: its fields and overlays do not fit it.
+      preview: this.levels.preview?.arrays ?? null,
       settings: this.viewControls.settings,
-      field: this.fields.displayed,
-      overlays: this.fields.overlays,
+      field: this.levels.preview ? null : this.fields.displayed,
+      overlays: this.levels.preview ? NO_OVERLAYS : this.fields.overlays,
       scene: this.scene.display,
       pairs: this.picking.active ? this.picking.pairs : NO_PAIRS,
       pairSize: 0.006 * (current?.stats.bbox.diagonal ?? 1),

@@ -56,6 +56,8 @@ export interface PointPair {
 
 export interface Display {
   model: DisplayedModel | null;
+  /** Geometry shown in place of the model's for a while (a subdivision level), or null. */
+  preview: MeshArrays | null;
   settings: ViewSettings;
   field: DisplayedField | null;
   overlays: DirectionOverlay[];
@@ -71,6 +73,7 @@ export interface Display {
 
 export const EMPTY_DISPLAY: Display = {
   model: null,
+  preview: null,
   settings: { shading: 'smooth', wireframe: false, pointSize: 2, checker: false },
   field: null,
   overlays: [],

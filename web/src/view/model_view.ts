@@ -11,6 +11,7 @@ export class ModelView implements ViewInstance {
   private legend: FieldLegend;
   private shown: Partial<Display> = {};
   private opening = -1;
+  private shownArrays: Display['preview'] | undefined = undefined;
 
   constructor(container: HTMLElement) {
     this.viewer = new Viewer(container);
@@ -20,9 +21,11 @@ export class ModelView implements ViewInstance {
   update(display: Display): void {
     const v = this.viewer;
     const model = display.model;
-    if (model?.arrays !== this.shown.model?.arrays) {
-      if (model) v.setModel(model.arrays, model.opening === this.opening);
+    const arrays = display.preview ?? model?.arrays;
+    if (arrays !== this.shownArrays) {
+      if (model && arrays) v.setModel(arrays, model.opening === this.opening);
       else v.clearModel();
+      this.shownArrays = arrays;
       this.opening = model?.opening ?? -1;
       // A new geometry has none of the old colours or overlays.
       this.shown.field = undefined;
