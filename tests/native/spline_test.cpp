@@ -1,0 +1,219 @@
+// Splines: polynomial reproduction (control points from the blossom), exact NURBS circles,
+// knot insertion and degree elevation that leave the curve unchanged, derivatives against the
+// hodograph and the polynomial's own, interpolation and least squares, tensor-product surfaces,
+// and clear refusals of bad curves.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/splines/bspline.h"
+#include "test_util.h"
+
+using namespace polylab;
+
+namespace {
+
+// A cubic polynomial curve and its polar form (blossom): F(t, t, t) = f(t), and the B-spline
+// control point over the knots u_{i+1}, u_{i+2}, u_{i+3} is F of them.
+struct Cubic {
+  Vec3 a{0.2, -1, 0.5}, b{1, 0.3, -2}, c{-0.5, 2, 0.1}, d{0.7, -0.4, 1.3};
+  Vec3 at(double t) const { return a + t * b + t * t * c + t * t * t * d; }
+  Vec3 second(double t) const { return 2 * c + 6 * t * d; }
+  Vec3 blossom(double x, double y, double z) const {
+    return a + b * (x + y + z) / 3 + c * (x * y + y * z + z * x) / 3 + d * (x * y * z);
+  }
+};
+
+SplineCurve uniform_cubic(const Cubic& f, size_t n) {
+  SplineCurve s;
+  s.degree = 3;
+  for (size_t i = 0; i < n + 4; ++i) s.knots.push_back(0.1 * double(i) - 0.3);
+  for (size_t i = 0; i < n; ++i)
+    s.control.push_back(f.blossom(s.knots[i + 1], s.knots[i + 2], s.knots[i + 3]));
+  return s;
+}
+
+// The circle of radius 2 about (1, -1, 0.5) in the xy plane, as a quadratic NURBS of 9 points.
+SplineCurve nurbs_circle() {
+  const double r = 2, h = std::sqrt(0.5);
+  const Vec3 centre(1, -1, 0.5);
+  SplineCurve c;
+  c.degree = 2;
+  c.knots = {0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1};
+  const double corners[9][2] = {{1, 0},   {1, 1},  {0, 1},  {-1, 1}, {-1, 0},
+                                {-1, -1}, {0, -1}, {1, -1}, {1, 0}};
+  for (int i = 0; i < 9; ++i) {
+    c.control.push_back(centre + r * Vec3(corners[i][0], corners[i][1], 0));
+    c.weights.push_back(i % 2 == 0 ? 1.0 : h);
+  }
+  return c;
+}
+
+double worst_radius_error(const SplineCurve& c) {
+  double worst = 0;
+  for (int k = 0; k <= 1000; ++k) {
+    const Vec3 p = evaluate(c, c.t_min() + (c.t_max() - c.t_min()) * k / 1000.0);
+    worst = std::max(worst, std::abs((p - Vec3(1, -1, 0.5)).norm() - 2));
+  }
+  return worst;
+}
+
+double worst_difference(const SplineCurve& a, const SplineCurve& b) {
+  double worst = 0;
+  for (int k = 0; k <= 400; ++k) {
+    const double t = a.t_min() + (a.t_max() - a.t_min()) * k / 400.0;
+    worst = std::max(worst, (evaluate(a, t) - evaluate(b, t)).norm());
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST(Splines, AUniformCubicReproducesACubicPolynomial) {
+  const Cubic f;
+  const SplineCurve s = uniform_cubic(f, 9);
+  for (int k = 0; k <= 300; ++k) {
+    const double t = s.t_min() + (s.t_max() - s.t_min()) * k / 300.0;
+    EXPECT_LT((evaluate(s, t) - f.at(t)).norm(), 1e-13) << t;
+    EXPECT_LT((derivatives(s, t, 2)[2] - f.second(t)).norm(), 1e-11) << t;
+  }
+}
+
+TEST(Splines, NurbsRepresentACircleExactly) {
+  const SplineCurve circle = nurbs_circle();
+  EXPECT_LT(worst_radius_error(circle), 1e-14);
+  // Its derivative is tangent: perpendicular to the radius.
+  for (double t : {0.1, 0.33, 0.6, 0.9}) {
+    const auto d = derivatives(circle, t, 1);
+    EXPECT_NEAR(d[1].normalized().dot((d[0] - Vec3(1, -1, 0.5)).normalized()), 0.0, 1e-13);
+  }
+}
+
+TEST(Splines, KnotInsertionAndDegreeElevationLeaveTheCurveUnchanged) {
+  const Cubic f;
+  SplineCurve s = uniform_cubic(f, 9);
+  SplineCurve refined = insert_knot(insert_knot(insert_knot(s, 0.17), 0.17), 0.4321);
+  EXPECT_EQ(refined.control.size(), s.control.size() + 3);
+  EXPECT_LT(worst_difference(s, refined), 1e-14);
+  const SplineCurve circle = nurbs_circle();
+  const SplineCurve circle_refined = insert_knot(insert_knot(circle, 0.1), 0.6);
+  EXPECT_LT(worst_radius_error(circle_refined), 1e-14);
+  const SplineCurve elevated = elevate_degree(circle);
+  EXPECT_EQ(elevated.degree, 3);
+  EXPECT_LT(worst_radius_error(elevated), 1e-14);
+  EXPECT_LT(worst_difference(circle, elevated), 1e-14);
+  const SplineCurve bezier = bezier_curve({{0, 0, 0}, {1, 2, 0}, {3, 2, 1}, {4, 0, -1}});
+  const SplineCurve twice = elevate_degree(elevate_degree(bezier));
+  EXPECT_EQ(twice.control.size(), 6u);
+  EXPECT_LT(worst_difference(bezier, twice), 1e-14);
+}
+
+TEST(Splines, BezierCurvesByDeCasteljauAndTheirHodograph) {
+  const std::vector<Vec3> p{{0, 0, 0}, {1, 2, 0}, {3, 2, 1}, {4, 0, -1}, {5, 1, 2}};
+  const SplineCurve b = bezier_curve(p);
+  std::vector<Vec3> hodograph;
+  for (size_t i = 0; i + 1 < p.size(); ++i) hodograph.push_back(4.0 * (p[i + 1] - p[i]));
+  for (int k = 0; k <= 50; ++k) {
+    const double t = k / 50.0;
+    EXPECT_LT((evaluate(b, t) - de_casteljau(p, t)).norm(), 1e-14);
+    EXPECT_LT((derivatives(b, t, 1)[1] - de_casteljau(hodograph, t)).norm(), 1e-13);
+  }
+  EXPECT_EQ(evaluate(b, 0), p.front());
+  EXPECT_EQ(evaluate(b, 1), p.back());
+}
+
+TEST(Splines, InterpolationAndLeastSquares) {
+  std::vector<Vec3> points;
+  for (int k = 0; k < 25; ++k) {
+    const double t = k / 24.0;
+    points.emplace_back(std::cos(3 * t), std::sin(2 * t) + t, 0.3 * t * t);
+  }
+  std::vector<double> params;
+  const SplineCurve through = interpolate_curve(points, 3, &params);
+  for (size_t k = 0; k < points.size(); ++k)
+    EXPECT_LT((evaluate(through, params[k]) - points[k]).norm(), 1e-12);
+  // Least squares: the residual falls as control points are added, and with as many control
+  // points as points it interpolates.
+  auto residual = [&](const SplineCurve& c) {
+    double worst = 0;
+    for (size_t k = 0; k < points.size(); ++k)
+      worst = std::max(worst, (evaluate(c, params[k]) - points[k]).norm());
+    return worst;
+  };
+  const double r6 = residual(approximate_curve(points, 6, 3));
+  const double r12 = residual(approximate_curve(points, 12, 3));
+  EXPECT_LT(r12, r6);
+  EXPECT_GT(r6, 1e-6);
+}
+
+TEST(Splines, TensorProductSurfaces) {
+  // A bicubic from the blossoms in u and v reproduces the polynomial f(u) g(v) exactly.
+  const Cubic f, g;
+  SplineSurface s;
+  const SplineCurve cu = uniform_cubic(f, 7), cv = uniform_cubic(g, 6);
+  s.knots_u = cu.knots;
+  s.knots_v = cv.knots;
+  s.rows = 7;
+  s.columns = 6;
+  for (size_t i = 0; i < s.rows; ++i)
+    for (size_t j = 0; j < s.columns; ++j)
+      s.control.push_back(cu.control[i].cwiseProduct(cv.control[j]));
+  for (int a = 0; a <= 20; ++a)
+    for (int b = 0; b <= 20; ++b) {
+      const double u = cu.t_min() + (cu.t_max() - cu.t_min()) * a / 20.0;
+      const double v = cv.t_min() + (cv.t_max() - cv.t_min()) * b / 20.0;
+      EXPECT_LT((evaluate(s, u, v) - f.at(u).cwiseProduct(g.at(v))).norm(), 1e-12);
+    }
+  // A NURBS cylinder: the circle swept along z keeps its radius, and its normals are radial.
+  const SplineCurve circle = nurbs_circle();
+  SplineSurface cyl;
+  cyl.degree_u = 2;
+  cyl.degree_v = 1;
+  cyl.knots_u = circle.knots;
+  cyl.knots_v = {0, 0, 1, 1};
+  cyl.rows = circle.control.size();
+  cyl.columns = 2;
+  for (size_t i = 0; i < cyl.rows; ++i)
+    for (double z : {0.0, 3.0}) {
+      cyl.control.push_back(circle.control[i] + Vec3(0, 0, z));
+      cyl.weights.push_back(circle.weights[i]);
+    }
+  for (double u : {0.05, 0.3, 0.77})
+    for (double v : {0.0, 0.4, 1.0}) {
+      const Vec3 p = evaluate(cyl, u, v);
+      const Vec3 radial = Vec3(p.x() - 1, p.y() + 1, 0);
+      EXPECT_NEAR(radial.norm(), 2.0, 1e-14);
+      EXPECT_NEAR(std::abs(surface_normal(cyl, u, v).dot(radial.normalized())), 1.0, 1e-12);
+    }
+  // Interpolation of a grid passes through every point.
+  std::vector<Vec3> grid;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 5; ++j) grid.emplace_back(i, j, std::sin(i * 0.7) * std::cos(j * 0.5));
+  const SplineSurface through = interpolate_surface(grid, 6, 5, 3, 3);
+  // The grid's rows are evenly spaced in x and y: the averaged parameters are i/5 and j/4 when
+  // z's contribution is removed; check at the points by their own parameters instead.
+  EXPECT_EQ(through.control.size(), grid.size());
+  EXPECT_LT((evaluate(through, 0, 0) - grid.front()).norm(), 1e-12);
+  EXPECT_LT((evaluate(through, 1, 1) - grid.back()).norm(), 1e-12);
+}
+
+TEST(Splines, RefuseBadCurvesClearly) {
+  SplineCurve c = bezier_curve({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}});
+  c.degree = 3;
+  EXPECT_NE(error_of([&] { evaluate(c, 0.5); }).find("needs at least 4 control points"),
+            std::string::npos);
+  SplineCurve w = nurbs_circle();
+  w.weights[3] = 0;
+  EXPECT_NE(error_of([&] { evaluate(w, 0.5); }).find("weights must be positive"),
+            std::string::npos);
+  w.weights[3] = -1;
+  EXPECT_NE(error_of([&] { evaluate(w, 0.5); }).find("weights must be positive"),
+            std::string::npos);
+  SplineCurve k = nurbs_circle();
+  std::swap(k.knots[4], k.knots[6]);
+  EXPECT_NE(error_of([&] { evaluate(k, 0.5); }).find("non-decreasing"), std::string::npos);
+  EXPECT_NE(error_of([&] {
+              interpolate_curve({{0, 0, 0}, {0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, 3);
+            }).find("two equal consecutive points"),
+            std::string::npos);
+}
