@@ -120,6 +120,7 @@ const Registry& registry() {
     register_reconstruction_operations(r);
     register_registration_operations(r);
     register_subdivision_operations(r);
+    register_spline_operations(r);
     return r;
   }();
   return instance;

@@ -249,6 +249,17 @@ HalfedgeMesh sample_cube() {
   return make_cube(2.0, 20);
 }
 
+// A wavy 7 x 7 grid of quads: a control net for spline.surface (two bicubic Bézier patches
+// each way, or a B-spline of any degree up to 6).
+HalfedgeMesh sample_control_net() {
+  HalfedgeMesh net = make_grid(6, 6, 2.0, 2.0, true);
+  for (Vec3& p : net.positions()) {
+    p -= Vec3(1, 1, 0);
+    p.z() = 0.5 * std::sin(2.2 * p.x()) * std::cos(1.7 * p.y()) + 0.15 * p.x() * p.y();
+  }
+  return net;
+}
+
 HalfedgeMesh noisy(HalfedgeMesh mesh) {
   add_noise(mesh, {0.25 * edge_length_stats(mesh).mean, true, 7});
   return mesh;
@@ -275,6 +286,8 @@ const std::vector<SampleMaker>& sample_makers() {
       {{"sphere", "Unit icosphere, 20k triangles", false}, sample_sphere},
       {{"torus", "Torus R = 1, r = 0.4, 9k triangles", false}, sample_torus},
       {{"cube", "Cube with sharp edges, 4.8k triangles", false}, sample_cube},
+      {{"control-net", "A wavy 7 x 7 grid of quads, a control net for spline.surface", false},
+       sample_control_net},
       {{"noisy-bunny", "Bunny with normal noise", false}, [] { return noisy(make_bunny()); }},
       {{"noisy-sphere", "Sphere with normal noise", false}, [] { return noisy(sample_sphere()); }},
       {{"noisy-torus", "Torus with normal noise", false}, [] { return noisy(sample_torus()); }},

@@ -197,6 +197,12 @@ size_t multiplicity(const std::vector<double>& knots, double t) {
 
 }  // namespace
 
+BasisAt basis_at(const std::vector<double>& knots, int degree, size_t n, double t) {
+  t = std::clamp(t, knots[size_t(degree)], knots[n]);
+  const size_t span = find_span(knots, degree, n, t);
+  return {span - size_t(degree), basis_derivatives(knots, degree, span, t, 0)[0]};
+}
+
 void check_curve(const SplineCurve& c) {
   check_knots(c.knots, c.control.size(), c.degree, "spline curve");
   check_weights(c.weights, c.control.size(), "spline curve");

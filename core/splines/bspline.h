@@ -25,6 +25,14 @@ struct SplineCurve {
   double t_max() const { return knots[control.size()]; }
 };
 
+/// The basis functions of degree p over `knots` (n control points) that are nonzero at t:
+/// N_{first + k}(t) = values[k], k = 0..p.
+struct BasisAt {
+  size_t first = 0;
+  std::vector<double> values;
+};
+BasisAt basis_at(const std::vector<double>& knots, int degree, size_t n, double t);
+
 /// InputError if the degree is below 1 or not below the number of control points, the knots
 /// are too few, too many or decreasing, or a weight is not positive.
 void check_curve(const SplineCurve& curve);

@@ -193,13 +193,25 @@ TEST(RunOperation, ProgressRisesMonotonicallyToOne) {
   EXPECT_EQ(seen.back(), 1.0);
 }
 
+namespace {
+
+// The model an operation is tried on across the registry: a sphere, a cloud, a control net
+// for spline.surface, a disc for spline.fit (which flattens it).
+Model input_for(const Operation& op) {
+  if (op.input == InputKind::PointCloud) return {make_sample("points-sphere"), {}};
+  if (op.name == "spline.surface") return {make_sample("control-net"), {}};
+  if (op.name == "spline.fit") return {make_grid(8, 8, 1.0, 1.0, false), {}};
+  return {make_icosphere(1.0, 3), {}};
+}
+
+}  // namespace
+
 TEST(RunOperation, EveryOperationRunsWithItsDefaults) {
   // Catches an operation whose figures and fields share a name, or whose defaults are invalid.
   const Model sphere{make_icosphere(1.0, 3), {}};
-  const Model cloud{make_sample("points-sphere"), {}};
   const ModelResolver resolver = [&](const std::string&) -> const Model& { return sphere; };
   for (const Operation& op : registry().all()) {
-    Model model = op.input == InputKind::PointCloud ? cloud : sphere;
+    Model model = input_for(op);
     nlohmann::json params = nlohmann::json::object();
     for (const ParamSpec& p : op.params)
       if (p.type == ParamType::Model) params[p.name] = "original";
@@ -289,10 +301,9 @@ TEST(FieldsFollowGeometry, EveryOperationIsWhatItDeclares) {
   // Measures: positions and connectivity untouched, every field kept. Reshapes: the same
   // faces on the same vertices. Checked over the whole registry, so a wrong declaration fails.
   const Model sphere{make_icosphere(1.0, 3), {}};
-  Model cloud{make_sample("points-sphere"), {}};
   for (const Operation& op : registry().all()) {
     if (op.effect == Effect::Rebuilds || op.name == "register.pairs") continue;
-    Model model = op.input == InputKind::PointCloud ? cloud : sphere;
+    Model model = input_for(op);
     model.mesh.add_vertex_property<double>("v:marker", 1.0);
     const PolygonSoup before = to_soup(model.mesh);
     std::vector<std::pair<std::string, std::string>> params;

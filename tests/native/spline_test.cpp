@@ -6,7 +6,13 @@
 
 #include <cmath>
 
+#include <tuple>
+
+#include "core/mesh/topology.h"
+#include "core/ops/registry.h"
+#include "core/samples/samples.h"
 #include "core/splines/bspline.h"
+#include "core/splines/control_net.h"
 #include "test_util.h"
 
 using namespace polylab;
@@ -216,4 +222,98 @@ TEST(Splines, RefuseBadCurvesClearly) {
               interpolate_curve({{0, 0, 0}, {0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, 3);
             }).find("two equal consecutive points"),
             std::string::npos);
+}
+
+namespace {
+
+Progress quiet_progress;
+
+OpResult run(Model& m, const char* op, std::vector<std::pair<std::string, std::string>> params) {
+  const Operation& o = registry().get(op);
+  return run_operation(m, o, o.parse(params), quiet_progress);
+}
+
+}  // namespace
+
+TEST(SplineOperations, TessellateNetsAsBezierBSplineAndClosedSurfaces) {
+  // One bicubic Bézier patch: the tessellation's points are de Casteljau's in both directions.
+  HalfedgeMesh net = make_grid(3, 3, 1.0, 1.0, true);
+  for (Vec3& p : net.positions()) p.z() = std::sin(3 * p.x() + 1) * p.y();
+  const ControlGrid grid = control_grid(net);
+  ASSERT_EQ(grid.rows, 4u);
+  Model bezier{net, {}};
+  run(bezier, "spline.surface", {{"kind", "bezier"}, {"samples", "8"}});
+  for (int a = 0; a <= 8; ++a)
+    for (int b = 0; b <= 8; ++b) {
+      std::vector<Vec3> along_v;
+      for (size_t i = 0; i < 4; ++i) {
+        std::vector<Vec3> row;
+        for (size_t j = 0; j < 4; ++j) row.push_back(net.position(grid.vertices[i * 4 + j]));
+        along_v.push_back(de_casteljau(row, b / 8.0));
+      }
+      const Vec3 want = de_casteljau(along_v, a / 8.0);
+      EXPECT_LT((bezier.mesh.position(VertexId(uint32_t(a * 9 + b))) - want).norm(), 1e-14);
+    }
+  // A flat net gives a flat surface through its corners; closing it makes a tube or a torus.
+  Model flat{make_grid(6, 5, 2.0, 1.0, true), {}};
+  run(flat, "spline.surface", {{"samples", "16"}});
+  double lowest = 1, highest = -1;
+  for (const Vec3& p : flat.mesh.positions())
+    lowest = std::min(lowest, p.z()), highest = std::max(highest, p.z());
+  EXPECT_EQ(lowest, 0.0);
+  EXPECT_EQ(highest, 0.0);
+  EXPECT_EQ(flat.mesh.position(VertexId(0)), Vec3(0, 0, 0));
+  for (const auto& [closed_u, closed_v, loops, g] :
+       {std::tuple{"true", "false", 2u, 0L}, std::tuple{"true", "true", 0u, 1L}}) {
+    Model m{make_sample("control-net"), {}};
+    run(m, "spline.surface", {{"closed_u", closed_u}, {"closed_v", closed_v}});
+    EXPECT_MESH_VALID(m.mesh);
+    EXPECT_EQ(boundary_loops(m.mesh).size(), loops);
+    EXPECT_EQ(genus(m.mesh), g);
+  }
+}
+
+TEST(SplineOperations, RefuseNetsTheyCannotUseAndKeepTheModel) {
+  Model tri{make_bunny(), {}};
+  EXPECT_NE(error_of([&] { run(tri, "spline.surface", {}); }).find("face 0 has 3 sides"),
+            std::string::npos);
+  Model small{make_grid(2, 2, 1.0, 1.0, true), {}};
+  EXPECT_NE(error_of([&] { run(small, "spline.surface", {}); }).find("at least 4 x 4 points"),
+            std::string::npos);
+  Model five{make_grid(4, 3, 1.0, 1.0, true), {}};  // 5 x 4 points
+  EXPECT_NE(error_of([&] {
+              run(five, "spline.surface", {{"kind", "bezier"}});
+            }).find("3k + 1 rows"),
+            std::string::npos);
+  Model nurbs{make_sample("control-net"), {}};
+  EXPECT_NE(error_of([&] {
+              run(nurbs, "spline.surface", {{"kind", "nurbs"}});
+            }).find("field 'weight'"),
+            std::string::npos);
+  auto w = nurbs.mesh.add_vertex_property<double>("v:weight", 1.0);
+  w[VertexId(3)] = -0.5;
+  EXPECT_NE(error_of([&] {
+              run(nurbs, "spline.surface", {{"kind", "nurbs"}});
+            }).find("must be positive"),
+            std::string::npos);
+  EXPECT_EQ(nurbs.mesh.n_faces(), 36u);  // unchanged
+}
+
+TEST(SplineOperations, FitASurfaceToAHeightFieldThroughItsUvs) {
+  HalfedgeMesh terrain = make_grid(40, 40, 1.0, 1.0, false);
+  auto uv = terrain.add_vertex_property<Vec2>("v:texcoord");
+  for (VertexId v : terrain.vertices()) {
+    Vec3& p = terrain.position(v);
+    uv[v] = p.head<2>();
+    p.z() = 0.2 * std::sin(4 * p.x()) * std::cos(3 * p.y());
+  }
+  double previous = 1;
+  for (const char* control : {"5", "10", "20"}) {
+    Model m{terrain, {}};
+    const OpResult r = run(m, "spline.fit", {{"control_u", control}, {"control_v", control}});
+    const double worst = r.figures.at("residual_max_ratio").get<double>();
+    EXPECT_LT(worst, previous) << control;
+    previous = worst;
+  }
+  EXPECT_LT(previous, 1e-4);  // 20 x 20 bicubic: the field is resolved
 }
