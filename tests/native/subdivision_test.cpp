@@ -529,3 +529,22 @@ TEST(DooSabin, OnQuadsItIsTheBiquadraticBSpline) {
   EXPECT_NE(error_of([&] { subdivide_doo_sabin(lattice, levels(1, 30), quiet); }).find("crease"),
             std::string::npos);
 }
+
+TEST(Subdivision, LoopCreaseEdgesNextToCurveEndsTakeHoppesMask) {
+  // On a triangulated 4 x 4 sheet the boundary vertices with three faces are regular crease
+  // vertices; (4, 0) has one face (a corner) and (0, 0) two (a non-regular crease). The edge
+  // points between a regular one and such an end weigh them 5/8 and 3/8 (Hoppe et al. 1994);
+  // between two regular ones it is the midpoint.
+  const HalfedgeMesh grid = make_grid(4, 4, 1.0, 1.0, false);
+  const HalfedgeMesh fine = subdivide_loop(grid, levels(1), quiet);
+  auto at = [&](int i, int j) { return VertexId(uint32_t(j * 5 + i)); };
+  auto edge_point = [&](VertexId a, VertexId b) {
+    return fine.position(VertexId(uint32_t(grid.n_vertices() + grid.find_edge(a, b).idx())));
+  };
+  EXPECT_EQ(grid.faces(at(4, 0)).size(), 1u);
+  EXPECT_EQ(grid.faces(at(0, 0)).size(), 2u);
+  EXPECT_EQ(grid.faces(at(3, 0)).size(), 3u);
+  EXPECT_NEAR(edge_point(at(3, 0), at(4, 0)).x(), 5.0 / 8 * 0.75 + 3.0 / 8 * 1.0, 1e-15);
+  EXPECT_NEAR(edge_point(at(0, 0), at(1, 0)).x(), 5.0 / 8 * 0.25, 1e-15);
+  EXPECT_NEAR(edge_point(at(1, 0), at(2, 0)).x(), 0.375, 1e-15);
+}
