@@ -13,6 +13,16 @@ HalfedgeMesh doo_sabin_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
                              const SubdivisionParams& params, Progress& progress) {
   const bool fixed = params.boundary == SubdivisionBoundary::Fixed;
   PolygonSoup soup;
+  // Every new point is an affine combination of face corners (halfedge h: the corner at its
+  // head in its face); the attributes follow by the same weights, UVs in that face's chart.
+  std::vector<std::vector<std::pair<HalfedgeId, double>>> made_of;
+  auto add = [&](std::vector<std::pair<HalfedgeId, double>> combination) {
+    Vec3 p = Vec3::Zero();
+    for (const auto& [h, w] : combination) p += w * m.position(m.to_vertex(h));
+    soup.positions.push_back(p);
+    made_of.push_back(std::move(combination));
+    return uint32_t(soup.positions.size() - 1);
+  };
   // The point of every face corner, by the halfedge pointing to it: alpha_ii = 1/4 + 5/(4n),
   // alpha_ij = (3 + 2 cos(2 pi (i - j) / n)) / (4n).
   std::vector<uint32_t> corner(m.halfedges_size(), 0);
@@ -21,15 +31,14 @@ HalfedgeMesh doo_sabin_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
     for (HalfedgeId h : m.halfedges(f)) hs.push_back(h);
     const size_t n = hs.size();
     for (size_t i = 0; i < n; ++i) {
-      Vec3 p = Vec3::Zero();
+      std::vector<std::pair<HalfedgeId, double>> combination;
       for (size_t j = 0; j < n; ++j) {
         const double w = i == j ? 0.25 + 5.0 / (4.0 * double(n))
                                 : (3 + 2 * std::cos(2 * M_PI * double(i + n - j) / double(n))) /
                                       (4.0 * double(n));
-        p += w * m.position(m.to_vertex(hs[j]));
+        combination.emplace_back(hs[j], w);
       }
-      corner[hs[i].idx()] = uint32_t(soup.positions.size());
-      soup.positions.push_back(p);
+      corner[hs[i].idx()] = add(std::move(combination));
     }
   }
   // Two points on every boundary edge (Chaikin's 3/4 and 1/4), or its midpoint when fixed:
@@ -37,24 +46,19 @@ HalfedgeMesh doo_sabin_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
   std::vector<uint32_t> near_tail(m.halfedges_size(), 0), near_head(m.halfedges_size(), 0);
   for (HalfedgeId h : m.halfedges()) {
     if (!m.is_boundary(h)) continue;
-    const Vec3 &a = m.position(m.from_vertex(h)), &b = m.position(m.to_vertex(h));
-    near_tail[h.idx()] = uint32_t(soup.positions.size());
+    // The face inside: its corner at h's tail a is opposite(h), at its head b prev(opposite(h)).
+    const HalfedgeId at_a = m.opposite(h), at_b = m.prev(at_a);
     if (fixed) {
-      near_head[h.idx()] = near_tail[h.idx()];
-      soup.positions.push_back((a + b) / 2);
+      near_tail[h.idx()] = near_head[h.idx()] = add({{at_a, 0.5}, {at_b, 0.5}});
     } else {
-      near_head[h.idx()] = near_tail[h.idx()] + 1;
-      soup.positions.push_back(0.75 * a + 0.25 * b);
-      soup.positions.push_back(0.25 * a + 0.75 * b);
+      near_tail[h.idx()] = add({{at_a, 0.75}, {at_b, 0.25}});
+      near_head[h.idx()] = add({{at_a, 0.25}, {at_b, 0.75}});
     }
   }
   std::vector<uint32_t> kept(m.vertices_size(), 0);  // boundary vertices a fixed boundary keeps
   if (fixed)
     for (VertexId v : m.vertices())
-      if (m.is_boundary(v)) {
-        kept[v.idx()] = uint32_t(soup.positions.size());
-        soup.positions.push_back(m.position(v));
-      }
+      if (m.is_boundary(v)) kept[v.idx()] = add({{m.opposite(m.halfedge(v)), 1.0}});
   progress.step(0.3, "corner points");
 
   std::vector<uint32_t> face;
@@ -105,6 +109,23 @@ HalfedgeMesh doo_sabin_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
     emit();
   }
   progress.step(0.6, "faces");
+  auto combine = [&](auto value, const std::vector<std::pair<HalfedgeId, double>>& c) {
+    auto sum = decltype(value(c[0].first))::Zero().eval();
+    for (const auto& [h, w] : c) sum += w * value(h);
+    return sum;
+  };
+  if (const auto htex = m.get_halfedge_property<Vec2>("h:texcoord"))
+    for (uint32_t v : soup.face_vertices)
+      soup.corner_texcoords.push_back(combine([&](HalfedgeId h) { return htex[h]; }, made_of[v]));
+  if (const auto t = m.get_vertex_property<Vec2>("v:texcoord"))
+    for (const auto& c : made_of)
+      soup.texcoords.push_back(combine([&](HalfedgeId h) { return t[m.to_vertex(h)]; }, c));
+  if (const auto col = m.get_vertex_property<Eigen::Vector3f>("v:color"))
+    for (const auto& c : made_of) {
+      const Vec3 rgb =
+          combine([&](HalfedgeId h) { return Vec3(col[m.to_vertex(h)].cast<double>()); }, c);
+      soup.colors.push_back(rgb.cast<float>());
+    }
   return build_from_polygons(soup, m, {}, sharp);
 }
 

@@ -1,6 +1,7 @@
 #include "core/subdivision/sqrt3.h"
 
 #include <cmath>
+#include <type_traits>
 #include <utility>
 
 #include "core/mesh/build.h"
@@ -35,11 +36,19 @@ HalfedgeMesh sqrt3_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
           (19 * p + 4 * (m.position(c.crease_ends[0]) + m.position(c.crease_ends[1]))) / 27;
     }
   }
-  // Centroids of the faces.
+  // Centroids of the faces. What each new vertex stands on (its face, or its edge and which
+  // third) carries the attributes along.
+  struct Origin {
+    FaceId face;
+    EdgeId edge;
+    bool near_a = false;
+  };
+  std::vector<Origin> origin(m.vertices_size());
   std::vector<uint32_t> centre(m.faces_size(), kNone);
   for (FaceId f : m.faces()) {
     centre[f.idx()] = uint32_t(soup.positions.size());
     soup.positions.push_back(face_centroid(m, f));
+    origin.push_back({f, EdgeId(), false});
   }
   // On trisecting levels, two points on every sharp edge: near its first halfedge's tail and
   // near its head. The curve continues beyond an end that is a crease vertex; elsewhere it ends
@@ -63,6 +72,8 @@ HalfedgeMesh sqrt3_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
       thirds[e.idx()] = {uint32_t(soup.positions.size()), uint32_t(soup.positions.size() + 1)};
       soup.positions.push_back(near_a);
       soup.positions.push_back(near_b);
+      origin.push_back({FaceId(), e, true});
+      origin.push_back({FaceId(), e, false});
     }
   progress.step(0.3, "new points");
 
@@ -70,7 +81,32 @@ HalfedgeMesh sqrt3_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
   // in a face split along a trisected sharp edge, the trisection point next to that edge.
   std::vector<uint32_t> third(m.halfedges_size(), kNone);
   std::vector<std::pair<uint32_t, uint32_t>> new_sharp;
-  auto tri = [&](uint32_t a, uint32_t b, uint32_t c) { soup.add_face({a, b, c}); };
+  // UVs per corner, each in the chart of the face it comes from.
+  const auto htex = m.get_halfedge_property<Vec2>("h:texcoord");
+  auto corner_uv = [&](VertexId v, FaceId f) -> Vec2 {
+    for (HalfedgeId h : m.halfedges(f))
+      if (m.to_vertex(h) == v) return htex[h];
+    return Vec2::Zero();
+  };
+  auto uv_of = [&](uint32_t x, FaceId chart) -> Vec2 {
+    if (x < m.vertices_size()) return corner_uv(VertexId(x), chart);
+    const Origin& o = origin[x];
+    if (o.face.is_valid()) {
+      Vec2 sum = Vec2::Zero();
+      double n = 0;
+      for (HalfedgeId h : m.halfedges(o.face)) sum += htex[h], n += 1;
+      return sum / n;
+    }
+    const Vec2 a = corner_uv(m.vertex(o.edge, 1), chart), b = corner_uv(m.vertex(o.edge, 0), chart);
+    return o.near_a ? Vec2((2 * a + b) / 3) : Vec2((a + 2 * b) / 3);
+  };
+  auto tri = [&](uint32_t a, uint32_t b, uint32_t c, FaceId fa, FaceId fb, FaceId fc) {
+    soup.add_face({a, b, c});
+    if (!htex) return;
+    soup.corner_texcoords.push_back(uv_of(a, fa));
+    soup.corner_texcoords.push_back(uv_of(b, fb));
+    soup.corner_texcoords.push_back(uv_of(c, fc));
+  };
   // The points along the halfedge h of its face: its tail, then the trisection points if any.
   auto along = [&](HalfedgeId h, std::vector<uint32_t>& out) {
     out.push_back(m.from_vertex(h).idx());
@@ -92,7 +128,7 @@ HalfedgeMesh sqrt3_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
       std::vector<uint32_t> pts;
       along(cut_h, pts);
       const uint32_t apex = m.to_vertex(m.next(cut_h)).idx();
-      tri(pts[1], pts[2], apex);
+      tri(pts[1], pts[2], apex, f, f, f);
       third[m.next(cut_h).idx()] = pts[2];
       third[m.prev(cut_h).idx()] = pts[1];
       continue;
@@ -107,7 +143,7 @@ HalfedgeMesh sqrt3_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
       std::vector<uint32_t> pts;
       along(h, pts);
       pts.push_back(m.to_vertex(h).idx());
-      for (size_t i = 0; i + 1 < pts.size(); ++i) tri(pts[i], pts[i + 1], c);
+      for (size_t i = 0; i + 1 < pts.size(); ++i) tri(pts[i], pts[i + 1], c, f, f, f);
     }
   }
   // Sharp edges: kept whole, or in three pieces.
@@ -129,10 +165,33 @@ HalfedgeMesh sqrt3_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
     if (sharp[e.idx()]) continue;
     const HalfedgeId h = m.halfedge(e, 0), o = m.opposite(h);
     const uint32_t a = m.from_vertex(h).idx(), b = m.to_vertex(h).idx();
-    tri(a, third[o.idx()], third[h.idx()]);
-    tri(b, third[h.idx()], third[o.idx()]);
+    const FaceId f = m.face(h), g = m.face(o);
+    tri(a, third[o.idx()], third[h.idx()], f, g, f);
+    tri(b, third[h.idx()], third[o.idx()], f, f, g);
   }
   progress.step(0.6, "flipping the old edges");
+
+  // Vertex attributes, linearly: old vertices keep theirs, centroids average their face's,
+  // trisection points interpolate their edge's.
+  auto carry = [&](auto& out, const auto& p) {
+    using T = std::decay_t<decltype(p[VertexId(0)])>;
+    out.assign(soup.positions.size(), T::Zero());
+    for (VertexId v : m.vertices()) out[v.idx()] = p[v];
+    for (size_t x = m.vertices_size(); x < soup.positions.size(); ++x) {
+      const Origin& o = origin[x];
+      if (o.face.is_valid()) {
+        T sum = T::Zero();
+        float n = 0;
+        for (VertexId v : m.vertices(o.face)) sum += p[v], n += 1;
+        out[x] = sum / n;
+      } else {
+        const T a = p[m.vertex(o.edge, 1)], b = p[m.vertex(o.edge, 0)];
+        out[x] = o.near_a ? T((2 * a + b) / 3) : T((a + 2 * b) / 3);
+      }
+    }
+  };
+  if (const auto t = m.get_vertex_property<Vec2>("v:texcoord")) carry(soup.texcoords, t);
+  if (const auto c = m.get_vertex_property<Eigen::Vector3f>("v:color")) carry(soup.colors, c);
 
   return build_from_polygons(soup, m, new_sharp, sharp);
 }

@@ -548,3 +548,47 @@ TEST(Subdivision, LoopCreaseEdgesNextToCurveEndsTakeHoppesMask) {
   EXPECT_NEAR(edge_point(at(0, 0), at(1, 0)).x(), 5.0 / 8 * 0.25, 1e-15);
   EXPECT_NEAR(edge_point(at(1, 0), at(2, 0)).x(), 0.375, 1e-15);
 }
+
+TEST(DooSabin, CarriesTextureCoordinatesAndColours) {
+  // UVs equal to the positions on a flat sheet stay equal to them (every new point is an affine
+  // combination of its face's corners), and colours follow the same weights.
+  HalfedgeMesh grid = make_grid(4, 3, 1.0, 1.0, true);
+  auto uv = grid.add_halfedge_property<Vec2>("h:texcoord");
+  for (HalfedgeId h : grid.halfedges())
+    if (!grid.is_boundary(h)) uv[h] = grid.position(grid.to_vertex(h)).head<2>();
+  auto colour = grid.add_vertex_property<Eigen::Vector3f>("v:color");
+  for (VertexId v : grid.vertices())
+    colour[v] = Eigen::Vector3f(float(grid.position(v).x()), 0.5f, float(grid.position(v).y()));
+  for (const auto boundary : {SubdivisionBoundary::Smooth, SubdivisionBoundary::Fixed}) {
+    const HalfedgeMesh fine = subdivide_doo_sabin(grid, levels(2, 0, boundary), quiet);
+    const auto t = fine.get_halfedge_property<Vec2>("h:texcoord");
+    const auto c = fine.get_vertex_property<Eigen::Vector3f>("v:color");
+    ASSERT_TRUE(t && c);
+    for (HalfedgeId h : fine.halfedges())
+      if (!fine.is_boundary(h)) {
+        EXPECT_LT((t[h] - fine.position(fine.to_vertex(h)).head<2>()).norm(), 1e-14);
+      }
+    for (VertexId v : fine.vertices()) EXPECT_NEAR(c[v].x(), float(fine.position(v).x()), 1e-6);
+  }
+}
+
+TEST(Sqrt3, CarriesTextureCoordinatesAndColours) {
+  // On a flat triangulated grid one level moves no vertex off the plane's linear UVs (interior
+  // rings are symmetric, boundaries wait for the second level): every corner's UV, taken from
+  // the chart of the face it came from, is its vertex's position, and so is v:texcoord.
+  HalfedgeMesh grid = make_grid(5, 4, 1.0, 1.0, false);
+  auto uv = grid.add_halfedge_property<Vec2>("h:texcoord");
+  for (HalfedgeId h : grid.halfedges())
+    if (!grid.is_boundary(h)) uv[h] = grid.position(grid.to_vertex(h)).head<2>();
+  auto vt = grid.add_vertex_property<Vec2>("v:texcoord");
+  for (VertexId v : grid.vertices()) vt[v] = grid.position(v).head<2>();
+  const HalfedgeMesh fine = subdivide_sqrt3(grid, levels(1), quiet);
+  const auto t = fine.get_halfedge_property<Vec2>("h:texcoord");
+  const auto ft = fine.get_vertex_property<Vec2>("v:texcoord");
+  ASSERT_TRUE(t && ft);
+  for (HalfedgeId h : fine.halfedges())
+    if (!fine.is_boundary(h)) {
+      EXPECT_LT((t[h] - fine.position(fine.to_vertex(h)).head<2>()).norm(), 1e-14);
+    }
+  for (VertexId v : fine.vertices()) EXPECT_LT((ft[v] - fine.position(v).head<2>()).norm(), 1e-14);
+}
