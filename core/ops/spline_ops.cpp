@@ -177,22 +177,23 @@ void register_spline_operations(Registry& r) {
            std::vector<VertexId> live;
            for (VertexId v : m.mesh.vertices())
              if (!m.mesh.is_isolated(v)) live.push_back(v);
-           std::vector<std::vector<std::pair<size_t, double>>> rowsN(live.size());
-           for (size_t k = 0; k < live.size(); ++k) {
-             const Vec2 t = (uv[live[k].idx()] - lo).cwiseQuotient(size);
+           // Each vertex adds its row of the basis matrix N to the normal equations N^T N, N^T Q.
+           std::vector<std::pair<size_t, double>> row;
+           for (VertexId v : live) {
+             const Vec2 t = (uv[v.idx()] - lo).cwiseQuotient(size);
              const BasisAt bu = basis_at(s.knots_u, degree, cu, t.x());
              const BasisAt bv = basis_at(s.knots_v, degree, cv, t.y());
+             row.clear();
              for (size_t a = 0; a < bu.values.size(); ++a)
                for (size_t b = 0; b < bv.values.size(); ++b)
                  if (bu.values[a] * bv.values[b] != 0)
-                   rowsN[k].emplace_back((bu.first + a) * cv + bv.first + b,
-                                         bu.values[a] * bv.values[b]);
-           }
-           for (size_t k = 0; k < live.size(); ++k)
-             for (const auto& [a, wa] : rowsN[k]) {
-               rhs.row(long(a)) += wa * m.mesh.position(live[k]).transpose();
-               for (const auto& [b, wb] : rowsN[k]) entries.emplace_back(int(a), int(b), wa * wb);
+                   row.emplace_back((bu.first + a) * cv + bv.first + b,
+                                    bu.values[a] * bv.values[b]);
+             for (const auto& [a, wa] : row) {
+               rhs.row(long(a)) += wa * m.mesh.position(v).transpose();
+               for (const auto& [b, wb] : row) entries.emplace_back(int(a), int(b), wa * wb);
              }
+           }
            const double lambda = 1e-6 * double(live.size()) / double(nc);
            for (size_t i = 0; i < cu; ++i)
              for (size_t j = 0; j < cv; ++j) {

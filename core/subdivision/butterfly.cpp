@@ -67,16 +67,12 @@ HalfedgeMesh butterfly_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
     if (m.is_boundary(h)) h = m.opposite(h);
     const VertexId a = m.from_vertex(h), b = m.to_vertex(h);
     const Vec3 &pa = m.position(a), &pb = m.position(b);
-    const VertexClass &ca = classes[a.idx()], &cb = classes[b.idx()];
     Vec3 q;
     if (sharp[e.idx()]) {
       // Along the curve where both ends continue it; an end of the curve is mirrored.
       const bool smooth = params.boundary == SubdivisionBoundary::Smooth || !m.is_boundary(e);
-      auto beyond = [&](const VertexClass& c, const Vec3& p, VertexId other, const Vec3& po) {
-        if (c.rule != VertexRule::Crease) return Vec3(2 * p - po);
-        return Vec3(m.position(c.crease_ends[c.crease_ends[0] == other ? 1 : 0]));
-      };
-      q = smooth ? four_point(beyond(ca, pa, b, pb), pa, pb, beyond(cb, pb, a, pa))
+      q = smooth ? four_point(curve_point_beyond(m, classes, a, b), pa, pb,
+                              curve_point_beyond(m, classes, b, a))
                  : Vec3(0.5 * (pa + pb));
     } else if (m.is_boundary(a) || m.is_boundary(b)) {
       q = eight_point(m, h);

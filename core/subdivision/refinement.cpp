@@ -29,6 +29,13 @@ std::vector<uint8_t> sharp_edges(const HalfedgeMesh& mesh, double crease_angle) 
   return sharp;
 }
 
+Vec3 curve_point_beyond(const HalfedgeMesh& mesh, const std::vector<VertexClass>& classes,
+                        VertexId v, VertexId other) {
+  const VertexClass& c = classes[v.idx()];
+  if (c.rule != VertexRule::Crease) return 2 * mesh.position(v) - mesh.position(other);
+  return mesh.position(c.crease_ends[c.crease_ends[0] == other ? 1 : 0]);
+}
+
 Vec3 crease_vertex_point(const HalfedgeMesh& mesh, VertexId v, const VertexClass& c) {
   return 0.75 * mesh.position(v) +
          0.125 * (mesh.position(c.crease_ends[0]) + mesh.position(c.crease_ends[1]));

@@ -48,6 +48,11 @@ struct VertexClass {
   bool regular_crease = false;
 };
 
+/// The point after v on the sharp curve that runs from `other` through v: the crease's other end
+/// if v is a crease vertex, else (v ends the curve) the mirror image of `other` in v.
+Vec3 curve_point_beyond(const HalfedgeMesh& mesh, const std::vector<VertexClass>& classes,
+                        VertexId v, VertexId other);
+
 /// The vertex rule of a crease curve, the cubic B-spline's: 3/4 v + 1/8 of its two crease ends.
 Vec3 crease_vertex_point(const HalfedgeMesh& mesh, VertexId v, const VertexClass& c);
 

@@ -60,9 +60,7 @@ HalfedgeMesh sqrt3_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
       const VertexId a = m.vertex(e, 1), b = m.vertex(e, 0);  // halfedge(e, 0) runs a -> b
       const Vec3 &pa = m.position(a), &pb = m.position(b);
       auto beyond = [&](VertexId v, VertexId other) {
-        const VertexClass& c = classes[v.idx()];
-        if (c.rule != VertexRule::Crease) return Vec3(2 * m.position(v) - m.position(other));
-        return Vec3(m.position(c.crease_ends[c.crease_ends[0] == other ? 1 : 0]));
+        return curve_point_beyond(m, classes, v, other);
       };
       const bool linear = fixed && m.is_boundary(e);
       const Vec3 near_a =

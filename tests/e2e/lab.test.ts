@@ -3,53 +3,13 @@
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { openBrowser, type Browser } from './browser';
+import { bandObj, openFile, openPage as openPageOf, runFromPanel, runs, stat } from './page';
 import { coverage, decodePng } from './png';
 
 let browser: Browser;
 
-// A band around a sphere's equator, open at both ends: two holes of n edges each.
-function bandObj(n: number, rings: number): string {
-  const lines: string[] = [];
-  for (let j = 0; j <= rings; ++j) {
-    const theta = Math.PI * (0.3 + (0.4 * j) / rings);
-    for (let i = 0; i < n; ++i) {
-      const phi = (2 * Math.PI * i) / n;
-      lines.push(
-        `v ${(Math.sin(theta) * Math.cos(phi)).toFixed(6)} ${Math.cos(theta).toFixed(6)} ${(Math.sin(theta) * Math.sin(phi)).toFixed(6)}`,
-      );
-    }
-  }
-  const id = (i: number, j: number) => j * n + (i % n) + 1;
-  for (let j = 0; j < rings; ++j)
-    for (let i = 0; i < n; ++i) lines.push(`f ${id(i, j)} ${id(i + 1, j)} ${id(i + 1, j + 1)} ${id(i, j + 1)}`);
-  return lines.join('\n') + '\n';
-}
-
-const stat = (page: Page, id: string) => page.locator(`[data-testid="stats-${id}"]`).textContent();
-const runs = (page: Page) => page.evaluate(() => window.polylabApp.runs);
-
-async function loadObj(page: Page, name: string, text: string) {
-  const before = await page.evaluate(() => window.polylabApp.loads);
-  await page
-    .locator('[data-testid="file-input"]')
-    .setInputFiles({ name, mimeType: 'text/plain', buffer: Buffer.from(text) });
-  await page.waitForFunction((n) => window.polylabApp.loads > n, before);
-}
-
-async function runFromPanel(page: Page, op: string, params: Record<string, string> = {}) {
-  const before = await runs(page);
-  await page.selectOption('[data-testid="op-select"]', op);
-  for (const [name, value] of Object.entries(params)) await page.locator(`[data-testid="param-${name}"]`).fill(value);
-  await page.click('[data-testid="op-run"]');
-  await page.waitForFunction((n) => window.polylabApp.runs > n, before, { timeout: 60_000 });
-}
-
-async function openPage(url: string): Promise<Page> {
-  const page = await browser.context.newPage();
-  await page.goto(url);
-  await page.waitForFunction(() => window.polylabApp?.loads >= 1, null, { timeout: 30_000 });
-  return page;
-}
+const openPage = (url: string) => openPageOf(browser, url);
+const loadObj = openFile;
 
 beforeAll(async () => {
   browser = await openBrowser();

@@ -5,52 +5,18 @@
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { openBrowser, type Browser } from './browser';
+import { bandObj, openFile, openPage as openPageOf, runFromPanel, stat } from './page';
 
 let browser: Browser;
 
-function bandObj(n: number, rings: number): string {
-  const lines: string[] = [];
-  for (let j = 0; j <= rings; ++j)
-    for (let i = 0; i < n; ++i) {
-      const t = Math.PI * (0.3 + (0.4 * j) / rings),
-        p = (2 * Math.PI * i) / n;
-      lines.push(`v ${Math.sin(t) * Math.cos(p)} ${Math.cos(t)} ${Math.sin(t) * Math.sin(p)}`);
-    }
-  const id = (i: number, j: number) => j * n + (i % n) + 1;
-  for (let j = 0; j < rings; ++j)
-    for (let i = 0; i < n; ++i) lines.push(`f ${id(i, j)} ${id(i + 1, j)} ${id(i + 1, j + 1)} ${id(i, j + 1)}`);
-  return lines.join('\n') + '\n';
-}
-
-const stat = (page: Page, id: string) => page.locator(`[data-testid="stats-${id}"]`).textContent();
 const history = (page: Page) => page.locator('[data-testid="history"] li');
 const currentEntry = (page: Page) =>
   page.evaluate(() =>
     [...document.querySelectorAll('[data-testid="history"] li')].findIndex((li) => li.classList.contains('current')),
   );
 
-async function openPage(url: string, on: Browser = browser): Promise<Page> {
-  const page = await on.context.newPage();
-  await page.goto(url);
-  await page.waitForFunction(() => window.polylabApp?.loads >= 1, null, { timeout: 30_000 });
-  return page;
-}
-
-async function openFile(page: Page, name: string, buffer: Buffer) {
-  const before = await page.evaluate(() => window.polylabApp.loads);
-  await page
-    .locator('[data-testid="file-input"]')
-    .setInputFiles({ name, mimeType: 'application/octet-stream', buffer });
-  await page.waitForFunction((n) => window.polylabApp.loads > n, before);
-}
-
-async function run(page: Page, op: string, params: Record<string, string> = {}) {
-  const before = await page.evaluate(() => window.polylabApp.runs);
-  await page.selectOption('[data-testid="op-select"]', op);
-  for (const [name, value] of Object.entries(params)) await page.locator(`[data-testid="param-${name}"]`).fill(value);
-  await page.click('[data-testid="op-run"]');
-  await page.waitForFunction((n) => window.polylabApp.runs > n, before, { timeout: 60_000 });
-}
+const openPage = (url: string, on: Browser = browser) => openPageOf(on, url);
+const run = runFromPanel;
 
 /** Reloads once the workspace is saved; resolves when the page shows a model again. */
 async function reload(page: Page) {

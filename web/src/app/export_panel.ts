@@ -6,15 +6,19 @@ import { element } from './dom';
 import type { Session } from './session';
 import type { Outcome, TaskRunner } from './task_runner';
 
-/** Saves a blob under a name, as a download. */
-export function download(blob: Blob, name: string): void {
-  const url = URL.createObjectURL(blob);
+/** Saves what an address holds (a blob's, a data URL) under a name, as a download. */
+function save(href: string, name: string): void {
   const link = document.createElement('a');
-  link.href = url;
+  link.href = href;
   link.download = name;
   document.body.appendChild(link);
   link.click();
   link.remove();
+}
+
+function download(blob: Blob, name: string): void {
+  const url = URL.createObjectURL(blob);
+  save(url, name);
   setTimeout(() => URL.revokeObjectURL(url), 10_000);
 }
 
@@ -48,12 +52,7 @@ export class ExportPanel {
   }
 
   screenshot(): void {
-    const link = document.createElement('a');
-    link.href = this.actions.screenshot();
-    link.download = `${this.baseName()}.png`;
-    document.body.appendChild(link);
-    link.click();
-    link.remove();
+    save(this.actions.screenshot(), `${this.baseName()}.png`);
   }
 
   private baseName(): string {

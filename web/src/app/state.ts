@@ -10,7 +10,7 @@
 // untrusted: the structure, samples and view are checked here, and every step's parameters by
 // the core's own parser (the `parse` argument), and failures name what is wrong.
 import type { ParamValue, ParamValues, SampleInfo } from '../engine/types';
-import { parseSourceText } from '../shared/source';
+import { parseSourceText, urlFileName } from '../shared/source';
 import { COLORMAPS, type Colormap } from '../view/colormap';
 
 export type ModelSource =
@@ -304,11 +304,5 @@ function parseView(value: string, view: ViewState): void {
 
 /** A short name for a source, for titles and the history ("bunny", "scan.ply"). */
 export function describeSource(source: ModelSource): string {
-  if (source.kind === 'sample') return source.name;
-  if (source.kind === 'file') return source.name;
-  try {
-    return decodeURIComponent(new URL(source.url).pathname.split('/').pop() || source.url);
-  } catch {
-    return source.url;
-  }
+  return source.kind === 'url' ? urlFileName(source.url) : source.name;
 }
