@@ -254,6 +254,27 @@ TEST(SplineOperations, TessellateNetsAsBezierBSplineAndClosedSurfaces) {
       const Vec3 want = de_casteljau(along_v, a / 8.0);
       EXPECT_LT((bezier.mesh.position(VertexId(uint32_t(a * 9 + b))) - want).norm(), 1e-14);
     }
+  // Two by two patches sharing their borders: each quarter of the surface is its own patch's.
+  HalfedgeMesh wide = make_grid(6, 6, 1.0, 1.0, true);
+  for (Vec3& p : wide.positions()) p.z() = std::cos(4 * p.x()) * std::sin(3 * p.y() + 0.5);
+  const ControlGrid g7 = control_grid(wide);
+  Model patches{wide, {}};
+  run(patches, "spline.surface", {{"kind", "bezier"}, {"samples", "8"}});
+  for (int a = 0; a <= 8; ++a)
+    for (int b = 0; b <= 8; ++b) {
+      const size_t pu = a < 4 ? 0 : 1, pv = b < 4 ? 0 : 1;
+      const double tu = a / 4.0 - double(pu), tv = b / 4.0 - double(pv);
+      std::vector<Vec3> along_v;
+      for (size_t i = 0; i < 4; ++i) {
+        std::vector<Vec3> row;
+        for (size_t j = 0; j < 4; ++j)
+          row.push_back(wide.position(g7.vertices[(3 * pu + i) * 7 + 3 * pv + j]));
+        along_v.push_back(de_casteljau(row, tv));
+      }
+      EXPECT_LT(
+          (patches.mesh.position(VertexId(uint32_t(a * 9 + b))) - de_casteljau(along_v, tu)).norm(),
+          1e-14);
+    }
   // A flat net gives a flat surface through its corners; closing it makes a tube or a torus.
   Model flat{make_grid(6, 5, 2.0, 1.0, true), {}};
   run(flat, "spline.surface", {{"samples", "16"}});
