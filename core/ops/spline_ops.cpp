@@ -42,36 +42,63 @@ std::vector<double> knots_for(const std::string& kind, size_t n, int p, bool clo
   return clamped_uniform_knots(n, p);
 }
 
-// The surface sampled at (samples + 1)^2 parameters, as triangles; a closed direction wraps
-// around instead of repeating its first row.
-void tessellate(Model& m, const SplineSurface& s, int samples, bool closed_u, bool closed_v,
-                OpContext& ctx) {
+// The surface sampled at (samples + 1)^2 parameters, as triangles added to `soup`; a closed
+// direction wraps around instead of repeating its first row.
+void tessellate(PolygonSoup& soup, const SplineSurface& s, int samples, bool closed_u,
+                bool closed_v, Progress& progress, double from, double to) {
   const double u0 = s.knots_u[size_t(s.degree_u)], u1 = s.knots_u[s.rows];
   const double v0 = s.knots_v[size_t(s.degree_v)], v1 = s.knots_v[s.columns];
   const size_t k = size_t(samples);
   const size_t nu = closed_u ? k : k + 1, nv = closed_v ? k : k + 1;
-  PolygonSoup soup;
+  const uint32_t base = uint32_t(soup.positions.size());
   for (size_t a = 0; a < nu; ++a) {
-    ctx.progress.step(double(a) / double(nu), "evaluating the surface");
+    progress.step(from + (to - from) * double(a) / double(nu), "evaluating the surface");
     for (size_t b = 0; b < nv; ++b) {
       const double u = u0 + (u1 - u0) * double(a) / double(k);
       const double v = v0 + (v1 - v0) * double(b) / double(k);
       soup.positions.push_back(evaluate(s, u, v));
-      soup.normals.push_back(surface_normal(s, u, v));
+      // The net's quads turn from +v to +u (control_grids), so its side is S_v x S_u.
+      soup.normals.push_back(-surface_normal(s, u, v));
     }
   }
   // Rows run along u and columns along v as in the net: (a, b), (a, b+1), (a+1, b+1) keeps the
   // net's orientation.
-  auto id = [&](size_t a, size_t b) { return uint32_t((a % nu) * nv + b % nv); };
+  auto id = [&](size_t a, size_t b) { return base + uint32_t((a % nu) * nv + b % nv); };
   for (size_t a = 0; a < k; ++a)
     for (size_t b = 0; b < k; ++b) {
       soup.add_face({id(a, b), id(a, b + 1), id(a + 1, b + 1)});
       soup.add_face({id(a, b), id(a + 1, b + 1), id(a + 1, b)});
     }
-  m.mesh = build_mesh(soup, {NonManifoldPolicy::Reject}).mesh;
-  ctx.figures["control_points"] = s.control.size();
-  ctx.figures["vertices"] = m.mesh.n_vertices();
-  ctx.figures["faces"] = m.mesh.n_faces();
+}
+
+// The spline of one sheet of the net, checked.
+SplineSurface surface_of_grid(const HalfedgeMesh& net, const ControlGrid& grid,
+                              const ParamValues& p) {
+  const std::string kind = p.text("kind");
+  SplineSurface s;
+  s.degree_u = int(p.integer("degree_u"));
+  s.degree_v = int(p.integer("degree_v"));
+  const bool cu = p.boolean("closed_u"), cv = p.boolean("closed_v");
+  if (grid.rows <= size_t(s.degree_u) || grid.columns <= size_t(s.degree_v))
+    throw InputError("a surface of degree " + std::to_string(s.degree_u) + " x " +
+                     std::to_string(s.degree_v) + " needs a net of at least " +
+                     std::to_string(s.degree_u + 1) + " x " + std::to_string(s.degree_v + 1) +
+                     " points; this one is " + std::to_string(grid.rows) + " x " +
+                     std::to_string(grid.columns));
+  const auto weight = net.get_vertex_property<double>("v:weight");
+  // A closed direction repeats its first `degree` rows (or columns) after the last.
+  s.rows = grid.rows + (cu ? size_t(s.degree_u) : 0);
+  s.columns = grid.columns + (cv ? size_t(s.degree_v) : 0);
+  for (size_t i = 0; i < s.rows; ++i)
+    for (size_t j = 0; j < s.columns; ++j) {
+      const VertexId v = grid.vertices[(i % grid.rows) * grid.columns + j % grid.columns];
+      s.control.push_back(net.position(v));
+      if (kind == "nurbs") s.weights.push_back(weight[v]);
+    }
+  s.knots_u = knots_for(kind, grid.rows, s.degree_u, cu, "u");
+  s.knots_v = knots_for(kind, grid.columns, s.degree_v, cv, "v");
+  check_surface(s);
+  return s;
 }
 
 }  // namespace
@@ -95,36 +122,29 @@ void register_spline_operations(Registry& r) {
         ParamSpec::boolean("closed_v", false,
                            "Close the surface in v (the first column follows the last)")},
        [](Model& m, const ParamValues& p, OpContext& ctx) {
-         const ControlGrid grid = control_grid(m.mesh);
          const std::string kind = p.text("kind");
-         SplineSurface s;
-         s.degree_u = int(p.integer("degree_u"));
-         s.degree_v = int(p.integer("degree_v"));
          const bool cu = p.boolean("closed_u"), cv = p.boolean("closed_v");
          if (kind == "bezier" && (cu || cv))
            throw InputError("a Bézier net cannot be closed: use kind bspline");
-         if (grid.rows <= size_t(s.degree_u) || grid.columns <= size_t(s.degree_v))
-           throw InputError("a surface of degree " + std::to_string(s.degree_u) + " x " +
-                            std::to_string(s.degree_v) + " needs a net of at least " +
-                            std::to_string(s.degree_u + 1) + " x " +
-                            std::to_string(s.degree_v + 1) + " points; this one is " +
-                            std::to_string(grid.rows) + " x " + std::to_string(grid.columns));
-         const auto weight = m.mesh.get_vertex_property<double>("v:weight");
-         if (kind == "nurbs" && !weight)
+         if (kind == "nurbs" && !m.mesh.get_vertex_property<double>("v:weight"))
            throw InputError("a NURBS net needs its weights as the vertex field 'weight'");
-         // A closed direction repeats its first `degree` rows (or columns) after the last.
-         s.rows = grid.rows + (cu ? size_t(s.degree_u) : 0);
-         s.columns = grid.columns + (cv ? size_t(s.degree_v) : 0);
-         for (size_t i = 0; i < s.rows; ++i)
-           for (size_t j = 0; j < s.columns; ++j) {
-             const VertexId v = grid.vertices[(i % grid.rows) * grid.columns + j % grid.columns];
-             s.control.push_back(m.mesh.position(v));
-             if (kind == "nurbs") s.weights.push_back(weight[v]);
-           }
-         s.knots_u = knots_for(kind, grid.rows, s.degree_u, cu, "u");
-         s.knots_v = knots_for(kind, grid.columns, s.degree_v, cv, "v");
-         check_surface(s);
-         tessellate(m, s, int(p.integer("samples")), cu, cv, ctx);
+         // Each sheet of the net is a surface of its own (the teapot's 32 patches).
+         const std::vector<ControlGrid> grids = control_grids(m.mesh);
+         std::vector<SplineSurface> surfaces;
+         for (const ControlGrid& grid : grids) surfaces.push_back(surface_of_grid(m.mesh, grid, p));
+         PolygonSoup soup;
+         size_t control_points = 0;
+         for (size_t i = 0; i < surfaces.size(); ++i) {
+           const double share = 1.0 / double(surfaces.size());
+           tessellate(soup, surfaces[i], int(p.integer("samples")), cu, cv, ctx.progress,
+                      double(i) * share, double(i + 1) * share);
+           control_points += surfaces[i].control.size();
+         }
+         m.mesh = build_mesh(soup, {NonManifoldPolicy::Reject}).mesh;
+         ctx.figures["patches"] = surfaces.size();
+         ctx.figures["control_points"] = control_points;
+         ctx.figures["vertices"] = m.mesh.n_vertices();
+         ctx.figures["faces"] = m.mesh.n_faces();
        }});
 
   r.add({"spline.fit",

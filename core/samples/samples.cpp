@@ -11,6 +11,7 @@
 #include "core/mesh/build.h"
 #include "core/mesh/measures.h"
 #include "core/pointcloud/range_scan.h"
+#include "core/samples/teapot.h"
 
 namespace polylab {
 
@@ -260,6 +261,25 @@ HalfedgeMesh sample_control_net() {
   return net;
 }
 
+// The Utah teapot's 32 Bézier patches, each its own 4 x 4 sheet of quads (patches that meet
+// share border points, but each net is a separate grid for spline.surface), turned y up.
+HalfedgeMesh sample_teapot_patches() {
+  PolygonSoup soup;
+  for (const auto& patch : kTeapotPatches) {
+    const uint32_t base = uint32_t(soup.positions.size());
+    for (uint16_t index : patch) {
+      const auto& p = kTeapotPoints[index - 1];
+      soup.positions.emplace_back(p[0], p[2], -p[1]);
+    }
+    for (uint32_t i = 0; i < 3; ++i)
+      for (uint32_t j = 0; j < 3; ++j) {
+        const uint32_t a = base + 4 * i + j;
+        soup.add_face({a, a + 1, a + 5, a + 4});
+      }
+  }
+  return build_mesh(soup, {NonManifoldPolicy::Reject}).mesh;
+}
+
 HalfedgeMesh noisy(HalfedgeMesh mesh) {
   add_noise(mesh, {0.25 * edge_length_stats(mesh).mean, true, 7});
   return mesh;
@@ -288,6 +308,9 @@ const std::vector<SampleMaker>& sample_makers() {
       {{"cube", "Cube with sharp edges, 4.8k triangles", false}, sample_cube},
       {{"control-net", "A wavy 7 x 7 grid of quads, a control net for spline.surface", false},
        sample_control_net},
+      {{"teapot-patches",
+        "The Utah teapot's 32 bicubic Bézier patches, control nets for spline.surface", false},
+       sample_teapot_patches},
       {{"noisy-bunny", "Bunny with normal noise", false}, [] { return noisy(make_bunny()); }},
       {{"noisy-sphere", "Sphere with normal noise", false}, [] { return noisy(sample_sphere()); }},
       {{"noisy-torus", "Torus with normal noise", false}, [] { return noisy(sample_torus()); }},

@@ -431,10 +431,27 @@ Vec3 evaluate(const SplineSurface& s, double u, double v) {
 
 Vec3 surface_normal(const SplineSurface& s, double u, double v) {
   check_surface(s);
-  const Vec3 su = derivatives(u_curve_at(s, v), u, 1)[1];
-  const Vec3 sv = derivatives(u_curve_at(transposed(s), u), v, 1)[1];
-  const Vec3 n = su.cross(sv);
-  return n.norm() > 0 ? Vec3(n.normalized()) : Vec3::Zero();
+  const SplineSurface t = transposed(s);
+  // The cross product of the derivatives, and whether it is too small against them to have a
+  // direction (rounding decides it).
+  bool degenerate = false;
+  auto cross_at = [&](double a, double b) -> Vec3 {
+    const Vec3 su = derivatives(u_curve_at(s, b), a, 1)[1];
+    const Vec3 sv = derivatives(u_curve_at(t, a), b, 1)[1];
+    const Vec3 n = su.cross(sv);
+    degenerate = !(n.norm() > 1e-10 * (su.squaredNorm() + sv.squaredNorm()));
+    return n;
+  };
+  Vec3 n = cross_at(u, v);
+  // Where a row or column of the net collapses to a point (the teapot's lid and bottom) the
+  // derivatives are parallel or zero: take the normal's limit from just inside the domain.
+  if (degenerate) {
+    const double u0 = s.knots_u[size_t(s.degree_u)], u1 = s.knots_u[s.rows];
+    const double v0 = s.knots_v[size_t(s.degree_v)], v1 = s.knots_v[s.columns];
+    const double step = 1e-6;
+    n = cross_at(u + step * ((u0 + u1) / 2 - u), v + step * ((v0 + v1) / 2 - v));
+  }
+  return degenerate ? Vec3::Zero() : Vec3(n.normalized());
 }
 
 SplineSurface interpolate_surface(const std::vector<Vec3>& grid, size_t rows, size_t columns,

@@ -86,7 +86,8 @@ void check_surface(const SplineSurface& surface);
 /// The point at (u, v), each clamped to its range.
 Vec3 evaluate(const SplineSurface& surface, double u, double v);
 
-/// The unit normal at (u, v), from the two partial derivatives (zero where they are parallel).
+/// The unit normal S_u x S_v at (u, v); where a collapsed row or column of the net makes the
+/// derivatives parallel, its limit from just inside the domain (zero if there is none).
 Vec3 surface_normal(const SplineSurface& surface, double u, double v);
 
 /// Interpolation of a (rows x columns) grid of points, row-major: curves through the rows, then

@@ -1,5 +1,5 @@
-// A quad mesh read as the control net of a tensor-product spline: its vertices arranged in
-// rows and columns, found by walking the quads from a corner of the grid.
+// A quad mesh read as the control nets of tensor-product splines: the vertices of each sheet of
+// quads arranged in rows and columns, found by walking the quads from a corner of the sheet.
 #pragma once
 
 #include <vector>
@@ -15,10 +15,10 @@ struct ControlGrid {
   std::vector<VertexId> vertices;
 };
 
-/// The grid of a mesh made of quads that form one rectangular sheet (a disc whose boundary has
-/// four corners of a single face each). Rows run from the corner along the side that keeps the
-/// quads' orientation, so the surface's normals face the way the net's do. InputError, saying
-/// what is wrong, for anything else.
-ControlGrid control_grid(const HalfedgeMesh& net);
+/// The grids of a mesh made of quads that form rectangular sheets (discs whose boundary has four
+/// corners of a single face each), one per sheet, in the order of their first corners. Rows run
+/// from the corner along the side that keeps the quads' orientation, so the surface's normals
+/// face the way the net's do. InputError, saying what is wrong, for anything else.
+std::vector<ControlGrid> control_grids(const HalfedgeMesh& net);
 
 }  // namespace polylab

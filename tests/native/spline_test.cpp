@@ -8,6 +8,7 @@
 
 #include <tuple>
 
+#include "core/mesh/measures.h"
 #include "core/mesh/topology.h"
 #include "core/ops/registry.h"
 #include "core/samples/samples.h"
@@ -239,7 +240,7 @@ TEST(SplineOperations, TessellateNetsAsBezierBSplineAndClosedSurfaces) {
   // One bicubic Bézier patch: the tessellation's points are de Casteljau's in both directions.
   HalfedgeMesh net = make_grid(3, 3, 1.0, 1.0, true);
   for (Vec3& p : net.positions()) p.z() = std::sin(3 * p.x() + 1) * p.y();
-  const ControlGrid grid = control_grid(net);
+  const ControlGrid grid = control_grids(net)[0];
   ASSERT_EQ(grid.rows, 4u);
   Model bezier{net, {}};
   run(bezier, "spline.surface", {{"kind", "bezier"}, {"samples", "8"}});
@@ -257,7 +258,7 @@ TEST(SplineOperations, TessellateNetsAsBezierBSplineAndClosedSurfaces) {
   // Two by two patches sharing their borders: each quarter of the surface is its own patch's.
   HalfedgeMesh wide = make_grid(6, 6, 1.0, 1.0, true);
   for (Vec3& p : wide.positions()) p.z() = std::cos(4 * p.x()) * std::sin(3 * p.y() + 0.5);
-  const ControlGrid g7 = control_grid(wide);
+  const ControlGrid g7 = control_grids(wide)[0];
   Model patches{wide, {}};
   run(patches, "spline.surface", {{"kind", "bezier"}, {"samples", "8"}});
   for (int a = 0; a <= 8; ++a)
@@ -292,6 +293,69 @@ TEST(SplineOperations, TessellateNetsAsBezierBSplineAndClosedSurfaces) {
     EXPECT_EQ(boundary_loops(m.mesh).size(), loops);
     EXPECT_EQ(genus(m.mesh), g);
   }
+}
+
+// Every face's normal against its corners' stored normals: the fraction that agree.
+double normals_agreeing(const HalfedgeMesh& mesh) {
+  const auto normals = mesh.get_vertex_property<Vec3>("v:normal");
+  size_t agree = 0, faces = 0;
+  for (FaceId f : mesh.faces()) {
+    const Vec3 n = face_normal(mesh, f);
+    if (n.squaredNorm() == 0) continue;  // a sliver where a row of the net collapses
+    ++faces;
+    bool all = true;
+    for (VertexId v : mesh.vertices(f)) all = all && n.dot(normals[v]) > 0;
+    agree += all;
+  }
+  return double(agree) / double(faces);
+}
+
+TEST(SplineOperations, NormalsFaceTheWayTheNetDoes) {
+  HalfedgeMesh net = make_sample("control-net");
+  Vec3 net_side = Vec3::Zero();
+  for (FaceId f : net.faces()) net_side += face_normal(net, f);
+  Model m{net, {}};
+  run(m, "spline.surface", {{"samples", "12"}});
+  Vec3 side = Vec3::Zero();
+  for (FaceId f : m.mesh.faces()) side += face_normal(m.mesh, f);
+  EXPECT_GT(side.dot(net_side), 0);
+  EXPECT_EQ(normals_agreeing(m.mesh), 1.0);
+}
+
+TEST(SplineOperations, TheUtahTeapotsPatches) {
+  Model m{make_sample("teapot-patches"), {}};
+  ASSERT_EQ(control_grids(m.mesh).size(), 32u);
+  const int k = 8;
+  const OpResult r = run(m, "spline.surface", {{"kind", "bezier"}, {"samples", "8"}});
+  EXPECT_EQ(r.figures.at("patches"), 32);
+  ASSERT_EQ(m.mesh.n_vertices(), size_t(32 * (k + 1) * (k + 1)));
+  auto at = [&](int patch, int a, int b) {
+    return m.mesh.position(VertexId(uint32_t(patch * (k + 1) * (k + 1) + a * (k + 1) + b)));
+  };
+  // Neighbouring patches share their border's control points, so the surface closes up there:
+  // patch 1 starts with the column of points that ends patch 0, and the rim's patch 4 with the
+  // row that ends patch 0.
+  for (int a = 0; a <= k; ++a) {
+    EXPECT_LT((at(0, a, k) - at(1, a, 0)).norm(), 1e-14);
+    EXPECT_LT((at(0, k, a) - at(4, 0, a)).norm(), 1e-14);
+  }
+  // Newell's points, y up: the body's rim at height 2.4, radius 1.4 ... 1.5.
+  EXPECT_LT((at(0, 0, 0) - Vec3(1.4, 2.4, 0)).norm(), 1e-15);
+  // Outward everywhere: positive volume, and normals (also at the lid's knob, where a row of the
+  // net is one point) on the faces' side.
+  double volume = 0;
+  for (FaceId f : m.mesh.faces()) {
+    const auto h = m.mesh.halfedge(f);
+    const Vec3 &a = m.mesh.position(m.mesh.from_vertex(h)),
+               &b = m.mesh.position(m.mesh.to_vertex(h)),
+               &c = m.mesh.position(m.mesh.to_vertex(m.mesh.next(h)));
+    volume += a.dot(b.cross(c)) / 6;
+  }
+  EXPECT_GT(volume, 20);
+  EXPECT_EQ(normals_agreeing(m.mesh), 1.0);
+  const Vec3 knob =
+      m.mesh.get_vertex_property<Vec3>("v:normal")[VertexId(uint32_t(20 * (k + 1) * (k + 1)))];
+  EXPECT_GT(knob.y(), 0.999);
 }
 
 TEST(SplineOperations, RefuseNetsTheyCannotUseAndKeepTheModel) {
