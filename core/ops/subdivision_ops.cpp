@@ -28,11 +28,15 @@ std::vector<ParamSpec> scheme_params() {
                             "smooth: boundaries refine as smooth curves; fixed: boundary vertices "
                             "stay where they are"),
           ParamSpec::number("crease_angle", 0.0, 0.0, 180.0,
-                            "Edges sharper than this stay sharp creases (0: none)", "degrees")};
+                            "Edges sharper than this stay sharp creases (0: none)", "degrees"),
+          ParamSpec::text("selection", "",
+                          "Refine only the faces whose corners this vertex or face field selects "
+                          "(above 0.5; empty: everywhere)")};
 }
 
-SubdivisionParams params_of(const ParamValues& p) {
+SubdivisionParams params_of(const HalfedgeMesh& mesh, const ParamValues& p) {
   SubdivisionParams s;
+  s.selection = selection_from_field(mesh, p.text("selection"));
   s.levels = int(p.integer("levels"));
   s.boundary =
       p.text("boundary") == "fixed" ? SubdivisionBoundary::Fixed : SubdivisionBoundary::Smooth;
@@ -40,10 +44,21 @@ SubdivisionParams params_of(const ParamValues& p) {
   return s;
 }
 
-/// InputError before any work when the result would be too large to hold.
-void check_growth(const HalfedgeMesh& mesh, const char* name, int levels, double first,
-                  double then) {
-  const double faces = double(mesh.n_faces()) * first * std::pow(then, levels - 1);
+/// InputError before any work when the result would be too large to hold (with a selection,
+/// as if all its faces grew and none else).
+void check_growth(const HalfedgeMesh& mesh, const SubdivisionParams& s, const char* name,
+                  double first, double then) {
+  double grown = double(mesh.n_faces());
+  if (!s.selection.empty()) {
+    grown = 0;
+    for (FaceId f : mesh.faces()) {
+      bool all = true;
+      for (VertexId v : mesh.vertices(f)) all = all && s.selection[v.idx()];
+      grown += all;
+    }
+  }
+  const int levels = s.levels;
+  const double faces = double(mesh.n_faces()) - grown + grown * first * std::pow(then, levels - 1);
   if (faces > kMaxFaces)
     throw InputError(std::string(name) + ": " + std::to_string(levels) + " levels would make " +
                      std::to_string(int64_t(faces)) + " faces, more than " +
@@ -77,8 +92,8 @@ void add_scheme(Registry& r, std::string name, std::string description, std::str
   r.add({std::move(name), std::move(description), std::move(reference), Effect::Rebuilds,
          InputKind::Mesh, scheme_params(),
          [op, subdivide, first, then](Model& m, const ParamValues& p, OpContext& ctx) {
-           const SubdivisionParams s = params_of(p);
-           check_growth(m.mesh, op.c_str(), s.levels, first(m.mesh), then);
+           const SubdivisionParams s = params_of(m.mesh, p);
+           check_growth(m.mesh, s, op.c_str(), first(m.mesh), then);
            adopt(m, ctx, subdivide(m.mesh, s, ctx.progress), s.levels);
          }});
 }

@@ -58,8 +58,9 @@ Vec3 four_point(const Vec3& before, const Vec3& a, const Vec3& b, const Vec3& af
   return (9.0 / 16) * (a + b) - (before + after) / 16;
 }
 
-HalfedgeMesh butterfly_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
+HalfedgeMesh butterfly_level(const HalfedgeMesh& m, LevelState& state,
                              const SubdivisionParams& params, Progress& progress) {
+  std::vector<uint8_t>& sharp = state.sharp;
   const std::vector<VertexClass> classes = classify_vertices(m, sharp, params.boundary);
   Refinement r(m, Refinement::Split::Triangles);  // old vertices stay where they are
   for (EdgeId e : m.edges()) {
@@ -90,7 +91,7 @@ HalfedgeMesh butterfly_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
     r.positions[r.edge_point(e)] = q;
   }
   progress.step(0.4, "edge points");
-  return r.build(sharp, progress);
+  return r.build(state, progress);
 }
 
 }  // namespace

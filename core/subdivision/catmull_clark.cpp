@@ -8,8 +8,9 @@ namespace polylab {
 
 namespace {
 
-HalfedgeMesh catmull_clark_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
+HalfedgeMesh catmull_clark_level(const HalfedgeMesh& m, LevelState& state,
                                  const SubdivisionParams& params, Progress& progress) {
+  std::vector<uint8_t>& sharp = state.sharp;
   const std::vector<VertexClass> classes = classify_vertices(m, sharp, params.boundary);
   Refinement r(m, Refinement::Split::Quads);
 
@@ -49,7 +50,7 @@ HalfedgeMesh catmull_clark_level(const HalfedgeMesh& m, std::vector<uint8_t>& sh
   }
   progress.step(0.4, "vertex points");
 
-  return r.build(sharp, progress);
+  return r.build(state, progress);
 }
 
 }  // namespace

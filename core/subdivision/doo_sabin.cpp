@@ -9,8 +9,9 @@ namespace polylab {
 
 namespace {
 
-HalfedgeMesh doo_sabin_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
+HalfedgeMesh doo_sabin_level(const HalfedgeMesh& m, LevelState& state,
                              const SubdivisionParams& params, Progress& progress) {
+  std::vector<uint8_t>& sharp = state.sharp;
   const bool fixed = params.boundary == SubdivisionBoundary::Fixed;
   PolygonSoup soup;
   // Every new point is an affine combination of face corners (halfedge h: the corner at its
@@ -138,6 +139,10 @@ HalfedgeMesh subdivide_doo_sabin(const HalfedgeMesh& mesh, const SubdivisionPara
     throw InputError(
         "Doo-Sabin subdivision has no crease rules: use crease_angle 0, or "
         "subdivide.catmull_clark for creases");
+  if (!params.selection.empty())
+    throw InputError(
+        "Doo-Sabin subdivision makes a new face for every face, edge and vertex, so it cannot "
+        "refine part of a mesh: clear the selection, or use subdivide.catmull_clark");
   return subdivide_levels(mesh, params, 4, progress, doo_sabin_level);
 }
 

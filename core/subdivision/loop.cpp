@@ -11,8 +11,9 @@ double loop_beta(size_t n) {
 
 namespace {
 
-HalfedgeMesh loop_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
-                        const SubdivisionParams& params, Progress& progress) {
+HalfedgeMesh loop_level(const HalfedgeMesh& m, LevelState& state, const SubdivisionParams& params,
+                        Progress& progress) {
+  std::vector<uint8_t>& sharp = state.sharp;
   const std::vector<VertexClass> classes = classify_vertices(m, sharp, params.boundary);
   Refinement r(m, Refinement::Split::Triangles);
 
@@ -63,7 +64,7 @@ HalfedgeMesh loop_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
   }
   progress.step(0.4, "edge points");
 
-  return r.build(sharp, progress);
+  return r.build(state, progress);
 }
 
 }  // namespace

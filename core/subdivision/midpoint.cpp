@@ -6,8 +6,8 @@ namespace polylab {
 
 namespace {
 
-HalfedgeMesh midpoint_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
-                            const SubdivisionParams&, Progress& progress) {
+HalfedgeMesh midpoint_level(const HalfedgeMesh& m, LevelState& state, const SubdivisionParams&,
+                            Progress& progress) {
   const bool triangles = m.is_triangle_mesh();
   Refinement r(m, triangles ? Refinement::Split::Triangles : Refinement::Split::Quads);
   for (EdgeId e : m.edges())
@@ -15,7 +15,7 @@ HalfedgeMesh midpoint_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
   if (!triangles)
     for (FaceId f : m.faces()) r.positions[r.face_point(f)] = face_centroid(m, f);
   progress.step(0.4, "midpoints");
-  return r.build(sharp, progress);
+  return r.build(state, progress);
 }
 
 }  // namespace

@@ -1,8 +1,10 @@
 #include "core/subdivision/refinement.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
+#include <type_traits>
 
 #include "core/mesh/build.h"
 #include "core/mesh/measures.h"
@@ -92,14 +94,35 @@ void require_faces(const HalfedgeMesh& mesh, size_t face_size, const char* schem
 HalfedgeMesh subdivide_levels(const HalfedgeMesh& mesh, const SubdivisionParams& params,
                               double growth, Progress& progress, const SubdivisionLevel& level) {
   HalfedgeMesh current = mesh;
+  // The faces to refine, as a property so that they survive the compaction below.
+  const char* const kRefine = "f:subdivision_refine";
+  if (!params.selection.empty()) {
+    auto refine = current.add_face_property<uint8_t>(kRefine, 0);
+    size_t selected = 0;
+    for (FaceId f : current.faces()) {
+      bool all = true;
+      for (VertexId v : current.vertices(f))
+        all = all && v.idx() < params.selection.size() && params.selection[v.idx()];
+      refine[f] = all;
+      selected += all;
+    }
+    if (selected == 0)
+      throw InputError(
+          "the selection covers no whole face: select all the corners of the faces to refine");
+  }
   // The refinement numbers elements by their index: compact the input first.
   if (current.has_garbage()) current.garbage_collection();
-  std::vector<uint8_t> sharp = sharp_edges(current, params.crease_angle);
+  LevelState state;
+  state.sharp = sharp_edges(current, params.crease_angle);
+  if (const auto refine = current.get_face_property<uint8_t>(kRefine)) {
+    state.refine = refine.vector();
+    current.remove_face_property(kRefine);
+  }
   ProgressStages stages(progress);
   const double total = std::pow(growth, params.levels) - 1;
   for (int i = 0; i < params.levels; ++i) {
     stages((std::pow(growth, i) - 1) / total, (std::pow(growth, i + 1) - 1) / total);
-    current = level(current, sharp, params, progress);
+    current = level(current, state, params, progress);
   }
   return current;
 }
@@ -153,7 +176,7 @@ std::vector<T> refine_vertex_attribute(const HalfedgeMesh& coarse, const VertexP
 
 }  // namespace
 
-HalfedgeMesh Refinement::build(std::vector<uint8_t>& sharp, Progress& progress) {
+HalfedgeMesh Refinement::build_uniform(std::vector<uint8_t>& sharp, Progress& progress) {
   const HalfedgeMesh& m = coarse_;
   const bool quads = split_ == Split::Quads;
   const uint32_t nv = n_vertices_, ne = n_edges_, nf = n_faces_;
@@ -294,6 +317,170 @@ HalfedgeMesh Refinement::build(std::vector<uint8_t>& sharp, Progress& progress) 
   std::vector<uint8_t> fine_sharp(fine.edges_size(), 0);
   for (uint32_t e = 0; e < ne; ++e) fine_sharp[2 * e] = fine_sharp[2 * e + 1] = sharp[e];
   sharp = std::move(fine_sharp);
+  return fine;
+}
+
+HalfedgeMesh Refinement::build(LevelState& state, Progress& progress) {
+  return state.refine.empty() ? build_uniform(state.sharp, progress)
+                              : build_adaptive(state, progress);
+}
+
+HalfedgeMesh Refinement::build_adaptive(LevelState& state, Progress& progress) {
+  const HalfedgeMesh& m = coarse_;
+  const bool quads = split_ == Split::Quads;
+  constexpr uint32_t kNone = UINT32_MAX;
+  // Red faces split; their edges split. A triangle whose three edges all split is red too
+  // (that adds no split edge, so the closure ends there).
+  std::vector<uint8_t> red(state.refine), split(n_edges_, 0);
+  for (FaceId f : m.faces())
+    if (red[f.idx()])
+      for (HalfedgeId h : m.halfedges(f)) split[m.edge(h).idx()] = 1;
+  if (!quads)
+    for (FaceId f : m.faces()) {
+      bool all = true;
+      for (HalfedgeId h : m.halfedges(f)) all = all && split[m.edge(h).idx()];
+      red[f.idx()] = red[f.idx()] || all;
+    }
+  // Inside: every face around is red. Only there do the scheme's rules apply; elsewhere old
+  // vertices stay and edge points are midpoints, so the faces that do not split keep their
+  // shape and the transition faces lie in them.
+  auto all_red = [&](auto halfedges) {
+    for (HalfedgeId h : halfedges)
+      if (m.face(h).is_valid() && !red[m.face(h).idx()]) return false;
+    return true;
+  };
+  std::vector<uint8_t> inside_vertex(n_vertices_, 0), inside_edge(n_edges_, 0);
+  for (VertexId v : m.vertices())
+    if (!m.is_isolated(v)) {
+      std::vector<HalfedgeId> around;
+      for (HalfedgeId h : m.halfedges(v)) around.push_back(h);
+      inside_vertex[v.idx()] = all_red(around);
+    }
+  for (EdgeId e : m.edges())
+    inside_edge[e.idx()] =
+        split[e.idx()] && all_red(std::array<HalfedgeId, 2>{m.halfedge(e, 0), m.halfedge(e, 1)});
+
+  // The refined vertices that exist: all old ones, the points of split edges, the face points
+  // of red faces (quads); `rim` marks those on the border of the red region.
+  std::vector<uint32_t> index(size(), kNone);
+  PolygonSoup soup;
+  std::vector<uint8_t> rim;
+  auto add = [&](uint32_t x, const Vec3& p, bool on_rim) {
+    index[x] = uint32_t(soup.positions.size());
+    soup.positions.push_back(p);
+    rim.push_back(on_rim);
+  };
+  for (VertexId v : m.vertices())
+    add(vertex(v), inside_vertex[v.idx()] ? positions[vertex(v)] : m.position(v),
+        !inside_vertex[v.idx()]);
+  for (EdgeId e : m.edges())
+    if (split[e.idx()])
+      add(edge_point(e),
+          inside_edge[e.idx()]
+              ? positions[edge_point(e)]
+              : Vec3((m.position(m.vertex(e, 0)) + m.position(m.vertex(e, 1))) / 2),
+          !inside_edge[e.idx()]);
+  if (quads)
+    for (FaceId f : m.faces())
+      if (red[f.idx()]) add(face_point(f), positions[face_point(f)], false);
+  progress.step(0.5, "refining the selected faces");
+
+  // Face by face: its ring of corners and split edges' points in order, each with its UV in the
+  // face's chart; then the pieces.
+  const auto htex = m.get_halfedge_property<Vec2>("h:texcoord");
+  struct Point {
+    uint32_t vertex;
+    Vec2 uv;
+    bool corner;
+  };
+  std::vector<Point> ring;
+  std::vector<uint8_t> child;  // per refined face: a piece of a red face
+  auto emit = [&](std::initializer_list<Point> pts, bool of_red) {
+    for (const Point& q : pts) {
+      soup.face_vertices.push_back(q.vertex);
+      if (htex) soup.corner_texcoords.push_back(q.uv);
+    }
+    soup.face_offsets.push_back(uint32_t(soup.face_vertices.size()));
+    child.push_back(of_red);
+  };
+  for (FaceId f : m.faces()) {
+    ring.clear();
+    Vec2 uv_sum = Vec2::Zero();
+    double n = 0;
+    for (HalfedgeId h : m.halfedges(f)) {
+      const Vec2 at_tail = htex ? htex[m.prev(h)] : Vec2::Zero();
+      const Vec2 at_head = htex ? htex[h] : Vec2::Zero();
+      ring.push_back({index[vertex(m.from_vertex(h))], at_tail, true});
+      if (split[m.edge(h).idx()])
+        ring.push_back({index[edge_point(m.edge(h))], Vec2((at_tail + at_head) / 2), false});
+      uv_sum += at_tail, n += 1;
+    }
+    const size_t k = ring.size();
+    auto at = [&](size_t i) -> const Point& { return ring[i % k]; };
+    if (red[f.idx()] && quads) {
+      // n quads around the face point: previous edge point, corner, next edge point, centre.
+      const Point centre{index[face_point(f)], uv_sum / n, false};
+      for (size_t i = 0; i < k; i += 2) emit({at(i + k - 1), at(i), at(i + 1), centre}, true);
+    } else if (red[f.idx()]) {
+      for (size_t i = 0; i < k; i += 2) emit({at(i + k - 1), at(i), at(i + 1)}, true);
+      emit({at(1), at(3), at(5)}, true);
+    } else if (quads || k == 3) {
+      // A polygon keeps its shape, its split edges' points as extra corners.
+      for (size_t i = 0; i < k; ++i) {
+        soup.face_vertices.push_back(ring[i].vertex);
+        if (htex) soup.corner_texcoords.push_back(ring[i].uv);
+      }
+      soup.face_offsets.push_back(uint32_t(soup.face_vertices.size()));
+      child.push_back(0);
+    } else if (k == 4) {
+      // Green: cut from the split edge's point to the opposite corner.
+      size_t i = 0;
+      while (ring[i].corner) ++i;
+      emit({at(i + 3), at(i), at(i + 2)}, false);
+      emit({at(i), at(i + 1), at(i + 2)}, false);
+    } else {
+      // Two split edges (x y m1 z m2, x -> y whole): the corner z's triangle, and the rest
+      // cut from x.
+      size_t x = 0;
+      while (!(ring[x].corner && at(x + 1).corner)) ++x;
+      emit({at(x + 2), at(x + 3), at(x + 4)}, false);
+      emit({at(x), at(x + 1), at(x + 2)}, false);
+      emit({at(x), at(x + 2), at(x + 4)}, false);
+    }
+  }
+  // Vertex attributes, linearly, as in the uniform build.
+  auto carry = [&](auto& out, const auto& p) {
+    const auto all = refine_vertex_attribute(m, p, *this, quads);
+    using T = typename std::decay_t<decltype(all)>::value_type;
+    out.assign(soup.positions.size(), T::Zero());
+    for (size_t x = 0; x < all.size(); ++x)
+      if (index[x] != kNone) out[index[x]] = all[x];
+  };
+  if (const auto t = m.get_vertex_property<Vec2>("v:texcoord")) carry(soup.texcoords, t);
+  if (const auto c = m.get_vertex_property<Eigen::Vector3f>("v:color")) carry(soup.colors, c);
+  std::vector<std::pair<uint32_t, uint32_t>> sharp_pairs;
+  for (EdgeId e : m.edges()) {
+    if (!state.sharp[e.idx()]) continue;
+    const uint32_t a = index[vertex(m.vertex(e, 0))], b = index[vertex(m.vertex(e, 1))];
+    if (split[e.idx()]) {
+      sharp_pairs.emplace_back(a, index[edge_point(e)]);
+      sharp_pairs.emplace_back(index[edge_point(e)], b);
+    } else {
+      sharp_pairs.emplace_back(a, b);
+    }
+  }
+  progress.step(0.8, "assembling the refined mesh");
+  HalfedgeMesh fine = build_from_polygons(soup, m, sharp_pairs, state.sharp);
+  if (fine.faces_size() != soup.num_faces())
+    throw Error("adaptive subdivision: the refined faces do not match the pieces made");
+  // The next level refines the pieces of red faces one ring in from the rim.
+  state.refine.assign(fine.faces_size(), 0);
+  for (size_t f = 0; f < soup.num_faces(); ++f) {
+    bool inner = child[f];
+    for (uint32_t i = soup.face_offsets[f]; i < soup.face_offsets[f + 1]; ++i)
+      inner = inner && !rim[soup.face_vertices[i]];
+    state.refine[f] = inner;
+  }
   return fine;
 }
 

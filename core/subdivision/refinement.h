@@ -28,6 +28,17 @@ struct SubdivisionParams {
   SubdivisionBoundary boundary = SubdivisionBoundary::Smooth;
   /// Edges whose faces' normals differ by more than this (degrees) are creases; 0: none.
   double crease_angle = 0;
+  /// Adaptive refinement: per vertex of the input, 1 where to refine (empty: everywhere). The
+  /// faces whose corners are all selected refine; each level then refines the new faces inside
+  /// the region refined before, one ring in from its rim, so the transition faces a level makes
+  /// are never split again and keep their shape.
+  std::vector<uint8_t> selection;
+};
+
+/// What one level hands on to the next.
+struct LevelState {
+  std::vector<uint8_t> sharp;   // per EdgeId: boundary edges and creases
+  std::vector<uint8_t> refine;  // per FaceId: the faces to refine (empty: every face)
 };
 
 /// Per edge (by EdgeId): 1 for boundary edges and for creases sharper than `crease_angle`.
@@ -82,28 +93,37 @@ class Refinement {
   /// The refined positions, indexed as above (the scheme fills all of them).
   std::vector<Vec3> positions;
 
-  /// The refined mesh, and in `sharp` (per EdgeId of the coarse mesh on entry) the sharp edges
-  /// of the refined one: the two halves of every sharp edge.
-  HalfedgeMesh build(std::vector<uint8_t>& sharp, Progress& progress);
+  /// The refined mesh, and `state` (of the coarse mesh on entry) updated to it: the sharp edges
+  /// are the two halves of every sharp edge. With faces to refine (adaptive), only those split,
+  /// with the red-green closure (Bank et al. 1983): a triangle with all three edges split splits
+  /// too, one with one or two split edges is cut into two or three without a new point; other
+  /// polygons take the edge points of their split edges as extra corners. Vertices and edge
+  /// points whose faces do not all refine are kept where they are or put at the edge's midpoint,
+  /// so the unrefined part keeps its shape.
+  HalfedgeMesh build(LevelState& state, Progress& progress);
 
  private:
+  HalfedgeMesh build_uniform(std::vector<uint8_t>& sharp, Progress& progress);
+  HalfedgeMesh build_adaptive(LevelState& state, Progress& progress);
+
   const HalfedgeMesh& coarse_;
   Split split_;
   uint32_t n_vertices_, n_edges_, n_faces_;
 };
 
-/// One level of a scheme: the refined mesh, with `sharp` (per EdgeId) updated to it.
-using SubdivisionLevel = std::function<HalfedgeMesh(
-    const HalfedgeMesh&, std::vector<uint8_t>& sharp, const SubdivisionParams&, Progress&)>;
+/// One level of a scheme: the refined mesh, with `state` updated to it.
+using SubdivisionLevel = std::function<HalfedgeMesh(const HalfedgeMesh&, LevelState& state,
+                                                    const SubdivisionParams&, Progress&)>;
 
-/// Runs `params.levels` levels, starting from the boundary and the creases of `mesh`, each level
-/// given its share of the bar by the growth of the face count per level.
+/// Runs `params.levels` levels, starting from the boundary and the creases of `mesh` and the
+/// faces of the selection, each level given its share of the bar by the growth of the face count
+/// per level. InputError if a selection covers no whole face.
 HalfedgeMesh subdivide_levels(const HalfedgeMesh& mesh, const SubdivisionParams& params,
                               double growth, Progress& progress, const SubdivisionLevel& level);
 
-/// The refined mesh of a scheme that builds its faces as polygons (sqrt(3), Doo-Sabin): fresh
-/// normals if the coarse mesh had normals, and in `sharp` the refined edges between the vertex
-/// pairs of `sharp_pairs`.
+/// The refined mesh of a scheme that builds its faces as polygons (sqrt(3), Doo-Sabin, adaptive
+/// levels): fresh normals if the coarse mesh had normals, and in `sharp` the refined edges
+/// between the vertex pairs of `sharp_pairs`.
 HalfedgeMesh build_from_polygons(const PolygonSoup& soup, const HalfedgeMesh& coarse,
                                  const std::vector<std::pair<uint32_t, uint32_t>>& sharp_pairs,
                                  std::vector<uint8_t>& sharp);

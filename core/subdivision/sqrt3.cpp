@@ -1,5 +1,6 @@
 #include "core/subdivision/sqrt3.h"
 
+#include <array>
 #include <cmath>
 #include <type_traits>
 #include <utility>
@@ -13,16 +14,32 @@ namespace {
 
 constexpr uint32_t kNone = UINT32_MAX;
 
-HalfedgeMesh sqrt3_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
-                         const SubdivisionParams& params, bool trisect, Progress& progress) {
+HalfedgeMesh sqrt3_level(const HalfedgeMesh& m, LevelState& state, const SubdivisionParams& params,
+                         bool trisect, Progress& progress) {
+  std::vector<uint8_t>& sharp = state.sharp;
+  // Adaptive (Kobbelt 2000, sec. 4): only the faces to refine split, and since sqrt(3) splits
+  // no edge, no closure is needed: an old edge between a split and a whole face is not flipped.
+  auto refined = [&](FaceId f) {
+    return f.is_valid() && (state.refine.empty() || state.refine[f.idx()]);
+  };
+  auto inside = [&](auto halfedges) {
+    for (HalfedgeId h : halfedges)
+      if (m.face(h).is_valid() && !refined(m.face(h))) return false;
+    return true;
+  };
   const std::vector<VertexClass> classes = classify_vertices(m, sharp, params.boundary);
   const bool fixed = params.boundary == SubdivisionBoundary::Fixed;
   PolygonSoup soup;
   soup.positions = m.positions();
   // Old vertices: relaxed towards the ring (alpha_n = (4 - 2 cos(2 pi / n)) / 9); on a sharp
   // curve, the ternary B-spline mask on the levels that trisect it; corners stay.
+  std::vector<uint8_t> rim(m.vertices_size(), 0);  // old vertices that do not all refine
   for (VertexId v : m.vertices()) {
     if (m.is_isolated(v)) continue;
+    if (!inside(m.halfedges(v))) {
+      rim[v.idx()] = 1;
+      continue;
+    }
     const VertexClass& c = classes[v.idx()];
     const Vec3& p = m.position(v);
     if (c.rule == VertexRule::Smooth || c.rule == VertexRule::Dart) {
@@ -46,6 +63,7 @@ HalfedgeMesh sqrt3_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
   std::vector<Origin> origin(m.vertices_size());
   std::vector<uint32_t> centre(m.faces_size(), kNone);
   for (FaceId f : m.faces()) {
+    if (!refined(f)) continue;
     centre[f.idx()] = uint32_t(soup.positions.size());
     soup.positions.push_back(face_centroid(m, f));
     origin.push_back({f, EdgeId(), false});
@@ -56,7 +74,8 @@ HalfedgeMesh sqrt3_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
   std::vector<std::pair<uint32_t, uint32_t>> thirds(m.edges_size(), {kNone, kNone});
   if (trisect)
     for (EdgeId e : m.edges()) {
-      if (!sharp[e.idx()]) continue;
+      if (!sharp[e.idx()] || !inside(std::array<HalfedgeId, 2>{m.halfedge(e, 0), m.halfedge(e, 1)}))
+        continue;
       const VertexId a = m.vertex(e, 1), b = m.vertex(e, 0);  // halfedge(e, 0) runs a -> b
       const Vec3 &pa = m.position(a), &pb = m.position(b);
       auto beyond = [&](VertexId v, VertexId other) {
@@ -98,8 +117,10 @@ HalfedgeMesh sqrt3_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
     const Vec2 a = corner_uv(m.vertex(o.edge, 1), chart), b = corner_uv(m.vertex(o.edge, 0), chart);
     return o.near_a ? Vec2((2 * a + b) / 3) : Vec2((a + 2 * b) / 3);
   };
+  std::vector<uint8_t> piece;  // per new face: 1 if it is a piece of refined faces
   auto tri = [&](uint32_t a, uint32_t b, uint32_t c, FaceId fa, FaceId fb, FaceId fc) {
     soup.add_face({a, b, c});
+    piece.push_back(refined(fa) || refined(fb) || refined(fc));
     if (!htex) return;
     soup.corner_texcoords.push_back(uv_of(a, fa));
     soup.corner_texcoords.push_back(uv_of(b, fb));
@@ -115,6 +136,11 @@ HalfedgeMesh sqrt3_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
     out.push_back(forward ? t.second : t.first);
   };
   for (FaceId f : m.faces()) {
+    if (!refined(f)) {
+      const HalfedgeId h = m.halfedge(f);
+      tri(m.from_vertex(h).idx(), m.to_vertex(h).idx(), m.to_vertex(m.next(h)).idx(), f, f, f);
+      continue;
+    }
     const uint32_t c = centre[f.idx()];
     size_t cut = 0;
     HalfedgeId cut_h;
@@ -164,8 +190,14 @@ HalfedgeMesh sqrt3_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
     const HalfedgeId h = m.halfedge(e, 0), o = m.opposite(h);
     const uint32_t a = m.from_vertex(h).idx(), b = m.to_vertex(h).idx();
     const FaceId f = m.face(h), g = m.face(o);
-    tri(a, third[o.idx()], third[h.idx()], f, g, f);
-    tri(b, third[h.idx()], third[o.idx()], f, f, g);
+    if (refined(f) && refined(g)) {
+      tri(a, third[o.idx()], third[h.idx()], f, g, f);
+      tri(b, third[h.idx()], third[o.idx()], f, f, g);
+    } else if (refined(f)) {
+      tri(a, b, third[h.idx()], f, f, f);  // not flipped: g stays whole
+    } else if (refined(g)) {
+      tri(b, a, third[o.idx()], g, g, g);
+    }
   }
   progress.step(0.6, "flipping the old edges");
 
@@ -191,7 +223,22 @@ HalfedgeMesh sqrt3_level(const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
   if (const auto t = m.get_vertex_property<Vec2>("v:texcoord")) carry(soup.texcoords, t);
   if (const auto c = m.get_vertex_property<Eigen::Vector3f>("v:color")) carry(soup.colors, c);
 
-  return build_from_polygons(soup, m, new_sharp, sharp);
+  HalfedgeMesh fine = build_from_polygons(soup, m, new_sharp, sharp);
+  if (!state.refine.empty()) {
+    // The next level refines the pieces one ring in from the rim of the refined region.
+    if (fine.faces_size() != soup.num_faces())
+      throw Error("sqrt(3) subdivision: the refined faces do not match the pieces made");
+    state.refine.assign(fine.faces_size(), 0);
+    for (size_t f = 0; f < soup.num_faces(); ++f) {
+      bool inner = piece[f];
+      for (uint32_t i = soup.face_offsets[f]; i < soup.face_offsets[f + 1]; ++i) {
+        const uint32_t v = soup.face_vertices[i];
+        inner = inner && !(v < m.vertices_size() && rim[v]);
+      }
+      state.refine[f] = inner;
+    }
+  }
+  return fine;
 }
 
 }  // namespace
@@ -201,10 +248,10 @@ HalfedgeMesh subdivide_sqrt3(const HalfedgeMesh& mesh, const SubdivisionParams& 
   require_faces(mesh, 3, "sqrt(3) subdivision");
   int level = 0;
   return subdivide_levels(mesh, params, 3, progress,
-                          [&level](const HalfedgeMesh& m, std::vector<uint8_t>& sharp,
+                          [&level](const HalfedgeMesh& m, LevelState& state,
                                    const SubdivisionParams& p, Progress& progress) {
                             // Sharp curves are trisected on every second level.
-                            return sqrt3_level(m, sharp, p, ++level % 2 == 0, progress);
+                            return sqrt3_level(m, state, p, ++level % 2 == 0, progress);
                           });
 }
 
