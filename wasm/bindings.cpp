@@ -29,6 +29,7 @@
 #include "core/ops/registry.h"
 #include "core/parametrization/atlas.h"
 #include "core/samples/samples.h"
+#include "core/splines/curve_drawing.h"
 
 using emscripten::val;
 using namespace polylab;
@@ -413,6 +414,10 @@ EMSCRIPTEN_BINDINGS(polylab) {
   function(
       "schemaJson", +[] { return boundary_schema().dump(); });
   function("parseParams", &parse_params);
+  function(
+      "curveDrawingJson", +[](const std::string& request) {
+        return guarded([&] { return curve_drawing_json(request); });
+      });
   function(
       "operationsJson", +[] { return operations_json().dump(); });
   function(

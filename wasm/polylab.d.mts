@@ -45,6 +45,8 @@ export interface PolylabWasmModule {
   /** The registry's parameter check: given (JSON object; values as text when asText) -> every
    * parameter's value, defaults filled in, as JSON. Throws InputError naming what is wrong. */
   parseParams(operation: string, given: string, asText: boolean): string;
+  /** The curve editor's drawing (CurveDrawing JSON) of a CurveRequest (JSON). */
+  curveDrawingJson(request: string): string;
   /** Mesh objects created and not yet deleted. */
   liveMeshCount(): number;
   HEAPU8: Uint8Array;

@@ -131,6 +131,22 @@ Json boundary_schema() {
               {"seconds", "number", ""}}));
   add("SampleInfo", "A built-in sample model.",
       object({{"name", "string", ""}, {"description", "string", ""}, {"pointCloud", "bool", ""}}));
+  const Json point = array("number");  // [x, y]
+  add("CurveRequest", "A control polygon for the curve editor (core/splines/curve_drawing.h).",
+      object({{"kind", words({"bezier", "bspline", "nurbs"}), ""},
+              {"degree", "int", "B-spline and NURBS; a Bézier curve's is points - 1"},
+              {"points", array(point), "[x, y] each"},
+              {"weights", array("number"), "NURBS: one per point"},
+              {"t", "number", "where to show the construction, 0 to 1"},
+              {"samples", "int", ""}}));
+  add("CurveDrawing", "The curve of a CurveRequest and its construction at t.",
+      object({{"curve", array(point), "samples + 1 points along the curve"},
+              {"construction", array(array(point)),
+               "de Casteljau's or de Boor's rounds at t: the acting control points down to the "
+               "point"},
+              {"knots", array("number"), ""},
+              {"parameter", "number", "t in the curve's own range"},
+              {"degree", "int", ""}}));
   return {{"version", 1}, {"types", std::move(types)}};
 }
 

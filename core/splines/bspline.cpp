@@ -99,17 +99,22 @@ std::vector<Vec4> homogeneous(const std::vector<Vec3>& control, const std::vecto
 }
 
 // De Boor's algorithm on homogeneous points pw (the curve's span `span`).
+// `rounds`, if given, receives the points of every round: the p + 1 acting control points, then
+// p, p - 1, ... down to the point.
 Vec4 de_boor(const std::vector<double>& U, int p, size_t span, double t,
-             const std::vector<Vec4>& pw) {
+             const std::vector<Vec4>& pw, std::vector<std::vector<Vec4>>* rounds = nullptr) {
   std::vector<Vec4> d(size_t(p) + 1);
   for (size_t j = 0; j <= size_t(p); ++j) d[j] = pw[j + span - size_t(p)];
-  for (size_t r = 1; r <= size_t(p); ++r)
+  if (rounds) rounds->push_back(d);
+  for (size_t r = 1; r <= size_t(p); ++r) {
     for (size_t j = size_t(p); j >= r; --j) {
       const size_t i = j + span - size_t(p);
       const double denom = U[i + size_t(p) + 1 - r] - U[i];
       const double alpha = denom > 0 ? (t - U[i]) / denom : 0.0;
       d[j] = (1 - alpha) * d[j - 1] + alpha * d[j];
     }
+    if (rounds) rounds->emplace_back(d.begin() + long(r), d.end());
+  }
   return d[size_t(p)];
 }
 
@@ -242,6 +247,20 @@ Vec3 evaluate(const SplineCurve& c, double t) {
   const size_t span = find_span(c.knots, c.degree, c.control.size(), t);
   const Vec4 h = de_boor(c.knots, c.degree, span, t, homogeneous(c.control, c.weights));
   return h.head<3>() / h.w();
+}
+
+std::vector<std::vector<Vec3>> de_boor_construction(const SplineCurve& c, double t) {
+  check_curve(c);
+  t = std::clamp(t, c.t_min(), c.t_max());
+  const size_t span = find_span(c.knots, c.degree, c.control.size(), t);
+  std::vector<std::vector<Vec4>> rounds;
+  de_boor(c.knots, c.degree, span, t, homogeneous(c.control, c.weights), &rounds);
+  std::vector<std::vector<Vec3>> out;
+  for (const auto& round : rounds) {
+    out.emplace_back();
+    for (const Vec4& h : round) out.back().push_back(h.head<3>() / h.w());
+  }
+  return out;
 }
 
 std::vector<Vec3> derivatives(const SplineCurve& c, double t, int order) {

@@ -50,6 +50,12 @@ Vec3 de_casteljau(const std::vector<Vec3>& control, double t);
 /// The point at t (clamped to the curve's range), by de Boor's algorithm.
 Vec3 evaluate(const SplineCurve& curve, double t);
 
+/// De Boor's construction of the point at t (clamped), round by round: the degree + 1 control
+/// points that act at t, then the points each round of affine combinations makes, one fewer each
+/// time, down to the point (for a Bézier curve, de Casteljau's). A NURBS curve's rounds run on
+/// the homogeneous points and are given projected.
+std::vector<std::vector<Vec3>> de_boor_construction(const SplineCurve& curve, double t);
+
 /// The point and its derivatives up to `order` at t: out[k] is the k-th derivative (the
 /// quotient rule for NURBS).
 std::vector<Vec3> derivatives(const SplineCurve& curve, double t, int order);

@@ -497,6 +497,67 @@ describe('subdivision', () => {
   });
 });
 
+describe('splines', () => {
+  it("tessellates the teapot's Bézier patches and draws curves with their construction", async () => {
+    const page = await openPage(`${inject('baseUrl')}#model=sample:teapot-patches&view=curves:1`);
+    await runFromPanel(page, 'spline.surface', { kind: 'bezier', samples: '16' });
+    expect(await stat(page, 'faces')).toBe('16,384'); // 32 patches x 2 x 16 x 16
+    expect(await page.locator('[data-testid="figures"] [data-figure="patches"]').textContent()).toBe('32');
+
+    // The curve editor opens on a cubic B-spline of five points: three rounds of de Boor.
+    const canvas = page.locator('[data-testid="curve-canvas"]');
+    const note = page.locator('[data-testid="curve-note"]');
+    await expect.poll(() => canvas.getAttribute('data-rounds')).toBe('3');
+    const picture = () => canvas.evaluate((c: HTMLCanvasElement) => c.toDataURL());
+    const box = (await canvas.boundingBox())!;
+    const side = Math.min(box.width, box.height);
+    const at = (u: number, v: number) => ({
+      x: box.x + (box.width - side) / 2 + u * side,
+      y: box.y + (box.height - side) / 2 + (1 - v) * side,
+    });
+    // Too few points for the degree: the editor says what to do.
+    await page.click('[data-testid="curve-clear"]');
+    for (const [u, v] of [
+      [0.1, 0.1],
+      [0.3, 0.9],
+      [0.6, 0.9],
+    ]) {
+      const p = at(u, v);
+      await page.mouse.click(p.x, p.y);
+    }
+    await expect.poll(() => note.textContent()).toMatch(/needs at least 4 control points: add 1/);
+    const p4 = at(0.9, 0.2);
+    await page.mouse.click(p4.x, p4.y);
+    await expect.poll(() => note.textContent()).toMatch(/^4 points, degree 3; de Boor's/);
+    // Bézier: de Casteljau with as many rounds as the degree; the slider moves the construction.
+    await page.selectOption('[data-testid="curve-kind"]', 'bezier');
+    await expect.poll(() => note.textContent()).toMatch(/de Casteljau's construction at t = 0\.5$/);
+    const before = await picture();
+    await page.locator('[data-testid="curve-t"]').fill('0.25');
+    await expect.poll(() => note.textContent()).toMatch(/t = 0\.25$/);
+    expect(await picture()).not.toBe(before);
+    // Dragging a point moves the curve.
+    const start = at(0.3, 0.9),
+      end = at(0.4, 0.5);
+    const moved = await picture();
+    await page.mouse.move(start.x, start.y);
+    await page.mouse.down();
+    await page.mouse.move(end.x, end.y, { steps: 4 });
+    await page.mouse.up();
+    expect(await canvas.getAttribute('data-points')).toBe('4');
+    await expect.poll(picture).not.toBe(moved);
+    // NURBS: the selected point's weight pulls the curve.
+    await page.selectOption('[data-testid="curve-kind"]', 'nurbs');
+    const unweighted = await picture();
+    await page.locator('[data-testid="curve-weight"]').fill('6');
+    await expect.poll(picture).not.toBe(unweighted);
+    await page.locator('[data-testid="curve-weight"]').fill('0');
+    await expect.poll(() => note.textContent()).toMatch(/positive/);
+    expect(browser.errors).toEqual([]);
+    await page.close();
+  });
+});
+
 describe('cancel', () => {
   for (const [mode, url] of [
     ['shared flag (isolated page)', 'baseUrl'],

@@ -46,7 +46,11 @@ export async function openFile(page: Page, name: string, contents: string | Buff
 export async function runFromPanel(page: Page, op: string, params: Record<string, string> = {}): Promise<void> {
   const before = await runs(page);
   await page.selectOption('[data-testid="op-select"]', op);
-  for (const [name, value] of Object.entries(params)) await page.locator(`[data-testid="param-${name}"]`).fill(value);
+  for (const [name, value] of Object.entries(params)) {
+    const field = page.locator(`[data-testid="param-${name}"]`);
+    if ((await field.evaluate((e) => e.tagName)) === 'SELECT') await field.selectOption(value);
+    else await field.fill(value);
+  }
   await page.click('[data-testid="op-run"]');
   await page.waitForFunction((n) => window.polylabApp.runs > n, before, { timeout: 60_000 });
 }

@@ -14,6 +14,7 @@
 #include "core/samples/samples.h"
 #include "core/splines/bspline.h"
 #include "core/splines/control_net.h"
+#include "core/splines/curve_drawing.h"
 #include "test_util.h"
 
 using namespace polylab;
@@ -202,6 +203,53 @@ TEST(Splines, TensorProductSurfaces) {
   EXPECT_EQ(through.control.size(), grid.size());
   EXPECT_LT((evaluate(through, 0, 0) - grid.front()).norm(), 1e-12);
   EXPECT_LT((evaluate(through, 1, 1) - grid.back()).norm(), 1e-12);
+}
+
+TEST(Splines, TheConstructionOfAPointRoundByRound) {
+  // Bézier: de Casteljau's rounds, each point the blend of two of the round before.
+  const std::vector<Vec3> polygon = {Vec3(0, 0, 0), Vec3(1, 2, 0), Vec3(3, 2, 0), Vec3(4, 0, 0),
+                                     Vec3(5, 1, 0)};
+  const double t = 0.3;
+  const auto rounds = de_boor_construction(bezier_curve(polygon), t);
+  ASSERT_EQ(rounds.size(), 5u);
+  for (size_t r = 1; r < rounds.size(); ++r) {
+    ASSERT_EQ(rounds[r].size(), 5 - r);
+    for (size_t i = 0; i < rounds[r].size(); ++i)
+      EXPECT_LT((rounds[r][i] - ((1 - t) * rounds[r - 1][i] + t * rounds[r - 1][i + 1])).norm(),
+                1e-15);
+  }
+  EXPECT_LT((rounds.back()[0] - de_casteljau(polygon, t)).norm(), 1e-15);
+  // A cubic B-spline: the four points acting at t, ending at the curve's point.
+  SplineCurve b;
+  b.degree = 3;
+  b.control = polygon;
+  b.knots = clamped_uniform_knots(5, 3);
+  const auto steps = de_boor_construction(b, 0.7);
+  ASSERT_EQ(steps.size(), 4u);
+  EXPECT_EQ(steps[0][0], polygon[1]);  // the span of 0.7 is the second: points 1 to 4
+  EXPECT_LT((steps.back()[0] - evaluate(b, 0.7)).norm(), 1e-15);
+  // The editor's request: a NURBS quarter circle, its construction's end on the circle.
+  CurveRequest r;
+  r.kind = "nurbs";
+  r.degree = 2;
+  r.points = {Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)};
+  r.weights = {1, std::sqrt(0.5), 1};
+  r.t = 0.37;
+  const CurveDrawing d = draw_curve(r);
+  EXPECT_EQ(d.curve.size(), 257u);
+  for (const Vec3& p : d.curve) EXPECT_NEAR(p.norm(), 1.0, 1e-14);
+  EXPECT_NEAR(d.construction.back()[0].norm(), 1.0, 1e-14);
+  r.kind = "bspline";
+  r.degree = 3;
+  EXPECT_NE(error_of([&] { draw_curve(r); }).find("add 1 or lower the degree"), std::string::npos);
+  EXPECT_NE(
+      error_of([&] {
+        curve_drawing_json(
+            R"({"kind":"nurbs","degree":2,"points":[[0,0],[1,1],[2,0]],"weights":[1,0,1],"t":0.5,"samples":8})");
+      }).find("positive"),
+      std::string::npos);
+  EXPECT_NE(error_of([&] { curve_drawing_json("{}"); }).find("a curve request is"),
+            std::string::npos);
 }
 
 TEST(Splines, RefuseBadCurvesClearly) {

@@ -86,7 +86,7 @@ export class App {
     store: WorkspaceStore | null,
   ) {
     this.session = new Session(engine, this.tasks, () => this.view.value);
-    this.views = new ViewHost(builtinViews(), {
+    this.views = new ViewHost(builtinViews({ curve: (request) => engine.curve(request) }), {
       main: element('views'),
       result: element('result-views'),
       fields: element('field-views'),
@@ -374,6 +374,7 @@ export class App {
       pairs: this.picking.active ? this.picking.pairs : NO_PAIRS,
       pairSize: 0.006 * (current?.stats.bbox.diagonal ?? 1),
       uv: this.view.value.uv,
+      curves: this.view.value.curves,
       result: this.result.result,
     };
     this.views.update(display);

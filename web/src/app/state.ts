@@ -41,6 +41,8 @@ export interface ViewState {
   checker: boolean;
   /** The UV layout beside the 3D view. */
   uv: boolean;
+  /** The 2D curve editor beside the 3D view. */
+  curves: boolean;
   /** Camera position and target (7 numbers with the vertical field of view), or empty. */
   camera: number[];
 }
@@ -72,6 +74,7 @@ export const DEFAULT_VIEW: ViewState = {
   normals: false,
   checker: false,
   uv: false,
+  curves: false,
   camera: [],
 };
 
@@ -127,6 +130,7 @@ export function encodeState(state: LabState): string {
   if (v.normals) view.push('normals:1');
   if (v.checker) view.push('checker:1');
   if (v.uv) view.push('uv:1');
+  if (v.curves) view.push('curves:1');
   if (v.camera.length === 7) view.push(`camera:${v.camera.map((x) => Number(x.toPrecision(6))).join(',')}`);
   if (view.length) parts.push(`view=${view.join(';')}`);
   return parts.join('&');
@@ -272,6 +276,7 @@ function parseView(value: string, view: ViewState): void {
       case 'normals':
       case 'checker':
       case 'uv':
+      case 'curves':
         view[key] = raw === '1' || raw === 'true';
         break;
       case 'points':

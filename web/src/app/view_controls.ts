@@ -1,5 +1,5 @@
 // The toolbar's view settings: shading, wireframe, point size, the checker and the UV layout
-// (offered only for models with UVs), and Fit.
+// (offered only for models with UVs), the curve editor, and Fit.
 import type { ViewSettings } from '../view/display';
 import { element } from './dom';
 import type { ViewStateModel } from './view_state';
@@ -9,6 +9,7 @@ export class ViewControls {
   private wireframe = element<HTMLInputElement>('wireframe-toggle');
   private checker = element<HTMLInputElement>('checker-toggle');
   private uv = element<HTMLInputElement>('uv-toggle');
+  private curves = element<HTMLInputElement>('curve-toggle');
   private pointSize = element<HTMLInputElement>('point-size');
   private settingsValue: ViewSettings;
 
@@ -23,6 +24,7 @@ export class ViewControls {
     this.wireframe.addEventListener('change', () => view.set({ wireframe: this.wireframe.checked }));
     this.checker.addEventListener('change', () => view.set({ checker: this.checker.checked }));
     this.uv.addEventListener('change', () => view.set({ uv: this.uv.checked }));
+    this.curves.addEventListener('change', () => view.set({ curves: this.curves.checked }));
     this.pointSize.addEventListener('input', () => view.set({ pointSize: Number(this.pointSize.value) }));
     element('fit-view').addEventListener('click', fit);
     view.changed.subscribe(() => this.show());
@@ -63,5 +65,6 @@ export class ViewControls {
     this.pointSize.value = String(v.pointSize);
     this.checker.checked = v.checker;
     this.uv.checked = v.uv;
+    this.curves.checked = v.curves;
   }
 }

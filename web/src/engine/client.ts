@@ -11,6 +11,8 @@ import { transferablesOf, type Request, type ResponseMessage } from './protocol'
 import {
   PolylabError,
   type ErrorCode,
+  type CurveDrawing,
+  type CurveRequest,
   type FieldLocation,
   type FileFormat,
   type MeshStats,
@@ -129,6 +131,10 @@ export class WorkerEngine implements Engine {
 
   parseParams(operation: string, given: Record<string, unknown>, asText: boolean): Promise<ParamValues> {
     return this.call({ kind: 'parseParams', operation, given, asText });
+  }
+
+  curve(request: CurveRequest): Promise<CurveDrawing> {
+    return this.call({ kind: 'curve', request });
   }
 
   async loadBytes(bytes: Uint8Array, name: string, options: LoadOptions = {}): Promise<LoadedModel> {

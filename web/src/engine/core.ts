@@ -5,6 +5,8 @@ import { checkBoundary, parseBoundary, parseBoundaryList } from './boundary_chec
 import {
   FILE_FORMATS,
   PolylabError,
+  type CurveDrawing,
+  type CurveRequest,
   type FieldLocation,
   type FileFormat,
   type MeshArrays,
@@ -158,6 +160,14 @@ export class Core {
     const values = JSON.parse(json) as Record<string, unknown>;
     for (const value of Object.values(values)) checkBoundary('ParamValue', value);
     return values as ParamValues;
+  }
+
+  /** The curve editor's drawing of a control polygon (core/splines/curve_drawing.h). */
+  curve(request: CurveRequest): CurveDrawing {
+    return parseBoundary(
+      'CurveDrawing',
+      call(() => this.module.curveDrawingJson(JSON.stringify(request))),
+    );
   }
 
   meshFromSample(name: string): CoreMesh {

@@ -4,6 +4,8 @@
 import type { Core, CoreMesh } from './core';
 import {
   PolylabError,
+  type CurveDrawing,
+  type CurveRequest,
   type FieldLocation,
   type FileFormat,
   type MeshArrays,
@@ -51,6 +53,8 @@ export interface Engine {
   operations(): Promise<OperationInfo[]>;
   /** The core's check of an operation's parameters (see Core.parseParams). */
   parseParams(operation: string, given: Record<string, unknown>, asText: boolean): Promise<ParamValues>;
+  /** A control polygon's curve and its construction (see Core.curve). */
+  curve(request: CurveRequest): Promise<CurveDrawing>;
   loadBytes(bytes: Uint8Array, name: string, options?: LoadOptions): Promise<LoadedModel>;
   loadSample(name: string, options?: LoadOptions): Promise<LoadedModel>;
   loadSnapshot(bytes: Uint8Array, options?: LoadOptions): Promise<LoadedModel>;
@@ -94,6 +98,10 @@ export class LocalEngine implements Engine {
 
   async parseParams(operation: string, given: Record<string, unknown>, asText: boolean): Promise<ParamValues> {
     return this.core.parseParams(operation, given, asText);
+  }
+
+  async curve(request: CurveRequest): Promise<CurveDrawing> {
+    return this.core.curve(request);
   }
 
   async loadBytes(bytes: Uint8Array, name: string, options: LoadOptions = {}): Promise<LoadedModel> {

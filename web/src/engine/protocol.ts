@@ -1,11 +1,12 @@
 // Messages between WorkerEngine (client.ts) and the worker (worker.ts).
 import type { LoadOptions } from './engine';
-import type { FieldLocation, FileFormat, ParamValue } from './types';
+import type { CurveRequest, FieldLocation, FileFormat, ParamValue } from './types';
 
 export type Request =
   | { kind: 'samples' }
   | { kind: 'operations' }
   | { kind: 'parseParams'; operation: string; given: Record<string, unknown>; asText: boolean }
+  | { kind: 'curve'; request: CurveRequest }
   | { kind: 'loadBytes'; bytes: Uint8Array; name: string; options: LoadOptions }
   | { kind: 'loadSample'; name: string; options: LoadOptions }
   | { kind: 'loadSnapshot'; bytes: Uint8Array; options: LoadOptions }

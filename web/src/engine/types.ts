@@ -4,6 +4,8 @@
 import type { ParamValue } from './generated/boundary';
 
 export type {
+  CurveDrawing,
+  CurveRequest,
   Effect,
   FieldInfo,
   FieldLocation,

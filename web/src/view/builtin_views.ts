@@ -1,11 +1,18 @@
 // The views Polylab has, registered in one place: a new view is one module and one entry here.
+import type { CurveDrawing, CurveRequest } from '../engine/types';
+import { CurveEditor } from './curve_editor';
 import { iterationSeries } from './display';
 import { ModelView } from './model_view';
 import { ConvergencePlot, FieldHistogram } from './plots';
 import { ViewRegistry } from './registry';
 import { UvView } from './uv_view';
 
-export function builtinViews(): ViewRegistry {
+/** What views need from the engine. */
+export interface ViewServices {
+  curve(request: CurveRequest): Promise<CurveDrawing>;
+}
+
+export function builtinViews(services: ViewServices): ViewRegistry {
   const views = new ViewRegistry();
   views.register({
     id: 'model',
@@ -20,6 +27,13 @@ export function builtinViews(): ViewRegistry {
     slot: 'main',
     when: (d) => d.uv && (d.model?.arrays.uvs.length ?? 0) > 0,
     create: (container) => new UvView(container),
+  });
+  views.register({
+    id: 'curves',
+    title: 'Curve editor',
+    slot: 'main',
+    when: (d) => d.curves,
+    create: (container) => new CurveEditor(container, (request) => services.curve(request)),
   });
   views.register({
     id: 'convergence',

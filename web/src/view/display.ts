@@ -67,6 +67,8 @@ export interface Display {
   pairSize: number;
   /** The UV layout is asked for (shown when the model has UVs). */
   uv: boolean;
+  /** The curve editor is asked for. */
+  curves: boolean;
   /** The last operation's result, for its plots. */
   result: { operation: string; info: RunInfo } | null;
 }
@@ -81,6 +83,7 @@ export const EMPTY_DISPLAY: Display = {
   pairs: [],
   pairSize: 0,
   uv: false,
+  curves: false,
   result: null,
 };
 
