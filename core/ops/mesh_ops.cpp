@@ -1,4 +1,6 @@
 // Registration of the mesh.* operations: clean-up and repair (OPERATIONS.md).
+#include <cmath>
+
 #include "core/mesh/measures.h"
 #include "core/mesh/triangulate.h"
 #include "core/ops/op_support.h"
@@ -128,6 +130,38 @@ void register_mesh_operations(Registry& r) {
              for (Vec3& q : n.vector()) q = (normal_map * q).normalized();
            if (linear.determinant() < 0) flip_orientation(m.mesh);  // keep outward faces
            ctx.figures["determinant"] = linear.determinant();
+         }});
+
+  r.add({"mesh.move_vertices",
+         "Move vertices to given places: the control points dragged in the net editor",
+         "Direct manipulation of a control net (Bærentzen et al. 2012, Guide to Computational "
+         "Geometry Processing, ch. 6)",
+         Effect::Reshapes,
+         InputKind::Any,
+         {ParamSpec::text("moves", "",
+                          "Groups of four numbers, vertex index then x y z (commas or spaces)")},
+         [](Model& m, const ParamValues& p, OpContext& ctx) {
+           std::vector<double> v;
+           if (!parse_numbers(p.text("moves"), v) || v.size() % 4 != 0)
+             throw InputError("moves are groups of four numbers: vertex index, then x y z");
+           // Checked before any vertex moves, so a bad move leaves the model as it was.
+           for (size_t i = 0; i < v.size(); i += 4) {
+             const double index = v[i];
+             if (!(index == std::floor(index)) || !std::isfinite(index))
+               throw InputError("vertex indices are whole numbers");
+             if (!(index >= 0 && index < double(m.mesh.vertices_size())) ||
+                 m.mesh.is_deleted(VertexId(uint32_t(index))))
+               throw InputError("there is no vertex " + std::to_string(int64_t(index)) +
+                                "; the model has " + std::to_string(m.mesh.n_vertices()));
+             if (!Vec3(v[i + 1], v[i + 2], v[i + 3]).allFinite())
+               throw InputError("vertex " + std::to_string(int64_t(index)) +
+                                " must move to a finite place");
+           }
+           for (size_t i = 0; i < v.size(); i += 4)
+             m.mesh.position(VertexId(uint32_t(v[i]))) = Vec3(v[i + 1], v[i + 2], v[i + 3]);
+           if (auto normals = m.mesh.get_vertex_property<Vec3>("v:normal"))
+             normals.vector() = vertex_normals(m.mesh);
+           ctx.figures["moved"] = v.size() / 4;
          }});
 
   r.add({"mesh.fill_holes",

@@ -558,6 +558,50 @@ describe('splines', () => {
   });
 });
 
+describe('control nets', () => {
+  it('drags a control point of a spline surface: the surface follows, and the edit is a step', async () => {
+    const page = await openPage(`${inject('baseUrl')}#model=sample:control-net`);
+    await runFromPanel(page, 'spline.surface', { samples: '16' });
+    expect(await stat(page, 'faces')).toBe('512');
+    await page.check('[data-testid="net-edit"]');
+    const note = page.locator('[data-testid="net-note"]');
+    await expect.poll(() => note.textContent()).toBe('49 control points: drag one');
+    const surface = () => page.evaluate(() => Array.from(window.polylabApp.current!.arrays.positions));
+    const drag = async (point: number, dy: number) => {
+      const at = (await page.evaluate((i) => window.polylabApp.netEditor.pointOnScreen(i), point))!;
+      const before = await runs(page);
+      await page.mouse.move(at.x, at.y);
+      await page.mouse.down();
+      for (let k = 1; k <= 5; ++k) await page.mouse.move(at.x, at.y + (dy * k) / 5);
+      // While the point is held, the surface follows as a preview.
+      await page.waitForFunction(() => window.polylabApp.netEditor.preview !== null);
+      await page.mouse.up();
+      // The moves are recorded, then the surface made again: two runs.
+      await page.waitForFunction((n) => window.polylabApp.runs >= n + 2, before, { timeout: 30_000 });
+    };
+    const flat = await surface();
+    await drag(24, -60);
+    const moved = await surface();
+    let most = 0;
+    for (let i = 0; i < flat.length; ++i) most = Math.max(most, Math.abs(moved[i] - flat[i]));
+    expect(most).toBeGreaterThan(0.05);
+    expect(await stat(page, 'faces')).toBe('512');
+    const steps = async () =>
+      (await page.evaluate(() => window.polylabApp.state!.steps)).map((s) => `${s.op}:${String(s.params.moves ?? '')}`);
+    expect((await steps()).map((s) => s.split(':')[0])).toEqual(['mesh.move_vertices', 'spline.surface']);
+    // A second drag joins the first in one step.
+    await drag(10, 40);
+    const recorded = await steps();
+    expect(recorded).toHaveLength(2);
+    expect(recorded[0]).toMatch(/^mesh\.move_vertices:10 .*, 24 /);
+    // Undo goes back to the moved net, the step before the surface.
+    await page.click('[data-testid="undo"]');
+    await expect.poll(() => stat(page, 'faces')).toBe('36');
+    expect(browser.errors).toEqual([]);
+    await page.close();
+  });
+});
+
 describe('cancel', () => {
   for (const [mode, url] of [
     ['shared flag (isolated page)', 'baseUrl'],

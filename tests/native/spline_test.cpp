@@ -406,6 +406,38 @@ TEST(SplineOperations, TheUtahTeapotsPatches) {
   EXPECT_GT(knob.y(), 0.999);
 }
 
+TEST(SplineOperations, AMovedControlPointMovesTheSurfaceOnlyNearIt) {
+  Model net{make_sample("control-net"), {}};
+  Model plain = net;
+  const Vec3 centre = net.mesh.position(VertexId(24));  // the middle of the 7 x 7 net
+  const OpResult moved =
+      run(net, "mesh.move_vertices",
+          {{"moves", "24, " + std::to_string(centre.x()) + " " + std::to_string(centre.y()) + " " +
+                         std::to_string(centre.z() + 0.5)}});
+  EXPECT_EQ(moved.figures.at("moved"), 1);
+  EXPECT_NEAR(net.mesh.position(VertexId(24)).z(), centre.z() + 0.5, 1e-6);
+  run(net, "spline.surface", {{"samples", "12"}});
+  run(plain, "spline.surface", {{"samples", "12"}});
+  double most = 0;
+  for (VertexId v : net.mesh.vertices())
+    most = std::max(most, (net.mesh.position(v) - plain.mesh.position(v)).norm());
+  EXPECT_GT(most, 0.05);
+  // The clamped surface interpolates its corner control points, which did not move.
+  EXPECT_EQ(net.mesh.position(VertexId(0)), plain.mesh.position(VertexId(0)));
+  EXPECT_EQ(net.mesh.position(VertexId(12 * 13 + 12)), plain.mesh.position(VertexId(12 * 13 + 12)));
+  // A bad move is refused before any vertex moves.
+  Model kept{make_sample("control-net"), {}};
+  EXPECT_NE(error_of([&] {
+              run(kept, "mesh.move_vertices", {{"moves", "0 1 1 1  999 0 0 0"}});
+            }).find("there is no vertex 999"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] {
+              run(kept, "mesh.move_vertices", {{"moves", "0 1 1"}});
+            }).find("groups of four"),
+            std::string::npos);
+  EXPECT_EQ(kept.mesh.position(VertexId(0)), make_sample("control-net").position(VertexId(0)));
+}
+
 TEST(SplineOperations, RefuseNetsTheyCannotUseAndKeepTheModel) {
   Model tri{make_bunny(), {}};
   EXPECT_NE(error_of([&] { run(tri, "spline.surface", {}); }).find("face 0 has 3 sides"),

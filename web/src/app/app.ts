@@ -25,6 +25,7 @@ import { HistoryPanel } from './history_panel';
 import { bindKeys, shortcuts } from './keys';
 import { Layout } from './layout';
 import { LevelsPanel } from './levels_panel';
+import { movesText, NetEditor, parseMoves, type Moves } from './net_editor';
 import { Links } from './links';
 import { Notices } from './notices';
 import { OperationPanel } from './op_panel';
@@ -73,6 +74,8 @@ export class App {
   private historyPanel: HistoryPanel;
   private result: ResultPanel;
   private levels: LevelsPanel;
+  /** Public for scripts and tests that drag control points. */
+  readonly netEditor: NetEditor;
   private scene: ScenePanel;
   private picking: Picking;
   private viewControls: ViewControls;
@@ -109,6 +112,8 @@ export class App {
     this.result = new ResultPanel(() => void this.moveTo(this.session.history.position - 1));
     this.levels = new LevelsPanel(engine, this.tasks);
     this.levels.changed.subscribe(() => this.refresh());
+    this.netEditor = new NetEditor(engine, this.model.viewer, (moves) => this.editNet(moves));
+    this.netEditor.changed.subscribe(() => this.refresh());
     this.scene = new ScenePanel(engine, this.session, this.tasks, {
       fileBytes: (source) => this.opening.fileBytes(source),
       fileSource: (file) => this.opening.fileSource(file),
@@ -227,6 +232,7 @@ export class App {
     const engineDone = performance.now();
     this.result.hide();
     this.levels.clear();
+    this.netEditor.clear();
     this.view.set({ camera: [] });
     await this.showCurrent();
     element<HTMLSelectElement>('sample-select').value = source.kind === 'sample' ? source.name : '';
@@ -262,12 +268,9 @@ export class App {
     await this.showCurrent(field);
     this.showResult(operation, info, operation.startsWith('register.'));
     const step = this.session.history.current?.state.steps.at(-1);
-    this.levels.offer(
-      operation,
-      step?.params ?? {},
-      this.session.history.previous()?.snapshot,
-      this.session.current?.stats.faces ?? 0,
-    );
+    const input = this.session.history.previous()?.snapshot;
+    this.levels.offer(operation, step?.params ?? {}, input, this.session.current?.stats.faces ?? 0);
+    await this.netEditor.offer(operation, step?.params ?? {}, input);
     this.runs++;
     return outcome;
   }
@@ -280,9 +283,33 @@ export class App {
     if (outcome.ok) {
       this.result.hide();
       this.levels.clear();
+      this.netEditor.clear();
       await this.showCurrent();
     }
     return outcome;
+  }
+
+  /**
+   * Records control points dragged in the net editor: the spline.surface step is run again on
+   * the net moved by a mesh.move_vertices step (one step for all the moves: those of a
+   * move_vertices step just before are merged in).
+   */
+  private async editNet(moves: Moves): Promise<void> {
+    const history = this.session.history;
+    const steps = history.current?.state.steps ?? [];
+    const surface = steps.at(-1);
+    if (!surface || surface.op !== 'spline.surface') return;
+    const before = history.all[history.position - 1];
+    const earlier = steps.at(-2);
+    let back = 1,
+      merged = moves;
+    if (earlier?.op === 'mesh.move_vertices' && before?.kind === 'step' && before.label === 'mesh.move_vertices') {
+      merged = new Map([...parseMoves(String(earlier.params.moves)), ...moves]);
+      back = 2;
+    }
+    if (!(await this.moveTo(history.position - back)).ok) return;
+    if (!(await this.run('mesh.move_vertices', { moves: movesText(merged) })).ok) return;
+    await this.run('spline.surface', surface.params);
   }
 
   /** Runs what the operation panel shows (its text checked by the core's parser). */
@@ -366,10 +393,11 @@ export class App {
         ? { arrays: current.arrays, stats: current.stats, name: current.name, opening: this.session.opening }
         : null,
       // A preview's geometry is not the model's: its fields and overlays do not fit it.
-      preview: this.levels.preview?.arrays ?? null,
+      preview: this.levels.preview?.arrays ?? this.netEditor.preview,
       settings: this.viewControls.settings,
-      field: this.levels.preview ? null : this.fields.displayed,
-      overlays: this.levels.preview ? NO_OVERLAYS : this.fields.overlays,
+      field: this.levels.preview || this.netEditor.preview ? null : this.fields.displayed,
+      overlays: this.levels.preview || this.netEditor.preview ? NO_OVERLAYS : this.fields.overlays,
+      net: this.netEditor.overlay,
       scene: this.scene.display,
       pairs: this.picking.active ? this.picking.pairs : NO_PAIRS,
       pairSize: 0.006 * (current?.stats.bbox.diagonal ?? 1),

@@ -49,6 +49,16 @@ export interface SceneModelDisplay {
   visible: boolean;
 }
 
+/** A control net drawn over the model: its edges and points, one of them picked out. */
+export interface NetOverlay {
+  /** 3 per point. */
+  positions: Float32Array;
+  /** 2 point indices per edge. */
+  edges: Uint32Array;
+  /** The point being dragged, or -1. */
+  selected: number;
+}
+
 export interface PointPair {
   from: number[];
   to?: number[];
@@ -69,6 +79,8 @@ export interface Display {
   uv: boolean;
   /** The curve editor is asked for. */
   curves: boolean;
+  /** The control net being edited, or null. */
+  net: NetOverlay | null;
   /** The last operation's result, for its plots. */
   result: { operation: string; info: RunInfo } | null;
 }
@@ -84,6 +96,7 @@ export const EMPTY_DISPLAY: Display = {
   pairSize: 0,
   uv: false,
   curves: false,
+  net: null,
   result: null,
 };
 

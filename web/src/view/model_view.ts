@@ -43,6 +43,8 @@ export class ModelView implements ViewInstance {
     if (display.pairs !== this.shown.pairs || display.pairSize !== this.shown.pairSize)
       v.setPairMarkers(display.pairs, display.pairSize);
     this.shown.pairs = display.pairs;
+    if (display.net !== this.shown.net) v.setNet(display.net);
+    this.shown.net = display.net;
     this.shown.pairSize = display.pairSize;
   }
 

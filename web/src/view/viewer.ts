@@ -4,7 +4,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { FieldLocation, MeshArrays } from '../engine/types';
-import type { DirectionOverlay, PointPair, SceneModelDisplay, ViewSettings } from './display';
+import type { DirectionOverlay, NetOverlay, PointPair, SceneModelDisplay, ViewSettings } from './display';
 
 const DEFAULT_SETTINGS: ViewSettings = { shading: 'smooth', wireframe: false, pointSize: 2, checker: false };
 
@@ -13,6 +13,8 @@ const BACK_COLOR = 0xb5654f; // back faces show where orientation is flipped or 
 const WIRE_COLOR = 0x1c2430;
 const POINT_COLOR = 0x8fb8ff;
 const SEAM_COLOR = 0xff5a36;
+const NET_COLOR = 0xffb347;
+const NET_SELECTED_COLOR = 0xffffff;
 const CHECKER_SQUARES = 16; // squares along each side of the unit UV square
 
 /** A checkerboard texture: 2x2 texels repeated, sampled without smoothing. */
@@ -67,6 +69,7 @@ export class Viewer {
   private model = new THREE.Group();
   private sceneGroup = new THREE.Group(); // the other models of the scene
   private markers = new THREE.Group(); // picked point pairs
+  private netGroup = new THREE.Group(); // the control net being edited
   private raycaster = new THREE.Raycaster();
   private surfaceMaterial = createSurfaceMaterial();
   private wireMaterial = new THREE.LineBasicMaterial({ color: WIRE_COLOR, transparent: true, opacity: 0.55 });
@@ -111,7 +114,7 @@ export class Viewer {
     rim.position.set(0.2, 0.4, -1);
     // A directional light shines from its position toward its target; keep both in camera space.
     for (const light of [key, fill, rim]) this.camera.add(light, light.target);
-    this.scene.add(this.camera, this.model, this.sceneGroup, this.markers);
+    this.scene.add(this.camera, this.model, this.sceneGroup, this.markers, this.netGroup);
 
     this.controls = new OrbitControls(this.camera, this.canvas);
     this.controls.enableDamping = false;
@@ -225,6 +228,88 @@ export class Viewer {
       on === 'model' ? (this.surface ? [this.surface] : []) : this.sceneGroup.children.filter((c) => c.visible);
     const hit = this.raycaster.intersectObjects(objects, false)[0];
     return hit ? [hit.point.x, hit.point.y, hit.point.z] : null;
+  }
+
+  /** Draws a control net over everything: its edges, its points, the selected one in white. */
+  setNet(net: NetOverlay | null): void {
+    for (const child of [...this.netGroup.children]) {
+      this.netGroup.remove(child);
+      const object = child as THREE.LineSegments | THREE.Points;
+      object.geometry.dispose();
+      (object.material as THREE.Material).dispose();
+    }
+    if (net) {
+      const geometry = new THREE.BufferGeometry();
+      geometry.setAttribute('position', new THREE.BufferAttribute(net.positions, 3));
+      geometry.setIndex(new THREE.BufferAttribute(net.edges, 1));
+      const lines = new THREE.LineSegments(
+        geometry,
+        new THREE.LineBasicMaterial({ color: NET_COLOR, depthTest: false, transparent: true, opacity: 0.8 }),
+      );
+      const points = new THREE.Points(
+        geometry,
+        new THREE.PointsMaterial({ color: NET_COLOR, size: 7, sizeAttenuation: false, depthTest: false }),
+      );
+      lines.renderOrder = points.renderOrder = 3;
+      this.netGroup.add(lines, points);
+      if (net.selected >= 0) {
+        const one = new THREE.BufferGeometry();
+        one.setAttribute(
+          'position',
+          new THREE.BufferAttribute(net.positions.slice(3 * net.selected, 3 * net.selected + 3), 3),
+        );
+        const selected = new THREE.Points(
+          one,
+          new THREE.PointsMaterial({ color: NET_SELECTED_COLOR, size: 11, sizeAttenuation: false, depthTest: false }),
+        );
+        selected.renderOrder = 4;
+        this.netGroup.add(selected);
+      }
+    }
+    this.requestRender();
+  }
+
+  /** Where a point shows on the page (client pixels), or null behind the camera. */
+  screenPosition(point: ArrayLike<number>): { x: number; y: number } | null {
+    const rect = this.canvas.getBoundingClientRect();
+    const p = new THREE.Vector3(point[0], point[1], point[2]).project(this.camera);
+    if (p.z > 1) return null;
+    return { x: rect.left + ((p.x + 1) / 2) * rect.width, y: rect.top + ((1 - p.y) / 2) * rect.height };
+  }
+
+  /** The point of `positions` (3 per point) nearest a click, within `radius` CSS pixels, or -1. */
+  pointNear(clientX: number, clientY: number, positions: Float32Array, radius = 10): number {
+    let best = -1,
+      bestDistance = radius;
+    for (let i = 0; i < positions.length / 3; ++i) {
+      const s = this.screenPosition(positions.subarray(3 * i, 3 * i + 3));
+      if (!s) continue;
+      const d = Math.hypot(s.x - clientX, s.y - clientY);
+      if (d < bestDistance) {
+        best = i;
+        bestDistance = d;
+      }
+    }
+    return best;
+  }
+
+  /** Where the ray under the pointer meets the plane through `anchor` facing the camera. */
+  pointOnScreenPlane(clientX: number, clientY: number, anchor: number[]): number[] | null {
+    const rect = this.canvas.getBoundingClientRect();
+    const ndc = new THREE.Vector2(
+      ((clientX - rect.left) / rect.width) * 2 - 1,
+      -((clientY - rect.top) / rect.height) * 2 + 1,
+    );
+    this.raycaster.setFromCamera(ndc, this.camera);
+    const normal = this.camera.getWorldDirection(new THREE.Vector3());
+    const plane = new THREE.Plane().setFromNormalAndCoplanarPoint(normal, new THREE.Vector3(...anchor));
+    const hit = this.raycaster.ray.intersectPlane(plane, new THREE.Vector3());
+    return hit ? [hit.x, hit.y, hit.z] : null;
+  }
+
+  /** Turns the camera controls off while something else (a dragged point) takes the pointer. */
+  set orbiting(on: boolean) {
+    this.controls.enabled = on;
   }
 
   /** Draws picked pairs: a dot on the model, a dot on the scene model, and a line between. */
