@@ -6,9 +6,12 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <set>
 
 #include "core/mesh/build.h"
+#include "core/mesh/measures.h"
 #include "core/mesh/topology.h"
+#include "core/mesh/triangulate.h"
 #include "core/ops/registry.h"
 #include "core/samples/samples.h"
 #include "core/subdivision/butterfly.h"
@@ -251,6 +254,59 @@ TEST(SubdivisionLimit, NormalsAreTheSurfaceNormals) {
       EXPECT_NEAR(flat.normals[v.idx()].z(), 1.0, 1e-12) << v.idx();
       EXPECT_NEAR(flat.positions[v.idx()].z(), 0.0, 1e-15);
     }
+  }
+}
+
+TEST(SubdivisionLimit, BoundaryNormalsAreTheLimitSurfaces) {
+  // An open mesh with boundary vertices of one to seven faces (a cut Catmull-Clark sphere,
+  // wavy; triangulated and refined once for Loop): at each boundary vertex the mean normal of
+  // its faces, level after level, must tend to the limit normal.
+  const HalfedgeMesh round = subdivide_catmull_clark(make_icosphere(1.0, 0), levels(1), quiet);
+  PolygonSoup soup;
+  soup.positions = round.positions();
+  for (Vec3& p : soup.positions) p.z() += 0.3 * std::sin(3 * p.x());
+  for (FaceId f : round.faces()) {
+    if (face_centroid(round, f).z() > 0.25) continue;
+    for (VertexId v : round.vertices(f)) soup.face_vertices.push_back(v.idx());
+    soup.face_offsets.push_back(uint32_t(soup.face_vertices.size()));
+  }
+  const HalfedgeMesh cut = build_mesh(soup).mesh;
+  for (const bool quads : {true, false}) {
+    HalfedgeMesh coarse = cut;
+    if (!quads) {
+      triangulate(coarse, quiet);
+      coarse = subdivide_loop(coarse, levels(1), quiet);
+    }
+    const LimitResult limit =
+        limit_surface(coarse, quads ? LimitScheme::CatmullClark : LimitScheme::Loop);
+    std::vector<HalfedgeMesh> meshes{coarse};
+    for (int level = 1; level <= (quads ? 7 : 6); ++level)
+      meshes.push_back(quads ? subdivide_catmull_clark(meshes.back(), levels(1), quiet)
+                             : subdivide_loop(meshes.back(), levels(1), quiet));
+    auto angle_at = [&](const HalfedgeMesh& fine, VertexId v) {
+      Vec3 mean = Vec3::Zero();
+      for (FaceId f : fine.faces(v)) mean += face_normal(fine, f) * face_area(fine, f);
+      return std::acos(std::clamp(mean.normalized().dot(limit.normals[v.idx()]), -1.0, 1.0)) * 180 /
+             M_PI;
+    };
+    std::set<size_t> seen;
+    for (VertexId v : coarse.vertices()) {
+      if (coarse.is_isolated(v) || !coarse.is_boundary(v)) continue;
+      const size_t faces = coarse.faces(v).size();
+      // Hoppe's rules leave a Loop boundary vertex of two faces a kink: its faces' normals stay
+      // the same level after level, so there is no tangent plane to compare with.
+      if (!quads && faces == 2) continue;
+      seen.insert(faces);
+      const double early = angle_at(meshes[3], v), late = angle_at(meshes.back(), v);
+      EXPECT_LT(late, 1.0) << faces << " faces";
+      EXPECT_TRUE(late < 0.01 || late < 0.85 * early)
+          << faces << " faces: " << early << " " << late;
+      // And the vertex itself tends to its limit position.
+      const double far = (meshes[3].position(v) - limit.positions[v.idx()]).norm();
+      const double near = (meshes.back().position(v) - limit.positions[v.idx()]).norm();
+      EXPECT_TRUE(near < 1e-12 || near < 0.2 * far) << faces << " faces: " << far << " " << near;
+    }
+    EXPECT_GE(seen.size(), 3u);  // boundary vertices of several valences
   }
 }
 
