@@ -74,7 +74,10 @@ class Progress {
   void step_slow(double fraction, const char* stage) {
     if (cancel_requested_.load(std::memory_order_relaxed)) throw Cancelled();
     auto now = std::chrono::steady_clock::now();
-    if (now - last_report_ < interval_ && fraction < 1.0) return;
+    // A new stage is reported at once, however short it is, so each one is seen.
+    const bool new_stage = last_stage_ != stage;
+    if (new_stage) last_stage_ = stage;
+    if (!new_stage && now - last_report_ < interval_ && fraction < 1.0) return;
     last_report_ = now;
     if (cancel_query_ && cancel_query_()) {
       cancel_requested_.store(true, std::memory_order_relaxed);
@@ -93,6 +96,7 @@ class Progress {
   CancelQuery cancel_query_;
   std::chrono::milliseconds interval_{50};
   std::chrono::steady_clock::time_point last_report_{};
+  std::string last_stage_;
   std::atomic<bool> cancel_requested_{false};
   double range_begin_ = 0, range_end_ = 1, last_fraction_ = 0;
 };

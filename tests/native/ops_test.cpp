@@ -175,6 +175,17 @@ TEST(RunOperation, ChecksTheInputKindAndSummarizesFields) {
   EXPECT_TRUE(model.mesh.has_vertex_property("v:height"));
 }
 
+TEST(RunOperation, ProgressReportsEveryStageHoweverShort) {
+  // Within one reporting interval, steps of the same stage are dropped but a new stage is not.
+  std::vector<std::string> seen;
+  Progress progress([&](double, const std::string& stage) { seen.push_back(stage); }, nullptr,
+                    std::chrono::milliseconds(60000));
+  const std::string dynamic = "solving depth 3 of 8";
+  for (const char* stage : {"neighbours", "neighbours", "octree", "octree", dynamic.c_str()})
+    progress.step(0.1, stage);
+  EXPECT_EQ(seen, (std::vector<std::string>{"neighbours", "octree", "solving depth 3 of 8"}));
+}
+
 TEST(RunOperation, ProgressRisesMonotonicallyToOne) {
   Model model{make_icosphere(1.0, 3), {}};
   // Cut a large hole so filling takes many steps.
