@@ -127,7 +127,7 @@ void register_subdivision_operations(Registry& r) {
       [](const HalfedgeMesh&) { return 3.0; }, 3);
   add_scheme(r, "subdivide.doo_sabin",
              "Doo-Sabin subdivision of any polygons: a face per face, edge and vertex (the dual of "
-             "biquadratic B-splines; no creases)",
+             "biquadratic B-splines; creases and boundaries as Chaikin curves)",
              "Doo and Sabin 1978, \"Behaviour of recursive division surfaces near extraordinary "
              "points\"",
              subdivide_doo_sabin, [](const HalfedgeMesh& m) {

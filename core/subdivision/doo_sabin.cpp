@@ -1,5 +1,6 @@
 #include "core/subdivision/doo_sabin.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/mesh/build.h"
@@ -9,11 +10,13 @@ namespace polylab {
 
 namespace {
 
+constexpr uint32_t kNone = UINT32_MAX;
+
 HalfedgeMesh doo_sabin_level(const HalfedgeMesh& m, LevelState& state,
                              const SubdivisionParams& params, Progress& progress) {
   std::vector<uint8_t>& sharp = state.sharp;
-  const bool fixed = params.boundary == SubdivisionBoundary::Fixed;
   PolygonSoup soup;
+  std::vector<std::pair<uint32_t, uint32_t>> sharp_pairs;
   // Every new point is an affine combination of face corners (halfedge h: the corner at its
   // head in its face); the attributes follow by the same weights, UVs in that face's chart.
   std::vector<std::vector<std::pair<HalfedgeId, double>>> made_of;
@@ -42,24 +45,41 @@ HalfedgeMesh doo_sabin_level(const HalfedgeMesh& m, LevelState& state,
       corner[hs[i].idx()] = add(std::move(combination));
     }
   }
-  // Two points on every boundary edge (Chaikin's 3/4 and 1/4), or its midpoint when fixed:
-  // by the boundary halfedge, the point near its tail first.
-  std::vector<uint32_t> near_tail(m.halfedges_size(), 0), near_head(m.halfedges_size(), 0);
-  for (HalfedgeId h : m.halfedges()) {
-    if (!m.is_boundary(h)) continue;
-    // The face inside: its corner at h's tail a is opposite(h), at its head b prev(opposite(h)).
-    const HalfedgeId at_a = m.opposite(h), at_b = m.prev(at_a);
-    if (fixed) {
-      near_tail[h.idx()] = near_head[h.idx()] = add({{at_a, 0.5}, {at_b, 0.5}});
-    } else {
-      near_tail[h.idx()] = add({{at_a, 0.75}, {at_b, 0.25}});
-      near_head[h.idx()] = add({{at_a, 0.25}, {at_b, 0.75}});
-    }
+  // Sharp edges (the boundary, and creases) cut the surface: each side refines up to the
+  // edge's Chaikin curve, which both sides share. Corners (three or more sharp edges, a boundary
+  // vertex of one face, every boundary vertex when fixed, and what were corners before) stay.
+  std::vector<VertexClass> classes = classify_vertices(m, sharp, params.boundary);
+  for (VertexId v : m.vertices())
+    if (v.idx() < state.corners.size() && state.corners[v.idx()] && !m.is_isolated(v))
+      classes[v.idx()].rule = VertexRule::Corner;
+  auto is_corner = [&](VertexId v) { return classes[v.idx()].rule == VertexRule::Corner; };
+  std::vector<uint32_t> kept(m.vertices_size(), kNone);
+  for (VertexId v : m.vertices()) {
+    if (m.is_isolated(v) || !is_corner(v)) continue;
+    HalfedgeId in = m.opposite(m.halfedge(v));  // a halfedge into v inside a face
+    if (m.is_boundary(in)) in = m.prev(m.halfedge(v));
+    kept[v.idx()] = add({{in, 1.0}});
   }
-  std::vector<uint32_t> kept(m.vertices_size(), 0);  // boundary vertices a fixed boundary keeps
-  if (fixed)
-    for (VertexId v : m.vertices())
-      if (m.is_boundary(v)) kept[v.idx()] = add({{m.opposite(m.halfedge(v)), 1.0}});
+  // The curve points of every sharp edge by its halfedges, from tail to head: Chaikin's 3/4 and
+  // 1/4, a corner end's own point instead of the point next to it, and the midpoint between two
+  // corners (so a fixed boundary's edges are halved). Both halfedges of an edge share them.
+  std::vector<std::vector<uint32_t>> curve(m.halfedges_size());
+  for (EdgeId e : m.edges()) {
+    if (!sharp[e.idx()]) continue;
+    HalfedgeId h = m.halfedge(e, 0);
+    if (m.is_boundary(h)) h = m.opposite(h);  // h lies in a face: its corners carry the weights
+    const VertexId a = m.from_vertex(h), b = m.to_vertex(h);
+    const HalfedgeId at_a = m.prev(h), at_b = h;
+    std::vector<uint32_t>& pts = curve[h.idx()];
+    if (is_corner(a) && is_corner(b)) {
+      pts = {kept[a.idx()], add({{at_a, 0.5}, {at_b, 0.5}}), kept[b.idx()]};
+    } else {
+      pts.push_back(is_corner(a) ? kept[a.idx()] : add({{at_a, 0.75}, {at_b, 0.25}}));
+      pts.push_back(is_corner(b) ? kept[b.idx()] : add({{at_a, 0.25}, {at_b, 0.75}}));
+    }
+    curve[m.opposite(h).idx()].assign(pts.rbegin(), pts.rend());
+    for (size_t i = 0; i + 1 < pts.size(); ++i) sharp_pairs.emplace_back(pts[i], pts[i + 1]);
+  }
   progress.step(0.3, "corner points");
 
   std::vector<uint32_t> face;
@@ -72,42 +92,59 @@ HalfedgeMesh doo_sabin_level(const HalfedgeMesh& m, LevelState& state,
     for (HalfedgeId h : m.halfedges(f)) face.push_back(corner[h.idx()]);
     emit();
   }
-  // E-faces: across every edge a -> b (face f on the left, g on the right):
-  // (g's corner at a, g's at b, f's at b, f's at a); a boundary edge's curve points stand in
-  // for g's corners.
+  // E-faces: across every smooth edge a -> b (face f on the left, g on the right):
+  // (g's corner at a, g's at b, f's at b, f's at a). On each side of a sharp edge, the side's
+  // strip up to the curve: (f's at b, f's at a, the curve from a to b).
   for (EdgeId e : m.edges()) {
-    HalfedgeId h = m.halfedge(e, 0);
-    if (m.is_boundary(h)) h = m.opposite(h);
-    const HalfedgeId o = m.opposite(h);
-    const uint32_t f_at_a = corner[m.prev(h).idx()], f_at_b = corner[h.idx()];
-    if (m.is_boundary(o)) {
-      // o runs b -> a: its point near the tail is near b.
-      face = {near_head[o.idx()], near_tail[o.idx()], f_at_b, f_at_a};
-      if (fixed) face.erase(face.begin());
-    } else {
-      face = {corner[o.idx()], corner[m.prev(o).idx()], f_at_b, f_at_a};
+    for (const HalfedgeId h : {m.halfedge(e, 0), m.halfedge(e, 1)}) {
+      if (m.is_boundary(h)) continue;
+      const HalfedgeId o = m.opposite(h);
+      const uint32_t f_at_a = corner[m.prev(h).idx()], f_at_b = corner[h.idx()];
+      if (sharp[e.idx()]) {
+        face = {f_at_b, f_at_a};
+        face.insert(face.end(), curve[h.idx()].begin(), curve[h.idx()].end());
+        emit();
+      } else if (h == m.halfedge(e, 0)) {
+        face = {corner[o.idx()], corner[m.prev(o).idx()], f_at_b, f_at_a};
+        emit();
+      }
     }
-    emit();
   }
-  // V-faces: the corner points around every vertex, counter-clockwise; at a boundary vertex
-  // closed by the curve points on its two boundary edges (and the vertex itself when fixed).
+  // V-faces: the corner points around every vertex, counter-clockwise (face(h) lies between
+  // the outgoing halfedges h and ccw(h)); sharp edges cut the ring into sectors, each closed by
+  // the curve points next to the vertex (the vertex's own point at a corner). A corner's sector
+  // of one face needs no face: its two strips meet there.
   for (VertexId v : m.vertices()) {
     if (m.is_isolated(v)) continue;
-    const HalfedgeId start = m.halfedge(v);  // the outgoing boundary halfedge, if there is one
-    const bool boundary = m.is_boundary(start);
-    // At a boundary vertex: from the incoming boundary edge's point next to v, over the faces,
-    // to the outgoing one's (and v itself when fixed).
-    if (boundary) face.push_back(near_head[m.prev(start).idx()]);
-    HalfedgeId h = boundary ? m.ccw_rotated(start) : start;
-    do {
-      face.push_back(corner[m.prev(h).idx()]);
-      h = m.ccw_rotated(h);
-    } while (h != start);
-    if (boundary) {
-      face.push_back(near_tail[start.idx()]);
-      if (fixed) face.push_back(kept[v.idx()]);
+    std::vector<HalfedgeId> ring;
+    for (HalfedgeId h : m.halfedges(v)) ring.push_back(h);
+    // Start at a sharp edge, if any.
+    size_t first = 0;
+    while (first < ring.size() && !sharp[m.edge(ring[first]).idx()]) ++first;
+    if (first == ring.size()) {
+      for (HalfedgeId h : ring) face.push_back(corner[m.prev(h).idx()]);
+      emit();
+      continue;
     }
-    emit();
+    std::rotate(ring.begin(), ring.begin() + long(first), ring.end());
+    for (size_t s = 0; s < ring.size();) {
+      size_t t = s + 1;
+      while (t < ring.size() && !sharp[m.edge(ring[t]).idx()]) ++t;
+      // The sector of faces face(ring[s]) .. face(ring[t - 1]), from edge s to edge t.
+      if (!m.is_boundary(ring[s])) {
+        const uint32_t from = curve[ring[s].idx()].front();
+        const uint32_t to = curve[ring[t % ring.size()].idx()].front();
+        face.push_back(from);
+        for (size_t i = s; i < t; ++i) face.push_back(corner[m.prev(ring[i]).idx()]);
+        if (to != from) {
+          face.push_back(to);
+          if (t - s > 1 || ring.size() > 1) sharp_pairs.emplace_back(to, from);
+        }
+        if (face.size() >= 3) emit();
+        face.clear();
+      }
+      s = t;
+    }
   }
   progress.step(0.6, "faces");
   auto combine = [&](auto value, const std::vector<std::pair<HalfedgeId, double>>& c) {
@@ -127,7 +164,14 @@ HalfedgeMesh doo_sabin_level(const HalfedgeMesh& m, LevelState& state,
           combine([&](HalfedgeId h) { return Vec3(col[m.to_vertex(h)].cast<double>()); }, c);
       soup.colors.push_back(rgb.cast<float>());
     }
-  return build_from_polygons(soup, m, {}, sharp);
+  HalfedgeMesh fine = build_from_polygons(soup, m, sharp_pairs, sharp);
+  // Boundary edges are sharp whatever made them; corners stay corners.
+  for (EdgeId e : fine.edges())
+    if (fine.is_boundary(e)) sharp[e.idx()] = 1;
+  state.corners.assign(fine.vertices_size(), 0);
+  for (VertexId v : m.vertices())
+    if (kept[v.idx()] != kNone) state.corners[kept[v.idx()]] = 1;
+  return fine;
 }
 
 }  // namespace
@@ -135,10 +179,6 @@ HalfedgeMesh doo_sabin_level(const HalfedgeMesh& m, LevelState& state,
 HalfedgeMesh subdivide_doo_sabin(const HalfedgeMesh& mesh, const SubdivisionParams& params,
                                  Progress& progress) {
   require_faces(mesh, 0, "Doo-Sabin subdivision");
-  if (params.crease_angle > 0)
-    throw InputError(
-        "Doo-Sabin subdivision has no crease rules: use crease_angle 0, or "
-        "subdivide.catmull_clark for creases");
   if (!params.selection.empty())
     throw InputError(
         "Doo-Sabin subdivision makes a new face for every face, edge and vertex, so it cannot "

@@ -39,6 +39,8 @@ struct SubdivisionParams {
 struct LevelState {
   std::vector<uint8_t> sharp;   // per EdgeId: boundary edges and creases
   std::vector<uint8_t> refine;  // per FaceId: the faces to refine (empty: every face)
+  std::vector<uint8_t>
+      corners;  // per VertexId: vertices that stay corners (Doo-Sabin's kept points)
 };
 
 /// Per edge (by EdgeId): 1 for boundary edges and for creases sharper than `crease_angle`.

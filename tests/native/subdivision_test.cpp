@@ -311,12 +311,13 @@ TEST(SubdivisionLimit, BoundaryNormalsAreTheLimitSurfaces) {
 }
 
 TEST(Subdivision, CreasesOfACubeStayStraight) {
-  // With its edges as creases, a cube stays a cube under both schemes: every vertex on its
-  // surface, the corners where they were. Without creases it rounds.
+  // With its edges as creases, a cube stays a cube under every scheme with creases: every
+  // vertex on its surface, the corners where they were. Without creases it rounds.
   const HalfedgeMesh quads = make_cube(2.0, 2, true);
   const HalfedgeMesh triangles = make_cube(2.0, 2, false);
   for (const HalfedgeMesh& m : {subdivide_catmull_clark(quads, levels(3, 30), quiet),
-                                subdivide_loop(triangles, levels(3, 30), quiet)}) {
+                                subdivide_loop(triangles, levels(3, 30), quiet),
+                                subdivide_doo_sabin(quads, levels(3, 30), quiet)}) {
     EXPECT_MESH_VALID(m);
     size_t corners = 0;
     for (VertexId v : m.vertices()) {
@@ -582,8 +583,32 @@ TEST(DooSabin, OnQuadsItIsTheBiquadraticBSpline) {
       EXPECT_LT((fine.position(VertexId(next++)) - want).norm(), 1e-14);
     }
   }
-  EXPECT_NE(error_of([&] { subdivide_doo_sabin(lattice, levels(1, 30), quiet); }).find("crease"),
-            std::string::npos);
+}
+
+TEST(DooSabin, CreasesOnARealMeshKeepItsTopology) {
+  // The bunny at a crease angle of 40 degrees: creases, darts where they end, corners where
+  // they meet, and the open bottom. Every level stays a valid manifold of the same topology,
+  // and the corners stay where they were.
+  const HalfedgeMesh bunny = make_bunny();
+  const std::vector<uint8_t> sharp = sharp_edges(bunny, 40);
+  const auto classes = classify_vertices(bunny, sharp, SubdivisionBoundary::Smooth);
+  size_t darts = 0, creases = 0, corners = 0;
+  for (const VertexClass& c : classes) {
+    darts += c.rule == VertexRule::Dart;
+    creases += c.rule == VertexRule::Crease;
+    corners += c.rule == VertexRule::Corner;
+  }
+  ASSERT_GT(darts * creases * corners, 0u);
+  const HalfedgeMesh fine = subdivide_doo_sabin(bunny, levels(2, 40), quiet);
+  EXPECT_MESH_VALID(fine);
+  EXPECT_EQ(genus(fine), genus(bunny));
+  EXPECT_EQ(boundary_loops(fine).size(), boundary_loops(bunny).size());
+  size_t kept = 0;
+  for (VertexId v : bunny.vertices()) {
+    if (classes[v.idx()].rule != VertexRule::Corner) continue;
+    for (VertexId w : fine.vertices()) kept += fine.position(w) == bunny.position(v);
+  }
+  EXPECT_EQ(kept, corners);
 }
 
 TEST(Subdivision, LoopCreaseEdgesNextToCurveEndsTakeHoppesMask) {
