@@ -8,6 +8,8 @@ import { coverage, decodePng } from './png';
 
 let browser: Browser;
 
+const formatFaces = (n: number) => n.toLocaleString('en-US');
+
 const openPage = (url: string) => openPageOf(browser, url);
 const loadObj = openFile;
 
@@ -482,6 +484,25 @@ describe('subdivision', () => {
     expect(await page.locator('[data-testid="field-select"]').inputValue()).toBe('mean_curvature');
     expect(await page.locator('[data-testid="result-levels"]').isVisible()).toBe(false);
     expect(browser.errors).toEqual([]);
+    await page.close();
+  });
+
+  it('refines only where a field selects, and names a missing field', async () => {
+    const page = await openPage(inject('baseUrl'));
+    await runFromPanel(page, 'curvature.mean');
+    // The bunny's ears and edges curve most: refine where the mean curvature is above 0.5.
+    await runFromPanel(page, 'subdivide.loop', { levels: '2', selection: 'mean_curvature' });
+    const faces = Number(String(await stat(page, 'faces')).replace(/,/g, ''));
+    expect(faces).toBeGreaterThan(3674 + 1000);
+    expect(faces).toBeLessThan(3674 * 16);
+    expect(await stat(page, 'genus')).toBe('0');
+    await runFromPanel(page, 'curvature.gaussian');
+    expect(await page.locator('[data-testid="field-select"]').inputValue()).toBe('gaussian_curvature');
+    await page.selectOption('[data-testid="op-select"]', 'subdivide.loop');
+    await page.locator('[data-testid="param-selection"]').fill('ears');
+    await page.click('[data-testid="op-run"]');
+    await expect.poll(() => page.locator('[data-testid="error"]').textContent()).toMatch(/no field 'ears'/);
+    expect(await stat(page, 'faces')).toBe(formatFaces(faces));
     await page.close();
   });
 
