@@ -574,7 +574,15 @@ describe('splines', () => {
     await expect.poll(picture).not.toBe(unweighted);
     await page.locator('[data-testid="curve-weight"]').fill('0');
     await expect.poll(() => note.textContent()).toMatch(/positive/);
+    await page.locator('[data-testid="curve-weight"]').fill('6');
+    // The link holds the polygon: a new page draws the same curve.
+    await expect.poll(() => page.evaluate(() => location.hash)).toMatch(/curve:nurbs,3,0\.25,/);
+    const again = await openPage(`${inject('baseUrl')}${await page.evaluate(() => location.hash)}`);
+    await expect.poll(() => again.locator('[data-testid="curve-canvas"]').getAttribute('data-points')).toBe('4');
+    expect(await again.locator('[data-testid="curve-kind"]').inputValue()).toBe('nurbs');
+    expect(await again.locator('[data-testid="curve-note"]').textContent()).toBe(await note.textContent());
     expect(browser.errors).toEqual([]);
+    await again.close();
     await page.close();
   });
 });

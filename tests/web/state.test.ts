@@ -48,10 +48,15 @@ describe('links', () => {
         field: 'filled',
         colormap: 'coolwarm',
         clamp: 5,
+        curves: true,
+        curve: 'nurbs,2,0.25,0.1,0.2,1,0.5,0.9,2.5,0.9,0.1,1',
         camera: [1, 2, 3, 0, 0, 0, 40],
       },
     };
     const hash = encodeState(state);
+    expect(hash).toContain('curves:1;curve:nurbs,2,0.25,0.1,0.2,1,0.5,0.9,2.5,0.9,0.1,1');
+    expect(await failure('#model=sample:bunny&view=curve:spiral,3,0.5')).toMatch(/curve is not valid: a curve is/);
+    expect(await failure('#model=sample:bunny&view=curve:bspline,3,0.5,2,0,1')).toMatch(/unit square/);
     expect(hash).toMatch(
       /^model=sample:noisy-torus&step=mesh\.clean;merge_distance_ratio=0\.001&step=mesh\.fill_holes;fair=false;max_hole_edges=42;refine=true&view=/,
     );

@@ -7,6 +7,7 @@ import type { ModelLike } from '../api/polylab';
 import type { Engine, RunResult } from '../engine/engine';
 import {
   PolylabError,
+  type CurveRequest,
   type FileFormat,
   type OperationInfo,
   type ParamValues,
@@ -89,7 +90,11 @@ export class App {
     store: WorkspaceStore | null,
   ) {
     this.session = new Session(engine, this.tasks, () => this.view.value);
-    this.views = new ViewHost(builtinViews({ curve: (request) => engine.curve(request) }), {
+    const services = {
+      curve: (request: CurveRequest) => engine.curve(request),
+      curveChanged: (spec: string) => this.view.set({ curve: spec }),
+    };
+    this.views = new ViewHost(builtinViews(services), {
       main: element('views'),
       result: element('result-views'),
       fields: element('field-views'),
@@ -403,6 +408,7 @@ export class App {
       pairSize: 0.006 * (current?.stats.bbox.diagonal ?? 1),
       uv: this.view.value.uv,
       curves: this.view.value.curves,
+      curve: this.view.value.curve,
       result: this.result.result,
     };
     this.views.update(display);

@@ -10,6 +10,7 @@
 // untrusted: the structure, samples and view are checked here, and every step's parameters by
 // the core's own parser (the `parse` argument), and failures name what is wrong.
 import type { ParamValue, ParamValues, SampleInfo } from '../engine/types';
+import { curveSpecText, parseCurveSpec } from '../shared/curve_spec';
 import { parseSourceText, urlFileName } from '../shared/source';
 import { COLORMAPS, type Colormap } from '../view/colormap';
 
@@ -43,6 +44,8 @@ export interface ViewState {
   uv: boolean;
   /** The 2D curve editor beside the 3D view. */
   curves: boolean;
+  /** The curve editor's polygon (shared/curve_spec.ts), or '' for the one it starts with. */
+  curve: string;
   /** Camera position and target (7 numbers with the vertical field of view), or empty. */
   camera: number[];
 }
@@ -75,6 +78,7 @@ export const DEFAULT_VIEW: ViewState = {
   checker: false,
   uv: false,
   curves: false,
+  curve: '',
   camera: [],
 };
 
@@ -131,6 +135,7 @@ export function encodeState(state: LabState): string {
   if (v.checker) view.push('checker:1');
   if (v.uv) view.push('uv:1');
   if (v.curves) view.push('curves:1');
+  if (v.curve) view.push(`curve:${encodeText(v.curve)}`);
   if (v.camera.length === 7) view.push(`camera:${v.camera.map((x) => Number(x.toPrecision(6))).join(',')}`);
   if (view.length) parts.push(`view=${view.join(';')}`);
   return parts.join('&');
@@ -294,6 +299,12 @@ function parseView(value: string, view: ViewState): void {
       case 'clamp':
         view.clamp = number(0, 25);
         break;
+      case 'curve': {
+        const spec = parseCurveSpec(raw);
+        if (typeof spec === 'string') throw new LinkError(`the link's curve is not valid: ${spec}`);
+        view.curve = curveSpecText(spec);
+        break;
+      }
       case 'camera': {
         const values = raw.split(',').map(Number);
         if (values.length !== 7 || !values.every(Number.isFinite) || values[6] <= 0 || values[6] >= 180)

@@ -10,6 +10,8 @@ import { UvView } from './uv_view';
 /** What views need from the engine. */
 export interface ViewServices {
   curve(request: CurveRequest): Promise<CurveDrawing>;
+  /** The curve editor's polygon changed (for the link). */
+  curveChanged(spec: string): void;
 }
 
 export function builtinViews(services: ViewServices): ViewRegistry {
@@ -33,7 +35,12 @@ export function builtinViews(services: ViewServices): ViewRegistry {
     title: 'Curve editor',
     slot: 'main',
     when: (d) => d.curves,
-    create: (container) => new CurveEditor(container, (request) => services.curve(request)),
+    create: (container) =>
+      new CurveEditor(
+        container,
+        (request) => services.curve(request),
+        (spec) => services.curveChanged(spec),
+      ),
   });
   views.register({
     id: 'convergence',

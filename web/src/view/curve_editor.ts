@@ -3,7 +3,9 @@
 // with de Casteljau's or de Boor's construction of the point at the parameter slider drawn
 // round by round. Weights (NURBS) show as the size of the points.
 import type { CurveDrawing, CurveRequest } from '../engine/types';
+import { curveSpecText, MAX_CURVE_POINTS, parseCurveSpec, type CurveKind } from '../shared/curve_spec';
 import { formatNumber } from '../shared/format';
+import type { Display } from './display';
 import type { ViewInstance } from './registry';
 
 const BACKGROUND = '#1b1f27';
@@ -15,8 +17,6 @@ const CURVE = '#4fc3f7';
 const ROUNDS = ['#7e8cff', '#b57bff', '#ff7bd5', '#ff8a65', '#ffd54f', '#aed581', '#4db6ac'];
 const HIT_RADIUS = 12; // CSS pixels
 
-type Kind = CurveRequest['kind'];
-
 /** A starting polygon, so the editor opens on a curve rather than on nothing. */
 const START: [number, number][] = [
   [0.1, 0.2],
@@ -25,6 +25,15 @@ const START: [number, number][] = [
   [0.7, 0.25],
   [0.9, 0.6],
 ];
+
+/** The start as a link would have it; links leave it out. */
+const START_SPEC = curveSpecText({
+  kind: 'bspline',
+  degree: 3,
+  t: 0.5,
+  points: START,
+  weights: START.map(() => 1),
+});
 
 export class CurveEditor implements ViewInstance {
   private canvas = document.createElement('canvas');
@@ -41,10 +50,13 @@ export class CurveEditor implements ViewInstance {
   private error = '';
   /** Requests are answered in order, but only the newest is drawn. */
   private asked = 0;
+  /** The polygon as the link has it: what this editor last showed or said. */
+  private spec = START_SPEC;
 
   constructor(
     container: HTMLElement,
     private curve: (request: CurveRequest) => Promise<CurveDrawing>,
+    private changed: (spec: string) => void,
   ) {
     container.dataset.testid = 'curve-editor';
     container.classList.add('uv-panel', 'curve-editor');
@@ -144,8 +156,23 @@ export class CurveEditor implements ViewInstance {
     this.ask();
   }
 
-  update(): void {
-    // The editor draws its own curve, not the model: it only needs to be drawn when it shows.
+  update(display: Display): void {
+    // A polygon from a link (or undo of the view): take it, else keep drawing our own.
+    const wanted = display.curve || START_SPEC;
+    if (wanted !== this.spec) {
+      const spec = parseCurveSpec(wanted);
+      if (typeof spec !== 'string') {
+        this.kind.value = spec.kind;
+        this.degree.value = String(spec.degree);
+        this.t.value = String(spec.t);
+        this.points = spec.points;
+        this.weights = spec.weights;
+        this.selected = -1;
+        this.spec = wanted;
+        this.ask();
+        return;
+      }
+    }
     this.draw();
   }
 
@@ -158,7 +185,7 @@ export class CurveEditor implements ViewInstance {
     const hit = this.hit(e);
     if (hit >= 0) {
       this.selected = hit;
-    } else {
+    } else if (this.points.length < MAX_CURVE_POINTS) {
       this.points.push(this.toPlane(e));
       this.weights.push(1);
       this.selected = this.points.length - 1;
@@ -172,12 +199,20 @@ export class CurveEditor implements ViewInstance {
   private ask(): void {
     this.weight.disabled = this.kind.value !== 'nurbs' || this.selected < 0;
     if (this.selected >= 0) this.weight.value = String(this.weights[this.selected]);
+    const kind = this.kind.value as CurveKind;
+    const degree = Math.min(9, Math.max(1, Math.round(Number(this.degree.value) || 3)));
+    const t = Number(this.t.value);
+    const spec = curveSpecText({ kind, degree, t, points: this.points, weights: this.weights });
+    if (spec !== this.spec) {
+      this.spec = spec;
+      this.changed(spec === START_SPEC ? '' : spec);
+    }
     const request: CurveRequest = {
-      kind: this.kind.value as Kind,
-      degree: Math.round(Number(this.degree.value) || 3),
+      kind,
+      degree,
       points: this.points.map((p) => [p[0], p[1]]),
       weights: this.weights.slice(),
-      t: Number(this.t.value),
+      t,
       samples: 256,
     };
     const ticket = ++this.asked;

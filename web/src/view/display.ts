@@ -77,8 +77,9 @@ export interface Display {
   pairSize: number;
   /** The UV layout is asked for (shown when the model has UVs). */
   uv: boolean;
-  /** The curve editor is asked for. */
+  /** The curve editor is asked for, with its polygon (shared/curve_spec.ts; '' to start). */
   curves: boolean;
+  curve: string;
   /** The control net being edited, or null. */
   net: NetOverlay | null;
   /** The last operation's result, for its plots. */
@@ -96,6 +97,7 @@ export const EMPTY_DISPLAY: Display = {
   pairSize: 0,
   uv: false,
   curves: false,
+  curve: '',
   net: null,
   result: null,
 };
