@@ -29,8 +29,23 @@ HalfedgeMesh doo_sabin_level(const HalfedgeMesh& m, LevelState& state,
   };
   // The point of every face corner, by the halfedge pointing to it: alpha_ii = 1/4 + 5/(4n),
   // alpha_ij = (3 + 2 cos(2 pi (i - j) / n)) / (4n).
+  // Adaptive: only the faces to refine make new faces. The rim between them and the rest is
+  // cut like a sharp edge whose ends are corners: the refined side reaches its vertices and
+  // midpoints, which the faces outside take as extra corners (so the mesh stays conforming).
+  auto refined = [&](FaceId f) {
+    return f.is_valid() && (state.refine.empty() || state.refine[f.idx()]);
+  };
+  auto rim = [&](EdgeId e) {
+    const FaceId f = m.face(e, 0), g = m.face(e, 1);
+    return f.is_valid() && g.is_valid() && refined(f) != refined(g);
+  };
+  auto cut = [&](EdgeId e) { return sharp[e.idx()] || rim(e); };
+  std::vector<uint8_t> touches_refined(m.vertices_size(), 0), touches_other(m.vertices_size(), 0);
+  for (FaceId f : m.faces())
+    for (VertexId v : m.vertices(f)) (refined(f) ? touches_refined : touches_other)[v.idx()] = 1;
   std::vector<uint32_t> corner(m.halfedges_size(), 0);
   for (FaceId f : m.faces()) {
+    if (!refined(f)) continue;
     std::vector<HalfedgeId> hs;
     for (HalfedgeId h : m.halfedges(f)) hs.push_back(h);
     const size_t n = hs.size();
@@ -52,7 +67,10 @@ HalfedgeMesh doo_sabin_level(const HalfedgeMesh& m, LevelState& state,
   for (VertexId v : m.vertices())
     if (v.idx() < state.corners.size() && state.corners[v.idx()] && !m.is_isolated(v))
       classes[v.idx()].rule = VertexRule::Corner;
-  auto is_corner = [&](VertexId v) { return classes[v.idx()].rule == VertexRule::Corner; };
+  // Vertices on the rim or outside stay too.
+  auto is_corner = [&](VertexId v) {
+    return classes[v.idx()].rule == VertexRule::Corner || touches_other[v.idx()];
+  };
   std::vector<uint32_t> kept(m.vertices_size(), kNone);
   for (VertexId v : m.vertices()) {
     if (m.is_isolated(v) || !is_corner(v)) continue;
@@ -64,10 +82,11 @@ HalfedgeMesh doo_sabin_level(const HalfedgeMesh& m, LevelState& state,
   // 1/4, a corner end's own point instead of the point next to it, and the midpoint between two
   // corners (so a fixed boundary's edges are halved). Both halfedges of an edge share them.
   std::vector<std::vector<uint32_t>> curve(m.halfedges_size());
+  std::vector<uint8_t> on_rim;  // per new point: on the rim of the refined region
   for (EdgeId e : m.edges()) {
-    if (!sharp[e.idx()]) continue;
+    if (!cut(e) || !(refined(m.face(e, 0)) || refined(m.face(e, 1)))) continue;
     HalfedgeId h = m.halfedge(e, 0);
-    if (m.is_boundary(h)) h = m.opposite(h);  // h lies in a face: its corners carry the weights
+    if (!refined(m.face(h))) h = m.opposite(h);  // h lies in a refined face: its corners weigh
     const VertexId a = m.from_vertex(h), b = m.to_vertex(h);
     const HalfedgeId at_a = m.prev(h), at_b = h;
     std::vector<uint32_t>& pts = curve[h.idx()];
@@ -78,29 +97,48 @@ HalfedgeMesh doo_sabin_level(const HalfedgeMesh& m, LevelState& state,
       pts.push_back(is_corner(b) ? kept[b.idx()] : add({{at_a, 0.25}, {at_b, 0.75}}));
     }
     curve[m.opposite(h).idx()].assign(pts.rbegin(), pts.rend());
-    for (size_t i = 0; i + 1 < pts.size(); ++i) sharp_pairs.emplace_back(pts[i], pts[i + 1]);
+    if (rim(e)) {
+      on_rim.resize(soup.positions.size(), 0);
+      for (uint32_t x : pts) on_rim[x] = 1;
+    } else {
+      for (size_t i = 0; i + 1 < pts.size(); ++i) sharp_pairs.emplace_back(pts[i], pts[i + 1]);
+    }
   }
+  on_rim.resize(soup.positions.size(), 0);
+  for (VertexId v : m.vertices())
+    if (kept[v.idx()] != kNone && touches_other[v.idx()]) on_rim[kept[v.idx()]] = 1;
   progress.step(0.3, "corner points");
 
   std::vector<uint32_t> face;
-  auto emit = [&]() {
+  std::vector<uint8_t> piece;  // per new face: made by refining (not a face left outside)
+  auto emit = [&](bool refining = true) {
     soup.add_face(face.begin(), face.end());
+    piece.push_back(refining);
     face.clear();
   };
-  // F-faces: the corner points of every face, in its order.
+  // F-faces: the corner points of every face, in its order. A face outside stays, with the rim
+  // midpoints of its edges as extra corners.
   for (FaceId f : m.faces()) {
-    for (HalfedgeId h : m.halfedges(f)) face.push_back(corner[h.idx()]);
-    emit();
+    if (refined(f)) {
+      for (HalfedgeId h : m.halfedges(f)) face.push_back(corner[h.idx()]);
+      emit();
+      continue;
+    }
+    for (HalfedgeId h : m.halfedges(f)) {
+      face.push_back(kept[m.from_vertex(h).idx()]);
+      if (rim(m.edge(h))) face.push_back(curve[h.idx()][1]);
+    }
+    emit(false);
   }
   // E-faces: across every smooth edge a -> b (face f on the left, g on the right):
   // (g's corner at a, g's at b, f's at b, f's at a). On each side of a sharp edge, the side's
   // strip up to the curve: (f's at b, f's at a, the curve from a to b).
   for (EdgeId e : m.edges()) {
     for (const HalfedgeId h : {m.halfedge(e, 0), m.halfedge(e, 1)}) {
-      if (m.is_boundary(h)) continue;
+      if (!refined(m.face(h))) continue;
       const HalfedgeId o = m.opposite(h);
       const uint32_t f_at_a = corner[m.prev(h).idx()], f_at_b = corner[h.idx()];
-      if (sharp[e.idx()]) {
+      if (cut(e)) {
         face = {f_at_b, f_at_a};
         face.insert(face.end(), curve[h.idx()].begin(), curve[h.idx()].end());
         emit();
@@ -115,12 +153,12 @@ HalfedgeMesh doo_sabin_level(const HalfedgeMesh& m, LevelState& state,
   // the curve points next to the vertex (the vertex's own point at a corner). A corner's sector
   // of one face needs no face: its two strips meet there.
   for (VertexId v : m.vertices()) {
-    if (m.is_isolated(v)) continue;
+    if (m.is_isolated(v) || !touches_refined[v.idx()]) continue;
     std::vector<HalfedgeId> ring;
     for (HalfedgeId h : m.halfedges(v)) ring.push_back(h);
     // Start at a sharp edge, if any.
     size_t first = 0;
-    while (first < ring.size() && !sharp[m.edge(ring[first]).idx()]) ++first;
+    while (first < ring.size() && !cut(m.edge(ring[first]))) ++first;
     if (first == ring.size()) {
       for (HalfedgeId h : ring) face.push_back(corner[m.prev(h).idx()]);
       emit();
@@ -129,9 +167,10 @@ HalfedgeMesh doo_sabin_level(const HalfedgeMesh& m, LevelState& state,
     std::rotate(ring.begin(), ring.begin() + long(first), ring.end());
     for (size_t s = 0; s < ring.size();) {
       size_t t = s + 1;
-      while (t < ring.size() && !sharp[m.edge(ring[t]).idx()]) ++t;
-      // The sector of faces face(ring[s]) .. face(ring[t - 1]), from edge s to edge t.
-      if (!m.is_boundary(ring[s])) {
+      while (t < ring.size() && !cut(m.edge(ring[t]))) ++t;
+      // The sector of faces face(ring[s]) .. face(ring[t - 1]), from edge s to edge t: the hole
+      // at a boundary, or faces outside, need none.
+      if (refined(m.face(ring[s]))) {
         const uint32_t from = curve[ring[s].idx()].front();
         const uint32_t to = curve[ring[t % ring.size()].idx()].front();
         face.push_back(from);
@@ -165,6 +204,18 @@ HalfedgeMesh doo_sabin_level(const HalfedgeMesh& m, LevelState& state,
       soup.colors.push_back(rgb.cast<float>());
     }
   HalfedgeMesh fine = build_from_polygons(soup, m, sharp_pairs, sharp);
+  if (!state.refine.empty()) {
+    // The next level refines the new faces one ring in from the rim.
+    if (fine.faces_size() != soup.num_faces())
+      throw Error("Doo-Sabin subdivision: the refined faces do not match the pieces made");
+    state.refine.assign(fine.faces_size(), 0);
+    for (size_t f = 0; f < soup.num_faces(); ++f) {
+      bool inner = piece[f];
+      for (uint32_t i = soup.face_offsets[f]; i < soup.face_offsets[f + 1]; ++i)
+        inner = inner && !on_rim[soup.face_vertices[i]];
+      state.refine[f] = inner;
+    }
+  }
   // Boundary edges are sharp whatever made them; corners stay corners.
   for (EdgeId e : fine.edges())
     if (fine.is_boundary(e)) sharp[e.idx()] = 1;
@@ -179,10 +230,6 @@ HalfedgeMesh doo_sabin_level(const HalfedgeMesh& m, LevelState& state,
 HalfedgeMesh subdivide_doo_sabin(const HalfedgeMesh& mesh, const SubdivisionParams& params,
                                  Progress& progress) {
   require_faces(mesh, 0, "Doo-Sabin subdivision");
-  if (!params.selection.empty())
-    throw InputError(
-        "Doo-Sabin subdivision makes a new face for every face, edge and vertex, so it cannot "
-        "refine part of a mesh: clear the selection, or use subdivide.catmull_clark");
   return subdivide_levels(mesh, params, 4, progress, doo_sabin_level);
 }
 

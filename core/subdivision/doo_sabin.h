@@ -14,8 +14,9 @@
 
 namespace polylab {
 
-/// Subdivides any polygon mesh `params.levels` times. InputError for a selection (the dual
-/// scheme replaces every face, edge and vertex). O(corners) a level.
+/// Subdivides any polygon mesh `params.levels` times; with a selection, only the selected faces,
+/// up to a rim that stays where it is (its edges halved, the faces outside taking the midpoints
+/// as corners). O(corners) a level.
 HalfedgeMesh subdivide_doo_sabin(const HalfedgeMesh& mesh, const SubdivisionParams& params,
                                  Progress& progress);
 

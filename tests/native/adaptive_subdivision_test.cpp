@@ -142,6 +142,39 @@ TEST(AdaptiveSubdivision, Sqrt3NeedsNoClosure) {
   EXPECT_GT(smallest_angle(fine), 0.3 * smallest_angle(sphere));
 }
 
+TEST(AdaptiveSubdivision, DooSabinRefinesUpToAFixedRim) {
+  // The rim of the selection is cut like a sharp edge between corners: the refined side reaches
+  // the rim's vertices and midpoints, which the faces outside take as extra corners.
+  const HalfedgeMesh quads =
+      subdivide_catmull_clark(make_icosphere(1.0, 1), adaptive(1, {}), quiet);
+  const std::vector<uint8_t> upper = select_above(quads, 2, 0.0);
+  const HalfedgeMesh fine = subdivide_doo_sabin(quads, adaptive(2, upper), quiet);
+  EXPECT_MESH_VALID(fine);
+  EXPECT_EQ(genus(fine), 0);
+  EXPECT_EQ(boundary_loops(fine).size(), 0u);
+  // The faces well below the selection are the coarse ones, and their vertices did not move.
+  size_t below = 0, coarse_below = 0;
+  for (FaceId f : fine.faces()) below += face_centroid(fine, f).z() < -0.3;
+  for (FaceId f : quads.faces()) coarse_below += face_centroid(quads, f).z() < -0.3;
+  EXPECT_EQ(below, coarse_below);
+  size_t unselected = 0, found = 0;
+  for (VertexId v : quads.vertices()) {
+    if (upper[v.idx()]) continue;
+    ++unselected;
+    for (VertexId w : fine.vertices()) {
+      if (fine.position(w) == quads.position(v)) {
+        ++found;
+        break;
+      }
+    }
+  }
+  EXPECT_EQ(found, unselected);
+  // The selected half grew by more than one Doo-Sabin level would make.
+  const size_t selected = faces_selected(quads, upper);
+  EXPECT_GT(fine.n_faces(), quads.n_faces() + 3 * selected);
+  EXPECT_LT(fine.n_faces(), quads.n_faces() + 20 * selected);
+}
+
 TEST(AdaptiveSubdivision, CarriesTextureCoordinatesThroughTheTransition) {
   // Corner UVs equal to the positions on a flat grid: midpoint subdivision keeps them equal on
   // the refined part, the transition faces and the rest.
@@ -168,10 +201,6 @@ TEST(AdaptiveSubdivision, RefusesSelectionsItCannotUse) {
   EXPECT_NE(error_of([&] {
               subdivide_loop(sphere, adaptive(1, lonely), quiet);
             }).find("covers no whole face"),
-            std::string::npos);
-  EXPECT_NE(error_of([&] {
-              subdivide_doo_sabin(sphere, adaptive(1, select_above(sphere, 2, 0)), quiet);
-            }).find("cannot refine part of a mesh"),
             std::string::npos);
   // Through the registry: a field that is not there is named, and the model is unchanged.
   Model model{sphere, {}};
