@@ -205,16 +205,7 @@ HalfedgeMesh doo_sabin_level(const HalfedgeMesh& m, LevelState& state,
     }
   HalfedgeMesh fine = build_from_polygons(soup, m, sharp_pairs, sharp);
   if (!state.refine.empty()) {
-    // The next level refines the new faces one ring in from the rim.
-    if (fine.faces_size() != soup.num_faces())
-      throw Error("Doo-Sabin subdivision: the refined faces do not match the pieces made");
-    state.refine.assign(fine.faces_size(), 0);
-    for (size_t f = 0; f < soup.num_faces(); ++f) {
-      bool inner = piece[f];
-      for (uint32_t i = soup.face_offsets[f]; i < soup.face_offsets[f + 1]; ++i)
-        inner = inner && !on_rim[soup.face_vertices[i]];
-      state.refine[f] = inner;
-    }
+    state.refine = next_refinement(soup, fine, piece, on_rim, "Doo-Sabin subdivision");
   }
   // Boundary edges are sharp whatever made them; corners stay corners.
   for (EdgeId e : fine.edges())

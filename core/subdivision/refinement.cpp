@@ -320,6 +320,23 @@ HalfedgeMesh Refinement::build_uniform(std::vector<uint8_t>& sharp, Progress& pr
   return fine;
 }
 
+std::vector<uint8_t> next_refinement(const PolygonSoup& soup, const HalfedgeMesh& fine,
+                                     const std::vector<uint8_t>& piece,
+                                     const std::vector<uint8_t>& rim, const char* scheme) {
+  if (fine.faces_size() != soup.num_faces())
+    throw Error(std::string(scheme) + ": the refined faces do not match the pieces made");
+  std::vector<uint8_t> refine(fine.faces_size(), 0);
+  for (size_t f = 0; f < soup.num_faces(); ++f) {
+    bool inner = piece[f];
+    for (uint32_t i = soup.face_offsets[f]; i < soup.face_offsets[f + 1]; ++i) {
+      const uint32_t v = soup.face_vertices[i];
+      inner = inner && !(v < rim.size() && rim[v]);
+    }
+    refine[f] = inner;
+  }
+  return refine;
+}
+
 HalfedgeMesh Refinement::build(LevelState& state, Progress& progress) {
   return state.refine.empty() ? build_uniform(state.sharp, progress)
                               : build_adaptive(state, progress);
@@ -471,16 +488,7 @@ HalfedgeMesh Refinement::build_adaptive(LevelState& state, Progress& progress) {
   }
   progress.step(0.8, "assembling the refined mesh");
   HalfedgeMesh fine = build_from_polygons(soup, m, sharp_pairs, state.sharp);
-  if (fine.faces_size() != soup.num_faces())
-    throw Error("adaptive subdivision: the refined faces do not match the pieces made");
-  // The next level refines the pieces of red faces one ring in from the rim.
-  state.refine.assign(fine.faces_size(), 0);
-  for (size_t f = 0; f < soup.num_faces(); ++f) {
-    bool inner = child[f];
-    for (uint32_t i = soup.face_offsets[f]; i < soup.face_offsets[f + 1]; ++i)
-      inner = inner && !rim[soup.face_vertices[i]];
-    state.refine[f] = inner;
-  }
+  state.refine = next_refinement(soup, fine, child, rim, "adaptive subdivision");
   return fine;
 }
 

@@ -130,6 +130,14 @@ HalfedgeMesh build_from_polygons(const PolygonSoup& soup, const HalfedgeMesh& co
                                  const std::vector<std::pair<uint32_t, uint32_t>>& sharp_pairs,
                                  std::vector<uint8_t>& sharp);
 
+/// Adaptive levels: the faces of `fine` (built from `soup`, face for face) that the next level
+/// refines, the pieces of refined faces (`piece`, per face of the soup) none of whose corners is
+/// on the rim of the refined region (`rim`, per soup vertex; those past its end are not), one
+/// ring in from it, so the transition faces a level makes are never cut again.
+std::vector<uint8_t> next_refinement(const PolygonSoup& soup, const HalfedgeMesh& fine,
+                                     const std::vector<uint8_t>& piece,
+                                     const std::vector<uint8_t>& rim, const char* scheme);
+
 /// Checks that the mesh can be subdivided by a scheme for `face_size`-gons (0: any polygons):
 /// InputError otherwise, naming the face that is not and what to run first.
 void require_faces(const HalfedgeMesh& mesh, size_t face_size, const char* scheme);

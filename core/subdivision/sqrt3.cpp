@@ -225,18 +225,7 @@ HalfedgeMesh sqrt3_level(const HalfedgeMesh& m, LevelState& state, const Subdivi
 
   HalfedgeMesh fine = build_from_polygons(soup, m, new_sharp, sharp);
   if (!state.refine.empty()) {
-    // The next level refines the pieces one ring in from the rim of the refined region.
-    if (fine.faces_size() != soup.num_faces())
-      throw Error("sqrt(3) subdivision: the refined faces do not match the pieces made");
-    state.refine.assign(fine.faces_size(), 0);
-    for (size_t f = 0; f < soup.num_faces(); ++f) {
-      bool inner = piece[f];
-      for (uint32_t i = soup.face_offsets[f]; i < soup.face_offsets[f + 1]; ++i) {
-        const uint32_t v = soup.face_vertices[i];
-        inner = inner && !(v < m.vertices_size() && rim[v]);
-      }
-      state.refine[f] = inner;
-    }
+    state.refine = next_refinement(soup, fine, piece, rim, "sqrt(3) subdivision");
   }
   return fine;
 }
