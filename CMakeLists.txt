@@ -40,6 +40,9 @@ target_compile_options(polylab_core PRIVATE ${POLYLAB_WARNINGS})
 # tinygltf's implementation is third-party code compiled in one of our files: no -Werror there.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/core/io/gltf_impl.cpp PROPERTIES COMPILE_OPTIONS
                             "-Wno-error;-w")
+# The exact predicates' error-free transformations need every operation rounded on its own.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/core/geometry/predicates.cpp PROPERTIES
+                            COMPILE_OPTIONS "-ffp-contract=off")
 
 if(EMSCRIPTEN)
   # Emscripten's sysroot hides /usr/include and -I/usr/include breaks libc (TOOLCHAIN.md):

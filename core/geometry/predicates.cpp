@@ -1,0 +1,236 @@
+#include "core/geometry/predicates.h"
+
+#include <cmath>
+#include <vector>
+
+// The error-free transformations below rely on every operation being rounded on its own: a
+// fused multiply-add would break them, so this file is built with -ffp-contract=off.
+
+namespace polylab {
+
+namespace predicates_detail {
+thread_local long exact_evaluations = 0;
+}  // namespace predicates_detail
+
+namespace {
+
+// An expansion: a sum of doubles, nonoverlapping, in increasing magnitude, no zeros; its sign
+// is its largest component's.
+using Expansion = std::vector<double>;
+
+constexpr double kEpsilon = 1.1102230246251565e-16;  // 2^-53, half an ulp of 1
+constexpr double kSplitter = 134217729.0;            // 2^27 + 1
+
+inline void two_sum(double a, double b, double& x, double& y) {
+  x = a + b;
+  const double bv = x - a, av = x - bv;
+  y = (a - av) + (b - bv);
+}
+
+inline void fast_two_sum(double a, double b, double& x, double& y) {  // |a| >= |b|
+  x = a + b;
+  y = b - (x - a);
+}
+
+inline void split(double a, double& hi, double& lo) {
+  const double c = kSplitter * a;
+  hi = c - (c - a);
+  lo = a - hi;
+}
+
+inline void two_product(double a, double b, double& x, double& y) {
+  x = a * b;
+  double ahi, alo, bhi, blo;
+  split(a, ahi, alo);
+  split(b, bhi, blo);
+  const double err1 = x - ahi * bhi, err2 = err1 - alo * bhi, err3 = err2 - ahi * blo;
+  y = alo * blo - err3;
+}
+
+// e + b (Shewchuk's GROW-EXPANSION with zero elimination).
+Expansion grow(const Expansion& e, double b) {
+  Expansion h;
+  h.reserve(e.size() + 1);
+  double q = b;
+  for (double component : e) {
+    double sum, error;
+    two_sum(q, component, sum, error);
+    if (error != 0) h.push_back(error);
+    q = sum;
+  }
+  if (q != 0 || h.empty()) h.push_back(q);
+  return h;
+}
+
+Expansion sum(const Expansion& e, const Expansion& f) {
+  Expansion h = e;
+  for (double component : f) h = grow(h, component);
+  return h;
+}
+
+Expansion negate(Expansion e) {
+  for (double& component : e) component = -component;
+  return e;
+}
+
+// e * b (SCALE-EXPANSION with zero elimination).
+Expansion scale(const Expansion& e, double b) {
+  Expansion h;
+  h.reserve(2 * e.size());
+  double q, low;
+  two_product(e[0], b, q, low);
+  if (low != 0) h.push_back(low);
+  for (size_t i = 1; i < e.size(); ++i) {
+    double product, product_low, sum, sum_low;
+    two_product(e[i], b, product, product_low);
+    two_sum(q, product_low, sum, sum_low);
+    if (sum_low != 0) h.push_back(sum_low);
+    fast_two_sum(product, sum, q, low);
+    if (low != 0) h.push_back(low);
+  }
+  if (q != 0 || h.empty()) h.push_back(q);
+  return h;
+}
+
+Expansion product(const Expansion& e, const Expansion& f) {
+  Expansion h{0.0};
+  for (double component : f) h = sum(h, scale(e, component));
+  return h;
+}
+
+// a - b exactly.
+Expansion difference(double a, double b) {
+  double x, y;
+  two_sum(a, -b, x, y);
+  return y != 0 ? Expansion{y, x} : Expansion{x};
+}
+
+int sign_of(const Expansion& e) {
+  for (size_t i = e.size(); i-- > 0;)
+    if (e[i] != 0) return e[i] > 0 ? 1 : -1;
+  return 0;
+}
+
+int sign_of(double x) {
+  return x > 0 ? 1 : (x < 0 ? -1 : 0);
+}
+
+// The 2 x 2 minor a_x b_y - a_y b_x of exact expansions.
+Expansion minor2(const Expansion& ax, const Expansion& ay, const Expansion& bx,
+                 const Expansion& by) {
+  return sum(product(ax, by), negate(product(ay, bx)));
+}
+
+}  // namespace
+
+int orient2d(const Vec2& a, const Vec2& b, const Vec2& c) {
+  const double left = (a.x() - c.x()) * (b.y() - c.y());
+  const double right = (a.y() - c.y()) * (b.x() - c.x());
+  const double det = left - right;
+  const double bound = (3 + 16 * kEpsilon) * kEpsilon * (std::abs(left) + std::abs(right));
+  if (std::abs(det) > bound) return sign_of(det);
+  ++predicates_detail::exact_evaluations;
+  return sign_of(minor2(difference(a.x(), c.x()), difference(a.y(), c.y()),
+                        difference(b.x(), c.x()), difference(b.y(), c.y())));
+}
+
+int orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  const Vec3 ad = a - d, bd = b - d, cd = c - d;
+  const double bc = bd.x() * cd.y() - cd.x() * bd.y();
+  const double ca = cd.x() * ad.y() - ad.x() * cd.y();
+  const double ab = ad.x() * bd.y() - bd.x() * ad.y();
+  const double det = ad.z() * bc + bd.z() * ca + cd.z() * ab;
+  const double permanent =
+      (std::abs(bd.x() * cd.y()) + std::abs(cd.x() * bd.y())) * std::abs(ad.z()) +
+      (std::abs(cd.x() * ad.y()) + std::abs(ad.x() * cd.y())) * std::abs(bd.z()) +
+      (std::abs(ad.x() * bd.y()) + std::abs(bd.x() * ad.y())) * std::abs(cd.z());
+  if (std::abs(det) > (7 + 56 * kEpsilon) * kEpsilon * permanent) return sign_of(det);
+  ++predicates_detail::exact_evaluations;
+  Expansion x[3], y[3], z[3];
+  const Vec3* p[3] = {&a, &b, &c};
+  for (int i = 0; i < 3; ++i) {
+    x[i] = difference(p[i]->x(), d.x());
+    y[i] = difference(p[i]->y(), d.y());
+    z[i] = difference(p[i]->z(), d.z());
+  }
+  const Expansion exact = sum(sum(product(z[0], minor2(x[1], y[1], x[2], y[2])),
+                                  product(z[1], minor2(x[2], y[2], x[0], y[0]))),
+                              product(z[2], minor2(x[0], y[0], x[1], y[1])));
+  return sign_of(exact);
+}
+
+int incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  const Vec2 ad = a - d, bd = b - d, cd = c - d;
+  const double bc = bd.x() * cd.y() - cd.x() * bd.y();
+  const double ca = cd.x() * ad.y() - ad.x() * cd.y();
+  const double ab = ad.x() * bd.y() - bd.x() * ad.y();
+  const double alift = ad.squaredNorm(), blift = bd.squaredNorm(), clift = cd.squaredNorm();
+  const double det = alift * bc + blift * ca + clift * ab;
+  const double permanent = (std::abs(bd.x() * cd.y()) + std::abs(cd.x() * bd.y())) * alift +
+                           (std::abs(cd.x() * ad.y()) + std::abs(ad.x() * cd.y())) * blift +
+                           (std::abs(ad.x() * bd.y()) + std::abs(bd.x() * ad.y())) * clift;
+  if (std::abs(det) > (10 + 96 * kEpsilon) * kEpsilon * permanent) return sign_of(det);
+  ++predicates_detail::exact_evaluations;
+  Expansion x[3], y[3], lift[3];
+  const Vec2* p[3] = {&a, &b, &c};
+  for (int i = 0; i < 3; ++i) {
+    x[i] = difference(p[i]->x(), d.x());
+    y[i] = difference(p[i]->y(), d.y());
+    lift[i] = sum(product(x[i], x[i]), product(y[i], y[i]));
+  }
+  const Expansion exact = sum(sum(product(lift[0], minor2(x[1], y[1], x[2], y[2])),
+                                  product(lift[1], minor2(x[2], y[2], x[0], y[0]))),
+                              product(lift[2], minor2(x[0], y[0], x[1], y[1])));
+  return sign_of(exact);
+}
+
+int insphere(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& e) {
+  // Shewchuk's expansion by 2 x 2 minors of the points relative to e, and his bound.
+  const Vec3 ae = a - e, be = b - e, ce = c - e, de = d - e;
+  auto m2 = [](const Vec3& p, const Vec3& q) { return p.x() * q.y() - q.x() * p.y(); };
+  auto p2 = [](const Vec3& p, const Vec3& q) {
+    return std::abs(p.x() * q.y()) + std::abs(q.x() * p.y());
+  };
+  const double ab = m2(ae, be), bc = m2(be, ce), cd = m2(ce, de), da = m2(de, ae), ac = m2(ae, ce),
+               bd = m2(be, de);
+  const double abc = ae.z() * bc - be.z() * ac + ce.z() * ab;
+  const double bcd = be.z() * cd - ce.z() * bd + de.z() * bc;
+  const double cda = ce.z() * da + de.z() * ac + ae.z() * cd;
+  const double dab = de.z() * ab + ae.z() * bd + be.z() * da;
+  const double alift = ae.squaredNorm(), blift = be.squaredNorm(), clift = ce.squaredNorm(),
+               dlift = de.squaredNorm();
+  const double det = (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
+  const double pab = p2(ae, be), pbc = p2(be, ce), pcd = p2(ce, de), pda = p2(de, ae),
+               pac = p2(ae, ce), pbd = p2(be, de);
+  const double permanent =
+      ((pcd * std::abs(be.z()) + pbd * std::abs(ce.z()) + pbc * std::abs(de.z())) * alift +
+       (pda * std::abs(ce.z()) + pac * std::abs(de.z()) + pcd * std::abs(ae.z())) * blift) +
+      ((pab * std::abs(de.z()) + pbd * std::abs(ae.z()) + pda * std::abs(be.z())) * clift +
+       (pbc * std::abs(ae.z()) + pac * std::abs(be.z()) + pab * std::abs(ce.z())) * dlift);
+  if (std::abs(det) > (16 + 224 * kEpsilon) * kEpsilon * permanent) return sign_of(det);
+  ++predicates_detail::exact_evaluations;
+  Expansion x[4], y[4], z[4], lift[4];
+  const Vec3* p[4] = {&a, &b, &c, &d};
+  for (int i = 0; i < 4; ++i) {
+    x[i] = difference(p[i]->x(), e.x());
+    y[i] = difference(p[i]->y(), e.y());
+    z[i] = difference(p[i]->z(), e.z());
+    lift[i] = sum(sum(product(x[i], x[i]), product(y[i], y[i])), product(z[i], z[i]));
+  }
+  auto minor = [&](int i, int j) { return minor2(x[i], y[i], x[j], y[j]); };
+  const Expansion eab = minor(0, 1), ebc = minor(1, 2), ecd = minor(2, 3), eda = minor(3, 0),
+                  eac = minor(0, 2), ebd = minor(1, 3);
+  auto combine3 = [](const Expansion& p1, const Expansion& q1, const Expansion& p2,
+                     const Expansion& q2, const Expansion& p3, const Expansion& q3) {
+    return sum(sum(product(p1, q1), product(p2, q2)), product(p3, q3));
+  };
+  const Expansion eabc = combine3(z[0], ebc, negate(z[1]), eac, z[2], eab);
+  const Expansion ebcd = combine3(z[1], ecd, negate(z[2]), ebd, z[3], ebc);
+  const Expansion ecda = combine3(z[2], eda, z[3], eac, z[0], ecd);
+  const Expansion edab = combine3(z[3], eab, z[0], ebd, z[1], eda);
+  const Expansion exact = sum(sum(product(lift[3], eabc), negate(product(lift[2], edab))),
+                              sum(product(lift[1], ecda), negate(product(lift[0], ebcd))));
+  return sign_of(exact);
+}
+
+}  // namespace polylab
