@@ -48,7 +48,14 @@ inline double now_ms() {
 /// Extra figures a case wants reported with its time (errors, iterations, ...).
 void report_figure(const std::string& key, double value);
 
-/// Writes the benchmark inputs that other tools load (the browser benchmark) into a folder.
+/// Writes the benchmark inputs that other tools load (the browser benchmark, the npm peers)
+/// into a folder.
 int write_inputs(const std::string& folder);
+
+/// The million points in a ball of the hull case, as raw little-endian doubles (x y z ...).
+void write_ball_points(const std::string& path);
+
+/// Megabytes the process holds: the wasm heap, or the native peak resident set.
+double memory_mb();
 
 }  // namespace polylab::bench

@@ -61,6 +61,7 @@ int write_inputs(const std::string& folder) {
   write_file_bytes(folder + "/torus_1M.obj", obj_bytes());
   write_file_bytes(folder + "/bumpy_1.3M.ply", write_ply(to_soup(bumpy_sphere()), true));
   write_file_bytes(folder + "/bunny.ply", write_ply(to_soup(bunny_mesh()), true));
+  write_ball_points(folder + "/ball_1M.f64");
   return 0;
 }
 

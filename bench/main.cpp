@@ -7,6 +7,12 @@
 
 #include "bench.h"
 
+#ifdef __EMSCRIPTEN__
+#include <emscripten/heap.h>
+#else
+#include <sys/resource.h>
+#endif
+
 namespace polylab::bench {
 
 std::vector<Case>& registry() {
@@ -16,6 +22,16 @@ std::vector<Case>& registry() {
 
 namespace {
 std::map<std::string, double>* current_figures = nullptr;
+}
+
+double memory_mb() {
+#ifdef __EMSCRIPTEN__
+  return double(emscripten_get_heap_size()) / (1 << 20);
+#else
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return double(usage.ru_maxrss) / 1024;
+#endif
 }
 
 void report_figure(const std::string& key, double value) {

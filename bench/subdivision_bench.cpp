@@ -8,12 +8,6 @@
 #include "core/subdivision/catmull_clark.h"
 #include "core/subdivision/loop.h"
 
-#ifdef __EMSCRIPTEN__
-#include <emscripten/heap.h>
-#else
-#include <sys/resource.h>
-#endif
-
 namespace polylab::bench {
 
 namespace {
@@ -36,17 +30,6 @@ const HalfedgeMesh& triangles_70k() {
 const HalfedgeMesh& quads_50k() {
   static const HalfedgeMesh mesh = bumpy_torus(250, 200, true);  // 50,000 quads
   return mesh;
-}
-
-// Megabytes the process holds: the wasm heap, or the native peak resident set.
-double memory_mb() {
-#ifdef __EMSCRIPTEN__
-  return double(emscripten_get_heap_size()) / (1 << 20);
-#else
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return double(usage.ru_maxrss) / 1024;
-#endif
 }
 
 SubdivisionParams three_levels() {

@@ -5,7 +5,7 @@ import { spawnSync } from 'node:child_process';
 import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { meshoptimizerSimplify } from './bench_peers.mjs';
+import { meshoptimizerSimplify, quickhull3dBall } from './bench_peers.mjs';
 import { buildNative, buildWasm, nativeDir, root, wasmDir } from './build.mjs';
 
 const filter = process.argv[2] ?? '';
@@ -160,6 +160,9 @@ if ('simplify.qem'.includes(filter) || filter.startsWith('simplify') || filter =
     ...(await meshoptimizerSimplify(join(inputs, 'bunny.ply'), [0.1], join(nativeDir, 'polylab'), inputs, 'bunny_')),
   );
 }
+let hullPeer;
+if ('hull.convex_3d_1M_ball'.includes(filter) || filter.startsWith('hull') || filter === '')
+  hullPeer = await quickhull3dBall(join(inputs, 'ball_1M.f64'));
 rmSync(inputs, { recursive: true, force: true });
 
 // A case's reported figures, compactly: "flipped 0, angle_distortion_mean 0.0123".
@@ -203,6 +206,27 @@ if (peers.length > 0) {
       `| ${p.case} (npm, wasm) | ${p.faces} | ${fmt(p.ms)} | ${pct(p.hausdorff_ratio)} | ${pct(p.rms_ratio)} |`,
     );
 }
+if (hullPeer !== undefined) {
+  const ours = rows.find((r) => r.case === 'hull.convex_3d_1M_ball');
+  lines.push(
+    '',
+    '3D hull of the same 1M points in a ball, side by side (warm: median; cold: first call):',
+    '',
+    '| hull | faces | warm ms | cold ms | warm / Polylab wasm |',
+    '|---|---:|---:|---:|---:|',
+  );
+  if (ours) {
+    lines.push(
+      `| Polylab (native) | ${ours.figures.native?.faces} | ${fmt(ours.native_ms)} | ${fmt(ours.native_cold_ms)} | ${fmt(ours.native_ms / ours.wasm_ms, 2)} |`,
+    );
+    lines.push(
+      `| Polylab (wasm) | ${ours.figures.wasm?.faces} | ${fmt(ours.wasm_ms)} | ${fmt(ours.wasm_cold_ms)} | 1.00 |`,
+    );
+  }
+  lines.push(
+    `| quickhull3d (npm, JS) | ${hullPeer.faces} | ${fmt(hullPeer.ms)} | ${fmt(hullPeer.cold_ms)} | ${ours ? fmt(hullPeer.ms / ours.wasm_ms, 2) : '–'} |`,
+  );
+}
 if (browser !== undefined) {
   lines.push(
     '',
@@ -216,5 +240,5 @@ console.log('\n' + lines.join('\n'));
 mkdirSync(join(root, 'bench', 'results'), { recursive: true });
 writeFileSync(
   join(root, 'bench', 'results', 'latest.json'),
-  JSON.stringify({ date: new Date().toISOString(), rows, peers, browser }, null, 2),
+  JSON.stringify({ date: new Date().toISOString(), rows, peers, hullPeer, browser }, null, 2),
 );

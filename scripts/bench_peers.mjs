@@ -2,6 +2,7 @@
 // with their errors measured by the same code as Polylab's (`polylab run measure.distance`).
 import { spawnSync } from 'node:child_process';
 import { readFileSync, writeFileSync } from 'node:fs';
+import { register } from 'node:module';
 import { join } from 'node:path';
 import { performance } from 'node:perf_hooks';
 
@@ -96,4 +97,24 @@ export async function meshoptimizerSimplify(input, ratios, cli, scratch, label =
     }
   }
   return rows;
+}
+
+// quickhull3d (npm, JavaScript) on the million points in a ball that polylab_bench's hull case
+// uses (raw doubles): warm is the median of 3 calls, cold the first call in this process.
+export async function quickhull3dBall(file) {
+  register('./extensionless_hook.mjs', import.meta.url);
+  const { default: qh } = await import('quickhull3d');
+  const bytes = readFileSync(file);
+  const xyz = new Float64Array(bytes.buffer, bytes.byteOffset, bytes.length / 8);
+  const points = [];
+  for (let i = 0; i < xyz.length; i += 3) points.push([xyz[i], xyz[i + 1], xyz[i + 2]]);
+  const times = [];
+  let faces = [];
+  for (let repeat = 0; repeat < 4; ++repeat) {
+    const t0 = performance.now();
+    faces = qh(points);
+    times.push(performance.now() - t0);
+  }
+  const warm = times.slice(1).sort((a, b) => a - b);
+  return { case: 'quickhull3d_1M_ball', ms: warm[1], cold_ms: times[0], faces: faces.length };
 }

@@ -121,6 +121,7 @@ const Registry& registry() {
     register_registration_operations(r);
     register_subdivision_operations(r);
     register_spline_operations(r);
+    register_hull_operations(r);
     return r;
   }();
   return instance;

@@ -146,5 +146,6 @@ void register_reconstruction_operations(Registry& registry);
 void register_registration_operations(Registry& registry);
 void register_subdivision_operations(Registry& registry);
 void register_spline_operations(Registry& registry);
+void register_hull_operations(Registry& registry);
 
 }  // namespace polylab

@@ -1,0 +1,51 @@
+// Convex hull of a million points uniform in a ball, the size the issue compares with qhull,
+// manifold-3d and quickhull3d; the same points go to quickhull3d in scripts/bench_peers.mjs.
+#include <cstring>
+
+#include "bench.h"
+#include "core/geometry/random.h"
+#include "core/hull/convex_hull_3d.h"
+#include "core/io/io.h"
+
+namespace polylab::bench {
+
+namespace {
+
+Progress quiet;
+ConvexHull3d result;
+
+const std::vector<Vec3>& ball() {
+  static const std::vector<Vec3> points = [] {
+    std::vector<Vec3> p;
+    Random random(2026);
+    while (p.size() < 1000000) {
+      const Vec3 q(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
+      if (q.squaredNorm() <= 1) p.push_back(q);
+    }
+    return p;
+  }();
+  return points;
+}
+
+const Registrar hull({"hull.convex_3d_1M_ball", "points",
+                      [] {
+                        result = ConvexHull3d();
+                        result = convex_hull_3d(ball(), quiet);
+                        return double(ball().size());
+                      },
+                      3,
+                      [] {
+                        report_figure("faces", double(result.triangles.size()));
+                        report_figure("memory_mb", memory_mb());
+                      }},
+                     [] { ball(); });
+
+}  // namespace
+
+void write_ball_points(const std::string& path) {
+  std::vector<uint8_t> bytes(ball().size() * 3 * sizeof(double));
+  std::memcpy(bytes.data(), ball().data(), bytes.size());
+  write_file_bytes(path, bytes);
+}
+
+}  // namespace polylab::bench
