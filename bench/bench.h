@@ -52,8 +52,12 @@ void report_figure(const std::string& key, double value);
 /// into a folder.
 int write_inputs(const std::string& folder);
 
-/// The million points in a ball of the hull case, as raw little-endian doubles (x y z ...).
+/// The million points of the hull case (in a ball) and of the Delaunay case (in a square), as
+/// raw little-endian doubles (x y z ... and x y ...).
 void write_ball_points(const std::string& path);
+void write_square_points(const std::string& path);
+/// Writes `count` doubles as raw little-endian bytes.
+void write_raw_doubles(const std::string& path, const double* values, size_t count);
 
 /// Megabytes the process holds: the wasm heap, or the native peak resident set.
 double memory_mb();

@@ -1,11 +1,8 @@
 // Convex hull of a million points uniform in a ball, the size the issue compares with qhull,
 // manifold-3d and quickhull3d; the same points go to quickhull3d in scripts/bench_peers.mjs.
-#include <cstring>
-
 #include "bench.h"
 #include "core/geometry/random.h"
 #include "core/hull/convex_hull_3d.h"
-#include "core/io/io.h"
 
 namespace polylab::bench {
 
@@ -43,9 +40,7 @@ const Registrar hull({"hull.convex_3d_1M_ball", "points",
 }  // namespace
 
 void write_ball_points(const std::string& path) {
-  std::vector<uint8_t> bytes(ball().size() * 3 * sizeof(double));
-  std::memcpy(bytes.data(), ball().data(), bytes.size());
-  write_file_bytes(path, bytes);
+  write_raw_doubles(path, ball().data()->data(), 3 * ball().size());
 }
 
 }  // namespace polylab::bench

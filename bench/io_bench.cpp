@@ -1,5 +1,7 @@
 // File parsing and halfedge construction on a generated 1M-triangle mesh (issue 2's benchmark):
 // binary PLY and OBJ from memory to a validated halfedge mesh.
+#include <cstring>
+
 #include "bench.h"
 #include "core/io/formats.h"
 #include "core/io/io.h"
@@ -56,12 +58,19 @@ const Registrar write({"io.write_ply_binary_1M", "triangles",
 
 }  // namespace
 
+void write_raw_doubles(const std::string& path, const double* values, size_t count) {
+  std::vector<uint8_t> bytes(count * sizeof(double));
+  std::memcpy(bytes.data(), values, bytes.size());
+  write_file_bytes(path, bytes);
+}
+
 int write_inputs(const std::string& folder) {
   write_file_bytes(folder + "/torus_1M.ply", ply_bytes());
   write_file_bytes(folder + "/torus_1M.obj", obj_bytes());
   write_file_bytes(folder + "/bumpy_1.3M.ply", write_ply(to_soup(bumpy_sphere()), true));
   write_file_bytes(folder + "/bunny.ply", write_ply(to_soup(bunny_mesh()), true));
   write_ball_points(folder + "/ball_1M.f64");
+  write_square_points(folder + "/square_1M.f64");
   return 0;
 }
 

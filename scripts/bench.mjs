@@ -5,7 +5,7 @@ import { spawnSync } from 'node:child_process';
 import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { meshoptimizerSimplify, quickhull3dBall } from './bench_peers.mjs';
+import { delaunatorSquare, meshoptimizerSimplify, quickhull3dBall } from './bench_peers.mjs';
 import { buildNative, buildWasm, nativeDir, root, wasmDir } from './build.mjs';
 
 const filter = process.argv[2] ?? '';
@@ -160,9 +160,22 @@ if ('simplify.qem'.includes(filter) || filter.startsWith('simplify') || filter =
     ...(await meshoptimizerSimplify(join(inputs, 'bunny.ply'), [0.1], join(nativeDir, 'polylab'), inputs, 'bunny_')),
   );
 }
-let hullPeer;
+// The npm peers of the hull and Delaunay cases, on the same points.
+const sideBySide = [];
 if ('hull.convex_3d_1M_ball'.includes(filter) || filter.startsWith('hull') || filter === '')
-  hullPeer = await quickhull3dBall(join(inputs, 'ball_1M.f64'));
+  sideBySide.push({
+    ours: 'hull.convex_3d_1M_ball',
+    what: '3D hull of 1M points in a ball',
+    peer: await quickhull3dBall(join(inputs, 'ball_1M.f64')),
+    name: 'quickhull3d',
+  });
+if ('delaunay.2d_1M_uniform'.includes(filter) || filter.startsWith('delaunay') || filter === '')
+  sideBySide.push({
+    ours: 'delaunay.2d_1M_uniform',
+    what: '2D Delaunay of 1M points in a square',
+    peer: await delaunatorSquare(join(inputs, 'square_1M.f64')),
+    name: 'delaunator',
+  });
 rmSync(inputs, { recursive: true, force: true });
 
 // A case's reported figures, compactly: "flipped 0, angle_distortion_mean 0.0123".
@@ -206,25 +219,26 @@ if (peers.length > 0) {
       `| ${p.case} (npm, wasm) | ${p.faces} | ${fmt(p.ms)} | ${pct(p.hausdorff_ratio)} | ${pct(p.rms_ratio)} |`,
     );
 }
-if (hullPeer !== undefined) {
-  const ours = rows.find((r) => r.case === 'hull.convex_3d_1M_ball');
+for (const { ours: name, what, peer, name: peerName } of sideBySide) {
+  const ours = rows.find((r) => r.case === name);
+  const count = (f) => f?.faces ?? f?.triangles;
   lines.push(
     '',
-    '3D hull of the same 1M points in a ball, side by side (warm: median; cold: first call):',
+    `${what}, side by side (warm: median; cold: first call):`,
     '',
-    '| hull | faces | warm ms | cold ms | warm / Polylab wasm |',
+    '| | faces | warm ms | cold ms | warm / Polylab wasm |',
     '|---|---:|---:|---:|---:|',
   );
   if (ours) {
     lines.push(
-      `| Polylab (native) | ${ours.figures.native?.faces} | ${fmt(ours.native_ms)} | ${fmt(ours.native_cold_ms)} | ${fmt(ours.native_ms / ours.wasm_ms, 2)} |`,
+      `| Polylab (native) | ${count(ours.figures.native)} | ${fmt(ours.native_ms)} | ${fmt(ours.native_cold_ms)} | ${fmt(ours.native_ms / ours.wasm_ms, 2)} |`,
     );
     lines.push(
-      `| Polylab (wasm) | ${ours.figures.wasm?.faces} | ${fmt(ours.wasm_ms)} | ${fmt(ours.wasm_cold_ms)} | 1.00 |`,
+      `| Polylab (wasm) | ${count(ours.figures.wasm)} | ${fmt(ours.wasm_ms)} | ${fmt(ours.wasm_cold_ms)} | 1.00 |`,
     );
   }
   lines.push(
-    `| quickhull3d (npm, JS) | ${hullPeer.faces} | ${fmt(hullPeer.ms)} | ${fmt(hullPeer.cold_ms)} | ${ours ? fmt(hullPeer.ms / ours.wasm_ms, 2) : '–'} |`,
+    `| ${peerName} (npm, JS) | ${peer.faces} | ${fmt(peer.ms)} | ${fmt(peer.cold_ms)} | ${ours ? fmt(peer.ms / ours.wasm_ms, 2) : '–'} |`,
   );
 }
 if (browser !== undefined) {
@@ -240,5 +254,5 @@ console.log('\n' + lines.join('\n'));
 mkdirSync(join(root, 'bench', 'results'), { recursive: true });
 writeFileSync(
   join(root, 'bench', 'results', 'latest.json'),
-  JSON.stringify({ date: new Date().toISOString(), rows, peers, hullPeer, browser }, null, 2),
+  JSON.stringify({ date: new Date().toISOString(), rows, peers, sideBySide, browser }, null, 2),
 );

@@ -118,3 +118,20 @@ export async function quickhull3dBall(file) {
   const warm = times.slice(1).sort((a, b) => a - b);
   return { case: 'quickhull3d_1M_ball', ms: warm[1], cold_ms: times[0], faces: faces.length };
 }
+
+// delaunator (npm, JavaScript) on the million points in a square of polylab_bench's Delaunay
+// case: warm is the median of 3 calls, cold the first call in this process.
+export async function delaunatorSquare(file) {
+  const { default: Delaunator } = await import('delaunator');
+  const bytes = readFileSync(file);
+  const xy = new Float64Array(bytes.buffer, bytes.byteOffset, bytes.length / 8).slice();
+  const times = [];
+  let triangles = 0;
+  for (let repeat = 0; repeat < 4; ++repeat) {
+    const t0 = performance.now();
+    triangles = new Delaunator(xy).triangles.length / 3;
+    times.push(performance.now() - t0);
+  }
+  const warm = times.slice(1).sort((a, b) => a - b);
+  return { case: 'delaunator_1M_uniform', ms: warm[1], cold_ms: times[0], faces: triangles };
+}
