@@ -1,5 +1,6 @@
 #include "core/geometry/predicates.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -132,6 +133,30 @@ int orient2d(const Vec2& a, const Vec2& b, const Vec2& c) {
   ++predicates_detail::exact_evaluations;
   return sign_of(minor2(difference(a.x(), c.x()), difference(a.y(), c.y()),
                         difference(b.x(), c.x()), difference(b.y(), c.y())));
+}
+
+int orient2d_sos(const Vec2& a, const Vec2& b, const Vec2& c, uint32_t ia, uint32_t ib,
+                 uint32_t ic) {
+  const int exact = orient2d(a, b, c);
+  if (exact != 0) return exact;
+  // Sort the rows of det [p 1] by index (i < j < k), counting the swaps: the perturbation
+  // p_i + (eps^(2^(2i)), eps^(2^(2i+1))) expands the determinant in powers of eps whose
+  // coefficients, from the largest term down, are d/dx_i = y_j - y_k, d/dy_i = x_k - x_j,
+  // d/dx_j = y_k - y_i, and d2/dx_j dy_i = -1, which never vanishes.
+  const Vec2* p[3] = {&a, &b, &c};
+  uint32_t id[3] = {ia, ib, ic};
+  int parity = 1;
+  for (int pass = 0; pass < 2; ++pass)
+    for (int k = 0; k + 1 < 3 - pass; ++k)
+      if (id[k] > id[k + 1]) {
+        std::swap(id[k], id[k + 1]);
+        std::swap(p[k], p[k + 1]);
+        parity = -parity;
+      }
+  const Vec2 &pi = *p[0], &pj = *p[1], &pk = *p[2];
+  for (const double term : {pj.y() - pk.y(), pk.x() - pj.x(), pk.y() - pi.y()})
+    if (term != 0) return parity * sign_of(term);
+  return -parity;
 }
 
 int orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {

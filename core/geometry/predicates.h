@@ -14,6 +14,13 @@ namespace polylab {
 /// +1 if a, b, c turn counter-clockwise (c left of the line a -> b), -1 clockwise, 0 collinear.
 int orient2d(const Vec2& a, const Vec2& b, const Vec2& c);
 
+/// orient2d under simulation of simplicity (Edelsbrunner and Mücke 1990): the points are taken
+/// as perturbed by ever smaller amounts in the order of their indices, so distinct indices are
+/// never collinear and every answer is consistent with one perturbed configuration; where
+/// orient2d is not 0 the two agree. Needs ia, ib, ic distinct.
+int orient2d_sos(const Vec2& a, const Vec2& b, const Vec2& c, uint32_t ia, uint32_t ib,
+                 uint32_t ic);
+
 /// +1 if d lies below the plane through a, b, c, seen counter-clockwise from above (that is,
 /// on the side opposite to (b - a) x (c - a)), -1 above, 0 coplanar.
 int orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);

@@ -245,3 +245,45 @@ TEST(Predicates, TheFilterDecidesEasyCasesAlone) {
   }
   EXPECT_LT(predicates_detail::exact_evaluations, 10);
 }
+
+TEST(Predicates, SimulationOfSimplicityBreaksEveryTieConsistently) {
+  // Collinear points, duplicates among them: never 0 for distinct indices, antisymmetric in
+  // any two points, invariant under rotation, and equal to orient2d wherever that is not 0.
+  std::vector<Vec2> p = {{0, 0}, {1, 1}, {2, 2}, {1, 1}, {3, 3}, {0, 1}, {2, 0}, {5, 5}, {-1, -1}};
+  const uint32_t n = uint32_t(p.size());
+  for (uint32_t i = 0; i < n; ++i)
+    for (uint32_t j = 0; j < n; ++j)
+      for (uint32_t k = 0; k < n; ++k) {
+        if (i == j || j == k || i == k) continue;
+        const int s = orient2d_sos(p[i], p[j], p[k], i, j, k);
+        ASSERT_NE(s, 0);
+        EXPECT_EQ(orient2d_sos(p[j], p[k], p[i], j, k, i), s);
+        EXPECT_EQ(orient2d_sos(p[j], p[i], p[k], j, i, k), -s);
+        EXPECT_EQ(orient2d_sos(p[i], p[k], p[j], i, k, j), -s);
+        const int exact = orient2d(p[i], p[j], p[k]);
+        if (exact != 0) {
+          EXPECT_EQ(s, exact);
+        }
+      }
+  // Three points on a horizontal line: the lowest index moves most, first in x (which changes
+  // nothing here), then up, so the path through it and the other two turns left either way.
+  EXPECT_EQ(orient2d_sos({0, 0}, {1, 0}, {2, 0}, 0, 1, 2), 1);
+  EXPECT_EQ(orient2d_sos({0, 0}, {1, 0}, {2, 0}, 2, 1, 0), 1);
+  // On a vertical line the x move decides: the lowest index goes right.
+  EXPECT_EQ(orient2d_sos({0, 0}, {0, 1}, {0, 2}, 0, 1, 2), -1);
+  // Two equal points level with the first: only the cross term -eps^6 is left, from
+  // (p0 - p2) x (p1 - p2) = (-3, eps^2) x (eps^4, eps^8) to leading order.
+  EXPECT_EQ(orient2d_sos({0, 1}, {3, 1}, {3, 1}, 0, 1, 2), -1);
+  // Realizable: for any four points [abc] - [abd] + [acd] - [bcd] = 0 (signed areas), so the
+  // four terms cannot all have one sign; the perturbed orientations must obey that too.
+  for (uint32_t a = 0; a < 5; ++a)
+    for (uint32_t b = a + 1; b < 5; ++b)
+      for (uint32_t c = b + 1; c < 5; ++c)
+        for (uint32_t d = c + 1; d < 5; ++d) {
+          const int abc = orient2d_sos(p[a], p[b], p[c], a, b, c);
+          const int abd = orient2d_sos(p[a], p[b], p[d], a, b, d);
+          const int acd = orient2d_sos(p[a], p[c], p[d], a, c, d);
+          const int bcd = orient2d_sos(p[b], p[c], p[d], b, c, d);
+          EXPECT_FALSE(abc == -abd && abc == acd && abc == -bcd);
+        }
+}
