@@ -629,6 +629,23 @@ describe('control nets', () => {
     expect(browser.errors).toEqual([]);
     await page.close();
   });
+
+  it("moves a teapot patch's corner with its copy in the next patch, so the patches stay joined", async () => {
+    const page = await openPage(`${inject('baseUrl')}#model=sample:teapot-patches`);
+    await runFromPanel(page, 'spline.surface', { kind: 'bezier', samples: '4' });
+    await page.check('[data-testid="net-edit"]');
+    // Vertex 3 ends patch 0's first row; patch 1 (vertices 16 to 31) starts with the same point.
+    const at = (await page.evaluate(() => window.polylabApp.netEditor.pointOnScreen(3)))!;
+    const before = await runs(page);
+    await page.mouse.move(at.x, at.y);
+    await page.mouse.down();
+    await page.mouse.move(at.x + 10, at.y - 30, { steps: 3 });
+    await page.mouse.up();
+    await page.waitForFunction((n) => window.polylabApp.runs >= n + 2, before, { timeout: 30_000 });
+    const moves = await page.evaluate(() => String(window.polylabApp.state!.steps[0].params.moves));
+    expect(moves.split(',').map((m) => m.trim().split(' ')[0])).toEqual(['3', '16']);
+    await page.close();
+  });
 });
 
 describe('cancel', () => {

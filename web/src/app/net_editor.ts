@@ -43,6 +43,9 @@ export class NetEditor {
   private net: { positions: Float32Array; edges: Uint32Array } | null = null;
   private moves: Moves = new Map();
   private dragging = -1;
+  /** The points at the dragged one's place (patches that share a border point hold a copy
+   * each, like the teapot's): they move together so the patches stay joined. */
+  private together: number[] = [];
   /** A preview is being computed; `stale` asks for another once it is done. */
   private computing = false;
   private stale = false;
@@ -125,6 +128,11 @@ export class NetEditor {
     e.stopPropagation();
     e.preventDefault();
     this.dragging = hit;
+    const at = this.net.positions;
+    this.together = [];
+    for (let j = 0; j < at.length / 3; ++j)
+      if (at[3 * j] === at[3 * hit] && at[3 * j + 1] === at[3 * hit + 1] && at[3 * j + 2] === at[3 * hit + 2])
+        this.together.push(j);
     this.viewer.orbiting = false;
     this.viewer.canvas.setPointerCapture?.(e.pointerId);
     this.show();
@@ -138,10 +146,10 @@ export class NetEditor {
     const p = this.viewer.pointOnScreenPlane(e.clientX, e.clientY, anchor);
     if (!p) return;
     const positions = net.positions.slice();
-    positions.set(p, 3 * i);
+    for (const j of this.together) positions.set(p, 3 * j);
     this.net = { ...net, positions };
     // Float32 places, as drawn: the step records exactly what the user saw.
-    this.moves.set(i, [positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]]);
+    for (const j of this.together) this.moves.set(j, [positions[3 * j], positions[3 * j + 1], positions[3 * j + 2]]);
     this.show();
     void this.refreshPreview();
   }
