@@ -24,7 +24,7 @@ const std::vector<Vec2>& square() {
 const Registrar delaunay({"delaunay.2d_1M_uniform", "points",
                           [] {
                             result = Delaunay2d();
-                            result = delaunay_2d(square(), quiet);
+                            result = delaunay_2d(square(), {}, quiet);
                             return double(square().size());
                           },
                           3,

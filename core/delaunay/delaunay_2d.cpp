@@ -1,7 +1,10 @@
 #include "core/delaunay/delaunay_2d.h"
 
 #include <algorithm>
+#include <deque>
 #include <numeric>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "core/geometry/predicates.h"
 #include "core/geometry/random.h"
@@ -62,7 +65,10 @@ struct Triangle {
 
 class Triangulation {
  public:
-  explicit Triangulation(const std::vector<Vec2>& p) : p_(p), infinite_(uint32_t(p.size())) {}
+  explicit Triangulation(const std::vector<Vec2>& p)
+      : p_(p), infinite_(uint32_t(p.size())), at_vertex_(p.size(), kNone) {}
+
+  bool has_vertex(uint32_t v) const { return at_vertex_[v] != kNone; }
 
   bool ghost(uint32_t t) const {
     const Triangle& x = t_[t];
@@ -93,6 +99,8 @@ class Triangulation {
       mark_.push_back(0);
     }
     t_[t] = {{a, b, c}, {kNone, kNone, kNone}};
+    for (uint32_t v : {a, b, c})
+      if (v != infinite_) at_vertex_[v] = t;
     return t;
   }
 
@@ -139,12 +147,12 @@ class Triangulation {
     }
   }
 
-  // Inserts point i; false if it is at the place of a point already in.
-  bool insert(uint32_t i) {
+  // Inserts point i; returns i, or the point already at its place.
+  uint32_t insert(uint32_t i) {
     const Vec2& q = p_[i];
     const uint32_t t0 = locate(q);
     for (uint32_t v : t_[t0].v)
-      if (v != infinite_ && p_[v] == q) return false;
+      if (v != infinite_ && p_[v] == q) return v;
     // The cavity: the triangles in conflict, found across edges from t0.
     ++round_;
     cavity_.assign(1, t0);
@@ -186,15 +194,115 @@ class Triangulation {
     }
     for (uint32_t t : cavity_) free_.push_back(t);
     hint_ = created_.back();
-    return true;
+    return i;
   }
 
-  std::vector<std::array<uint32_t, 3>> finite_triangles() const {
+  // Makes a -> b an edge of the triangulation and keeps it (Anglada 1997): the triangles the
+  // segment crosses are removed and the pseudo-polygons on its two sides retriangulated,
+  // constrained Delaunay. A vertex on the segment splits it. InputError if it crosses a kept
+  // edge.
+  void insert_constraint(uint32_t a, uint32_t b) {
+    while (a != b) {
+      // Around a: the triangle whose far edge the segment crosses, or an edge along it.
+      uint32_t t = at_vertex_[a], first = t, next_vertex = kNone;
+      uint32_t left = kNone, right = kNone;
+      do {
+        const Triangle& x = t_[t];
+        int i = 0;
+        while (x.v[i] != a) ++i;
+        const uint32_t u = x.v[(i + 1) % 3], w = x.v[(i + 2) % 3];
+        if (u != infinite_ && w != infinite_) {
+          const int ou = orient2d(p_[a], p_[b], p_[u]), ow = orient2d(p_[a], p_[b], p_[w]);
+          auto ahead = [&](uint32_t v) { return (p_[v] - p_[a]).dot(p_[b] - p_[a]) > 0; };
+          if (ou == 0 && ahead(u))
+            next_vertex = u;
+          else if (ow == 0 && ahead(w))
+            next_vertex = w;
+          else if (ou < 0 && ow > 0)
+            left = w, right = u;  // u right of a -> b, w left
+          if (next_vertex != kNone || left != kNone) break;
+        }
+        t = x.n[(i + 2) % 3];  // on around a, across its edge a -> u
+      } while (t != first);
+      if (next_vertex != kNone) {
+        // Along an edge of the triangulation (to b, or to a vertex on the way).
+        kept_.insert(key(a, next_vertex));
+        a = next_vertex;
+        continue;
+      }
+      if (left == kNone) throw Error("constrained Delaunay: lost the segment's way");
+      // Walk through the triangles the segment crosses, collecting both sides' chains.
+      std::vector<uint32_t> removed{t}, left_chain{left}, right_chain{right};
+      uint32_t stop = kNone;
+      for (;;) {
+        if (kept_.count(key(left, right)))
+          throw InputError("two constraints cross (vertices " + std::to_string(a) + "-" +
+                           std::to_string(b) + " and " + std::to_string(left) + "-" +
+                           std::to_string(right) + ")");
+        // Across the crossed edge right -> left... the triangle on the far side.
+        const Triangle& x = t_[t];
+        int e = 0;
+        while (!(x.v[(e + 1) % 3] == left && x.v[(e + 2) % 3] == right) &&
+               !(x.v[(e + 1) % 3] == right && x.v[(e + 2) % 3] == left))
+          ++e;
+        t = x.n[e];
+        removed.push_back(t);
+        const Triangle& y = t_[t];
+        uint32_t far = kNone;
+        for (uint32_t v : y.v)
+          if (v != left && v != right) far = v;
+        if (far == b) break;
+        const int o = orient2d(p_[a], p_[b], p_[far]);
+        if (o == 0) {
+          stop = far;  // a vertex on the segment: constrain up to it, then on from it
+          break;
+        }
+        if (o > 0) {
+          left = far;
+          left_chain.push_back(far);
+        } else {
+          right = far;
+          right_chain.push_back(far);
+        }
+      }
+      const uint32_t end = stop == kNone ? b : stop;
+      retriangulate(removed, a, end, left_chain, right_chain);
+      kept_.insert(key(a, end));
+      a = end;
+    }
+  }
+
+  bool kept(uint32_t u, uint32_t w) const { return kept_.count(key(u, w)) > 0; }
+
+  // The finite triangles; with `inside_only`, those inside the kept edges: an odd number of
+  // kept edges away from the outside of the hull (so holes stay holes).
+  std::vector<std::array<uint32_t, 3>> finite_triangles(bool inside_only) const {
     std::vector<uint8_t> dead(t_.size(), 0);
     for (uint32_t t : free_) dead[t] = 1;
+    std::vector<int> depth(t_.size(), -1);
+    if (inside_only) {
+      // Fewest kept edges crossed from outside (a 0-1 breadth-first search).
+      std::deque<uint32_t> queue;
+      for (uint32_t t = 0; t < t_.size(); ++t)
+        if (!dead[t] && ghost(t)) depth[t] = 0, queue.push_back(t);
+      while (!queue.empty()) {
+        const uint32_t t = queue.front();
+        queue.pop_front();
+        for (int e = 0; e < 3; ++e) {
+          const uint32_t g = t_[t].n[e];
+          const uint32_t u = t_[t].v[(e + 1) % 3], w = t_[t].v[(e + 2) % 3];
+          const bool wall = u != infinite_ && w != infinite_ && kept(u, w);
+          const int d = depth[t] + (wall ? 1 : 0);
+          if (depth[g] >= 0 && depth[g] <= d) continue;
+          depth[g] = d;
+          wall ? queue.push_back(g) : queue.push_front(g);
+        }
+      }
+    }
     std::vector<std::array<uint32_t, 3>> out;
     for (uint32_t t = 0; t < t_.size(); ++t)
-      if (!dead[t] && !ghost(t)) out.push_back({t_[t].v[0], t_[t].v[1], t_[t].v[2]});
+      if (!dead[t] && !ghost(t) && (!inside_only || depth[t] % 2 == 1))
+        out.push_back({t_[t].v[0], t_[t].v[1], t_[t].v[2]});
     return out;
   }
 
@@ -202,12 +310,79 @@ class Triangulation {
   struct Edge {
     uint32_t triangle, index;
   };
+
+  static uint64_t key(uint32_t u, uint32_t w) {
+    return u < w ? (uint64_t(u) << 32 | w) : (uint64_t(w) << 32 | u);
+  }
+
+  // Replaces the removed triangles by the constrained Delaunay triangulations of the polygon
+  // a, left chain, end (left of the segment) and end, right chain reversed, a (right of it).
+  void retriangulate(const std::vector<uint32_t>& removed, uint32_t a, uint32_t end,
+                     const std::vector<uint32_t>& left_chain,
+                     const std::vector<uint32_t>& right_chain) {
+    // The triangles outside the removed ones, by the directed edge they share with them.
+    std::unordered_map<uint64_t, uint32_t> outside;
+    std::unordered_set<uint32_t> gone(removed.begin(), removed.end());
+    for (uint32_t t : removed)
+      for (int e = 0; e < 3; ++e)
+        if (!gone.count(t_[t].n[e]))
+          outside[directed(t_[t].v[(e + 1) % 3], t_[t].v[(e + 2) % 3])] = t_[t].n[e];
+    for (uint32_t t : removed) free_.push_back(t);
+    std::vector<uint32_t> made;
+    // Left of a -> end the polygon runs end, ..., a seen from the segment: triangles (a, end, c)
+    // are counter-clockwise for c on the left.
+    fill(a, end, left_chain, made);
+    std::vector<uint32_t> reversed(right_chain.rbegin(), right_chain.rend());
+    fill(end, a, reversed, made);
+    // Join: edges shared by two new triangles, and the others to the triangles outside.
+    std::unordered_map<uint64_t, std::pair<uint32_t, int>> open;
+    for (uint32_t t : made)
+      for (int e = 0; e < 3; ++e) {
+        const uint32_t u = t_[t].v[(e + 1) % 3], w = t_[t].v[(e + 2) % 3];
+        const auto mate = open.find(directed(w, u));
+        if (mate != open.end()) {
+          t_[t].n[e] = mate->second.first;
+          t_[mate->second.first].n[mate->second.second] = t;
+          open.erase(mate);
+        } else {
+          open[directed(u, w)] = {t, e};
+        }
+      }
+    for (const auto& [edge, side] : open) {
+      const uint32_t u = uint32_t(edge >> 32), w = uint32_t(edge);
+      const uint32_t o = outside.at(directed(u, w));
+      t_[side.first].n[side.second] = o;
+      // o's edge w -> u (it may touch the removed triangles along two edges).
+      for (int k = 0; k < 3; ++k)
+        if (t_[o].v[(k + 1) % 3] == w && t_[o].v[(k + 2) % 3] == u) t_[o].n[k] = side.first;
+    }
+    hint_ = made.back();
+  }
+
+  static uint64_t directed(uint32_t u, uint32_t w) { return uint64_t(u) << 32 | w; }
+
+  // The constrained Delaunay triangulation of the pseudo-polygon on edge u -> w with the chain
+  // of vertices left of it (in order from u's side): the chain vertex whose circle with u, w
+  // holds no other, then both sides of it (Anglada 1997).
+  void fill(uint32_t u, uint32_t w, const std::vector<uint32_t>& chain,
+            std::vector<uint32_t>& made) {
+    if (chain.empty()) return;
+    size_t best = 0;
+    for (size_t k = 1; k < chain.size(); ++k)
+      if (incircle(p_[u], p_[w], p_[chain[best]], p_[chain[k]]) > 0) best = k;
+    const uint32_t c = chain[best];
+    made.push_back(make(u, w, c));
+    fill(u, c, std::vector<uint32_t>(chain.begin(), chain.begin() + long(best)), made);
+    fill(c, w, std::vector<uint32_t>(chain.begin() + long(best) + 1, chain.end()), made);
+  }
   const std::vector<Vec2>& p_;
   const uint32_t infinite_;
   std::vector<Triangle> t_;
   std::vector<uint32_t> free_, cavity_, created_;
   std::vector<Edge> boundary_;
   std::vector<uint64_t> mark_;
+  std::vector<uint32_t> at_vertex_;  // a live triangle at each inserted vertex
+  std::unordered_set<uint64_t> kept_;
   uint64_t round_ = 0;
   uint32_t hint_ = 0;
   Random walk_random_{99};
@@ -215,7 +390,8 @@ class Triangulation {
 
 }  // namespace
 
-Delaunay2d delaunay_2d(const std::vector<Vec2>& points, Progress& progress) {
+Delaunay2d delaunay_2d(const std::vector<Vec2>& points, const Delaunay2dParams& params,
+                       Progress& progress) {
   for (size_t i = 0; i < points.size(); ++i)
     if (!points[i].allFinite())
       throw InputError("point " + std::to_string(i) + " has a coordinate that is not a number");
@@ -236,12 +412,23 @@ Delaunay2d delaunay_2d(const std::vector<Vec2>& points, Progress& progress) {
   Triangulation tri(points);
   tri.start(order[0], order[second], order[third]);
   Delaunay2d out;
+  std::vector<uint32_t> same(points.size());  // the inserted point at each point's place
+  std::iota(same.begin(), same.end(), 0u);
   for (size_t k = 1; k < order.size(); ++k) {
     if (k == second || k == third) continue;
     if (k % 4096 == 0) progress.step(double(k) / double(order.size()), "inserting points");
-    if (!tri.insert(order[k])) ++out.duplicates;
+    same[order[k]] = tri.insert(order[k]);
+    out.duplicates += same[order[k]] != order[k];
   }
-  out.triangles = tri.finite_triangles();
+  same[order[0]] = order[0];
+  for (size_t k = 1; k < second; ++k) same[order[k]] = order[0];
+  for (const auto& [a, b] : params.constraints) {
+    if (a >= points.size() || b >= points.size())
+      throw InputError("a constraint names point " + std::to_string(std::max(a, b)) +
+                       "; there are " + std::to_string(points.size()));
+    if (same[a] != same[b]) tri.insert_constraint(same[a], same[b]);
+  }
+  out.triangles = tri.finite_triangles(params.inside_only);
   return out;
 }
 

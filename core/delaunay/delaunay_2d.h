@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
@@ -23,7 +24,19 @@ struct Delaunay2d {
   size_t duplicates = 0;
 };
 
-/// InputError for fewer than three distinct points or all of them on one line.
-Delaunay2d delaunay_2d(const std::vector<Vec2>& points, Progress& progress);
+struct Delaunay2dParams {
+  /// Segments (pairs of point indices) the triangulation must contain: the constrained
+  /// Delaunay triangulation (Chew 1989), each segment inserted by removing the triangles it
+  /// crosses and retriangulating the two sides (Anglada 1997).
+  std::vector<std::pair<uint32_t, uint32_t>> constraints;
+  /// Keep only the triangles inside the constraints (an odd number of them away from the
+  /// outside), so a mesh's boundary loops cut away the outside and its holes.
+  bool inside_only = false;
+};
+
+/// InputError for fewer than three distinct points, all of them on one line, or constraints
+/// that cross.
+Delaunay2d delaunay_2d(const std::vector<Vec2>& points, const Delaunay2dParams& params,
+                       Progress& progress);
 
 }  // namespace polylab

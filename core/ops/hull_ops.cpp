@@ -1,9 +1,9 @@
 // Registration of hull.convex (OPERATIONS.md): the convex hull of a model's vertices, in space
 // or in a plane.
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <string>
 
+#include "core/geometry/best_fit_plane.h"
 #include "core/hull/convex_hull_2d.h"
 #include "core/hull/convex_hull_3d.h"
 #include "core/mesh/build.h"
@@ -14,30 +14,11 @@ namespace polylab {
 
 namespace {
 
-// A frame of the plane the points lie closest to (principal component analysis): origin,
-// two axes in it, and its normal.
-struct PlaneFrame {
-  Vec3 origin, u, v, normal;
-};
-
-PlaneFrame best_fit_plane(const std::vector<Vec3>& points) {
-  Vec3 mean = Vec3::Zero();
-  for (const Vec3& p : points) mean += p;
-  mean /= double(points.size());
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (const Vec3& p : points) covariance += (p - mean) * (p - mean).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
-  // Eigenvalues ascending: the normal has the least spread.
-  Vec3 normal = solver.eigenvectors().col(0), u = solver.eigenvectors().col(2);
-  return {mean, u, normal.cross(u), normal};
-}
-
 // The polygon of the hull of the points projected to the plane, as one face in that plane.
 void flat_hull(Model& m, const std::vector<Vec3>& points, const PlaneFrame& frame, OpContext& ctx) {
   std::vector<Vec2> flat;
   flat.reserve(points.size());
-  for (const Vec3& p : points)
-    flat.emplace_back(frame.u.dot(p - frame.origin), frame.v.dot(p - frame.origin));
+  for (const Vec3& p : points) flat.push_back(frame.project(p));
   const std::vector<uint32_t> corners = convex_hull_2d(flat);
   if (corners.size() < 3)
     throw InputError(corners.size() == 2 ? "the points are collinear: their hull is a segment"
@@ -48,7 +29,7 @@ void flat_hull(Model& m, const std::vector<Vec3>& points, const PlaneFrame& fram
     const Vec2 &a = flat[corners[k]], &b = flat[corners[(k + 1) % corners.size()]];
     area += (a.x() * b.y() - b.x() * a.y()) / 2;
     perimeter += (b - a).norm();
-    soup.positions.push_back(frame.origin + a.x() * frame.u + a.y() * frame.v);
+    soup.positions.push_back(frame.lift(a));
   }
   std::vector<uint32_t> face(corners.size());
   for (uint32_t k = 0; k < face.size(); ++k) face[k] = k;
@@ -89,8 +70,8 @@ void register_hull_operations(Registry& r) {
                               (solid ? "3D needs at least 4" : "2D needs at least 3") +
                               " points; this model has " + std::to_string(points.size()));
            if (!solid) {
-             PlaneFrame frame{Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
-             if (p.text("plane") == "best_fit") frame = best_fit_plane(points);
+             const PlaneFrame frame =
+                 p.text("plane") == "best_fit" ? best_fit_plane(points) : PlaneFrame();
              flat_hull(m, points, frame, ctx);
              return;
            }

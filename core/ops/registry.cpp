@@ -122,6 +122,7 @@ const Registry& registry() {
     register_subdivision_operations(r);
     register_spline_operations(r);
     register_hull_operations(r);
+    register_delaunay_operations(r);
     return r;
   }();
   return instance;

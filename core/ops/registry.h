@@ -147,5 +147,6 @@ void register_registration_operations(Registry& registry);
 void register_subdivision_operations(Registry& registry);
 void register_spline_operations(Registry& registry);
 void register_hull_operations(Registry& registry);
+void register_delaunay_operations(Registry& registry);
 
 }  // namespace polylab

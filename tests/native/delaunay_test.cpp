@@ -10,6 +10,11 @@
 #include "core/delaunay/delaunay_2d.h"
 #include "core/geometry/predicates.h"
 #include "core/geometry/random.h"
+#include "core/mesh/build.h"
+#include "core/mesh/measures.h"
+#include "core/mesh/topology.h"
+#include "core/ops/registry.h"
+#include "core/samples/samples.h"
 #include "test_util.h"
 
 using namespace polylab;
@@ -53,7 +58,7 @@ TEST(Delaunay2d, RandomPointsFarFromTheOriginWithDuplicates) {
   for (int i = 0; i < 2000; ++i)
     points.emplace_back(1e9 + random.uniform(-1, 1), -1e9 + random.uniform(-1, 1));
   for (int i = 0; i < 200; ++i) points.push_back(points[size_t(i) * 9]);
-  expect_delaunay(points, delaunay_2d(points, quiet));
+  expect_delaunay(points, delaunay_2d(points, {}, quiet));
 }
 
 TEST(Delaunay2d, CocircularLatticesAndCollinearRuns) {
@@ -61,7 +66,7 @@ TEST(Delaunay2d, CocircularLatticesAndCollinearRuns) {
   std::vector<Vec2> grid;
   for (int i = 0; i < 30; ++i)
     for (int j = 0; j < 30; ++j) grid.emplace_back(i, j);
-  const Delaunay2d d = delaunay_2d(grid, quiet);
+  const Delaunay2d d = delaunay_2d(grid, {}, quiet);
   expect_delaunay(grid, d);
   EXPECT_EQ(d.triangles.size(), 2u * 29 * 29);
   // Points on one circle, and on lines through the middle.
@@ -69,7 +74,7 @@ TEST(Delaunay2d, CocircularLatticesAndCollinearRuns) {
   for (int k = 0; k < 64; ++k)
     circle.emplace_back(std::cos(k * M_PI / 32), std::sin(k * M_PI / 32));
   for (int k = -10; k <= 10; ++k) circle.emplace_back(k * 0.05, 0.0);
-  expect_delaunay(circle, delaunay_2d(circle, quiet));
+  expect_delaunay(circle, delaunay_2d(circle, {}, quiet));
   // Points a last bit apart.
   std::vector<Vec2> close;
   double x = 1.0;
@@ -78,31 +83,190 @@ TEST(Delaunay2d, CocircularLatticesAndCollinearRuns) {
     close.emplace_back(1.0, x);
     close.emplace_back(x, x);
   }
-  expect_delaunay(close, delaunay_2d(close, quiet));
+  expect_delaunay(close, delaunay_2d(close, {}, quiet));
 }
 
 TEST(Delaunay2d, ManyPoints) {
   Random random(2);
   std::vector<Vec2> points;
   for (int i = 0; i < 100000; ++i) points.emplace_back(random.uniform(), random.uniform());
-  const Delaunay2d d = delaunay_2d(points, quiet);
+  const Delaunay2d d = delaunay_2d(points, {}, quiet);
   expect_delaunay(points, d);
 }
 
 TEST(Delaunay2d, RefusesWhatHasNoTriangulation) {
   EXPECT_NE(error_of([] {
-              delaunay_2d({{0, 0}, {1, 1}}, quiet);
+              delaunay_2d({{0, 0}, {1, 1}}, {}, quiet);
             }).find("at least 3"),
             std::string::npos);
   EXPECT_NE(error_of([] {
-              delaunay_2d({{0, 0}, {1, 1}, {2, 2}, {3, 3}}, quiet);
+              delaunay_2d({{0, 0}, {1, 1}, {2, 2}, {3, 3}}, {}, quiet);
             }).find("one line"),
             std::string::npos);
   EXPECT_NE(
-      error_of([] { delaunay_2d(std::vector<Vec2>(5, Vec2(1, 2)), quiet); }).find("one place"),
+      error_of([] { delaunay_2d(std::vector<Vec2>(5, Vec2(1, 2)), {}, quiet); }).find("one place"),
       std::string::npos);
   EXPECT_NE(error_of([] {
-              delaunay_2d({{0, 0}, {1, 0}, {0, std::nan("")}}, quiet);
+              delaunay_2d({{0, 0}, {1, 0}, {0, std::nan("")}}, {}, quiet);
             }).find("point 2"),
             std::string::npos);
+}
+
+namespace {
+
+// Edges of the triangulation, undirected.
+std::set<std::pair<uint32_t, uint32_t>> edges_of(const Delaunay2d& d) {
+  std::set<std::pair<uint32_t, uint32_t>> out;
+  for (const auto& t : d.triangles)
+    for (int k = 0; k < 3; ++k) out.insert(std::minmax(t[k], t[(k + 1) % 3]));
+  return out;
+}
+
+}  // namespace
+
+TEST(ConstrainedDelaunay2d, ContainsEverySegmentAndIsDelaunayElsewhere) {
+  // Random points, and a closed zigzag of segments through them; plus a segment through
+  // three collinear points, which must come out as its two halves.
+  Random random(4);
+  std::vector<Vec2> points;
+  for (int i = 0; i < 1500; ++i) points.emplace_back(random.uniform(-1, 1), random.uniform(-1, 1));
+  const uint32_t ring = uint32_t(points.size());
+  for (int k = 0; k < 40; ++k) {
+    const double angle = 2 * M_PI * k / 40, r = k % 2 ? 0.9 : 0.5;
+    points.emplace_back(r * std::cos(angle), r * std::sin(angle));
+  }
+  const uint32_t line = uint32_t(points.size());
+  points.insert(points.end(), {{-0.3, 0.0}, {0.0, 0.0}, {0.3, 0.0}});
+  Delaunay2dParams params;
+  for (uint32_t k = 0; k < 40; ++k) params.constraints.emplace_back(ring + k, ring + (k + 1) % 40);
+  params.constraints.emplace_back(line, line + 2);
+  const Delaunay2d d = delaunay_2d(points, params, quiet);
+  const auto edges = edges_of(d);
+  for (const auto& [a, b] : params.constraints)
+    if (a != line) {
+      EXPECT_TRUE(edges.count(std::minmax(a, b))) << a << " " << b;
+    }
+  EXPECT_TRUE(edges.count({line, line + 1}));
+  EXPECT_TRUE(edges.count({line + 1, line + 2}));
+  // Constrained Delaunay: across every edge that is not a segment, the far vertex is outside
+  // the circle; the triangulation is still one of the points' (orientation, Euler).
+  std::set<std::pair<uint32_t, uint32_t>> kept;
+  for (const auto& [a, b] : params.constraints) kept.insert(std::minmax(a, b));
+  kept.insert({line, line + 1});
+  kept.insert({line + 1, line + 2});
+  std::map<std::pair<uint32_t, uint32_t>, uint32_t> across;
+  for (const auto& t : d.triangles) {
+    ASSERT_EQ(orient2d(points[t[0]], points[t[1]], points[t[2]]), 1);
+    for (int k = 0; k < 3; ++k) across[{t[k], t[(k + 1) % 3]}] = t[(k + 2) % 3];
+  }
+  size_t checked = 0;
+  for (const auto& t : d.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const auto other = across.find({t[(k + 1) % 3], t[k]});
+      if (other == across.end() || kept.count(std::minmax(t[k], t[(k + 1) % 3]))) continue;
+      ASSERT_LE(incircle(points[t[0]], points[t[1]], points[t[2]], points[other->second]), 0);
+      ++checked;
+    }
+  EXPECT_GT(checked, 1000u);
+  size_t boundary = 0;
+  for (const auto& [e, v] : across) boundary += across.count({e.second, e.first}) == 0;
+  EXPECT_EQ(d.triangles.size(), 2 * points.size() - boundary - 2);
+}
+
+TEST(ConstrainedDelaunay2d, BoundaryLoopsCutAwayTheOutsideAndTheHoles) {
+  // A square with a square hole, their sides split into points, and points between them.
+  std::vector<Vec2> points;
+  Delaunay2dParams params;
+  auto loop = [&](double half, int per_side) {
+    const uint32_t first = uint32_t(points.size());
+    const Vec2 corners[4] = {{-half, -half}, {half, -half}, {half, half}, {-half, half}};
+    for (int s = 0; s < 4; ++s)
+      for (int k = 0; k < per_side; ++k)
+        points.push_back(corners[s] + (corners[(s + 1) % 4] - corners[s]) * double(k) / per_side);
+    const uint32_t n = uint32_t(points.size()) - first;
+    for (uint32_t k = 0; k < n; ++k)
+      params.constraints.emplace_back(first + k, first + (k + 1) % n);
+  };
+  loop(2.0, 8);
+  loop(0.5, 2);
+  Random random(6);
+  while (points.size() < 600) {
+    const Vec2 p(random.uniform(-2, 2), random.uniform(-2, 2));
+    if (std::max(std::abs(p.x()), std::abs(p.y())) > 0.55) points.push_back(p);
+  }
+  // Points outside the outer square too: they are triangulated, then cut away.
+  for (int k = 0; k < 20; ++k) points.emplace_back(3.0 * std::cos(k), 3.0 * std::sin(k));
+  params.inside_only = true;
+  const Delaunay2d d = delaunay_2d(points, params, quiet);
+  double area = 0;
+  for (const auto& t : d.triangles) {
+    const Vec2 &a = points[t[0]], &b = points[t[1]], &c = points[t[2]];
+    area += ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x()) / 2;
+    const Vec2 centre = (a + b + c) / 3;
+    EXPECT_LT(std::max(std::abs(centre.x()), std::abs(centre.y())), 2.0);
+    EXPECT_GT(std::max(std::abs(centre.x()), std::abs(centre.y())), 0.5);
+  }
+  EXPECT_NEAR(area, 16.0 - 1.0, 1e-12);
+}
+
+TEST(ConstrainedDelaunay2d, CrossingSegmentsAreRefused) {
+  const std::vector<Vec2> points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, 2}, {0.5, -1}};
+  Delaunay2dParams params;
+  params.constraints = {{0, 2}, {1, 3}};
+  EXPECT_NE(error_of([&] { delaunay_2d(points, params, quiet); }).find("cross"), std::string::npos);
+}
+
+namespace {
+
+OpResult run_op(Model& m, const char* op, std::vector<std::pair<std::string, std::string>> params) {
+  const Operation& o = registry().get(op);
+  return run_operation(m, o, o.parse(params), quiet);
+}
+
+}  // namespace
+
+TEST(DelaunayOperation, ATerrainKeepsItsHeightsAndABoundaryItsHoles) {
+  // A scanned terrain: points of a height field, jittered, no faces. Seen in xy, the surface
+  // runs through every point at its height and faces up.
+  Random random(8);
+  PolygonSoup cloud;
+  for (int i = 0; i < 3000; ++i) {
+    const double x = random.uniform(-1, 1), y = random.uniform(-1, 1);
+    cloud.positions.emplace_back(x, y, 0.3 * std::sin(3 * x) * std::cos(2 * y));
+  }
+  Model terrain{build_mesh(cloud).mesh, {}};
+  const OpResult r = run_op(terrain, "delaunay.triangulate", {{"plane", "xy"}});
+  EXPECT_MESH_VALID(terrain.mesh);
+  EXPECT_EQ(terrain.mesh.n_vertices(), 3000u);
+  EXPECT_EQ(boundary_loops(terrain.mesh).size(), 1u);
+  for (VertexId v : terrain.mesh.vertices()) {
+    const Vec3& p = terrain.mesh.position(v);
+    EXPECT_EQ(p.z(), 0.3 * std::sin(3 * p.x()) * std::cos(2 * p.y()));
+  }
+  Vec3 up = Vec3::Zero();
+  for (FaceId f : terrain.mesh.faces()) up += face_normal(terrain.mesh, f);
+  EXPECT_GT(up.z(), 0);
+  EXPECT_EQ(r.figures.at("triangles"), terrain.mesh.n_faces());
+  // An annulus of quads retriangulated inside its boundary loops: the hole stays.
+  HalfedgeMesh annulus = make_grid(12, 12, 2.0, 2.0, true);
+  for (FaceId f : annulus.faces()) {
+    const Vec3 c = face_centroid(annulus, f);
+    if (std::abs(c.x() - 1) < 0.4 && std::abs(c.y() - 1) < 0.4) annulus.delete_face(f);
+  }
+  annulus.garbage_collection();
+  ASSERT_EQ(boundary_loops(annulus).size(), 2u);
+  const double area = surface_area(annulus);
+  Model ring{annulus, {}};
+  run_op(ring, "delaunay.triangulate", {{"constrain_boundary", "true"}});
+  EXPECT_MESH_VALID(ring.mesh);
+  EXPECT_TRUE(ring.mesh.is_triangle_mesh());
+  EXPECT_EQ(boundary_loops(ring.mesh).size(), 2u);
+  EXPECT_NEAR(surface_area(ring.mesh), area, 1e-12);
+  // Without a boundary to keep, or with too few points: a clear message, the model kept.
+  Model closed{make_icosphere(1.0, 1), {}};
+  EXPECT_NE(error_of([&] {
+              run_op(closed, "delaunay.triangulate", {{"constrain_boundary", "true"}});
+            }).find("no boundary"),
+            std::string::npos);
+  EXPECT_EQ(closed.mesh.n_faces(), 80u);
 }
