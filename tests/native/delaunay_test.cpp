@@ -8,6 +8,7 @@
 #include <set>
 
 #include "core/delaunay/delaunay_2d.h"
+#include "core/delaunay/voronoi.h"
 #include "core/geometry/predicates.h"
 #include "core/geometry/random.h"
 #include "core/mesh/build.h"
@@ -269,4 +270,44 @@ TEST(DelaunayOperation, ATerrainKeepsItsHeightsAndABoundaryItsHoles) {
             }).find("no boundary"),
             std::string::npos);
   EXPECT_EQ(closed.mesh.n_faces(), 80u);
+}
+
+TEST(Voronoi, CellsAreConvexHoldTheirSitesAndTileTheBox) {
+  Random random(9);
+  std::vector<Vec2> points;
+  for (int i = 0; i < 2000; ++i) points.emplace_back(random.uniform(), random.uniform());
+  // A lattice corner too: cocircular points, where neighbouring circumcentres coincide.
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) points.emplace_back(1.2 + 0.1 * i, 0.1 * j);
+  const Vec2 lo(-0.1, -0.1), hi(1.8, 1.1);
+  const VoronoiCells cells = voronoi_cells(points, delaunay_2d(points, {}, quiet), lo, hi);
+  EXPECT_EQ(cells.cells.size(), points.size());
+  double area = 0;
+  for (size_t c = 0; c < cells.cells.size(); ++c) {
+    const auto& cell = cells.cells[c];
+    const Vec2& site = points[cells.site[c]];
+    for (size_t k = 0; k < cell.size(); ++k) {
+      const Vec2 &p = cells.vertices[cell[k]], &q = cells.vertices[cell[(k + 1) % cell.size()]],
+                 &r = cells.vertices[cell[(k + 2) % cell.size()]];
+      const Vec2 e = q - p, f = r - q, s = site - p;
+      EXPECT_GE(e.x() * f.y() - e.y() * f.x(), -1e-12);  // convex, counter-clockwise
+      // The site inside (edges between circumcentres that rounding keeps apart are tiny).
+      if (e.norm() > 1e-9) {
+        EXPECT_GT(e.x() * s.y() - e.y() * s.x(), 0);
+      }
+      area += (p.x() * q.y() - q.x() * p.y()) / 2;
+      EXPECT_TRUE(p.x() >= lo.x() && p.x() <= hi.x() && p.y() >= lo.y() && p.y() <= hi.y());
+    }
+  }
+  EXPECT_NEAR(area, (hi - lo).prod(), 1e-9);
+}
+
+TEST(Voronoi, TheOperationTilesThePlaneOfAScan) {
+  Model scan{make_sample("scan-torus"), {}};
+  const size_t sites = scan.mesh.n_vertices();
+  const OpResult r = run_op(scan, "delaunay.voronoi", {});
+  EXPECT_MESH_VALID(scan.mesh);
+  EXPECT_EQ(r.figures.at("cells"), sites);
+  EXPECT_EQ(connected_components(scan.mesh).info.size(), 1u);
+  EXPECT_EQ(boundary_loops(scan.mesh).size(), 1u);
 }
