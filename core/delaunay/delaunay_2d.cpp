@@ -65,10 +65,19 @@ struct Triangle {
 
 class Triangulation {
  public:
-  explicit Triangulation(const std::vector<Vec2>& p)
-      : p_(p), infinite_(uint32_t(p.size())), at_vertex_(p.size(), kNone) {}
+  explicit Triangulation(const std::vector<Vec2>& p) : p_(p), infinite_(uint32_t(p.size())) {}
 
-  bool has_vertex(uint32_t v) const { return at_vertex_[v] != kNone; }
+  // From now on keeps a live triangle at every vertex, which inserting segments needs (the
+  // point insertions do without it).
+  void track_vertices() {
+    std::vector<uint8_t> dead(t_.size(), 0);
+    for (uint32_t t : free_) dead[t] = 1;
+    at_vertex_.assign(p_.size(), kNone);
+    for (uint32_t t = 0; t < t_.size(); ++t)
+      if (!dead[t])
+        for (uint32_t v : t_[t].v)
+          if (v != infinite_) at_vertex_[v] = t;
+  }
 
   bool ghost(uint32_t t) const {
     const Triangle& x = t_[t];
@@ -99,8 +108,9 @@ class Triangulation {
       mark_.push_back(0);
     }
     t_[t] = {{a, b, c}, {kNone, kNone, kNone}};
-    for (uint32_t v : {a, b, c})
-      if (v != infinite_) at_vertex_[v] = t;
+    if (!at_vertex_.empty())
+      for (uint32_t v : {a, b, c})
+        if (v != infinite_) at_vertex_[v] = t;
     return t;
   }
 
@@ -381,7 +391,7 @@ class Triangulation {
   std::vector<uint32_t> free_, cavity_, created_;
   std::vector<Edge> boundary_;
   std::vector<uint64_t> mark_;
-  std::vector<uint32_t> at_vertex_;  // a live triangle at each inserted vertex
+  std::vector<uint32_t> at_vertex_;  // a live triangle at each vertex, once tracked
   std::unordered_set<uint64_t> kept_;
   uint64_t round_ = 0;
   uint32_t hint_ = 0;
@@ -422,6 +432,7 @@ Delaunay2d delaunay_2d(const std::vector<Vec2>& points, const Delaunay2dParams& 
   }
   same[order[0]] = order[0];
   for (size_t k = 1; k < second; ++k) same[order[k]] = order[0];
+  if (!params.constraints.empty()) tri.track_vertices();
   for (const auto& [a, b] : params.constraints) {
     if (a >= points.size() || b >= points.size())
       throw InputError("a constraint names point " + std::to_string(std::max(a, b)) +

@@ -1,7 +1,7 @@
 #include "core/delaunay/voronoi.h"
 
 #include <algorithm>
-#include <cstring>
+#include <map>
 #include <tuple>
 #include <unordered_map>
 
@@ -72,12 +72,10 @@ VoronoiCells voronoi_cells(const std::vector<Vec2>& points, const Delaunay2d& d,
   };
   VoronoiCells out;
   // Cells share vertices by their exact coordinates.
-  std::unordered_map<uint64_t, std::unordered_map<uint64_t, uint32_t>> vertex_at;
+  std::map<std::pair<double, double>, uint32_t> vertex_at;
   auto vertex = [&](const Vec2& p) {
-    uint64_t bx, by;
-    std::memcpy(&bx, &p.x(), 8);
-    std::memcpy(&by, &p.y(), 8);
-    auto [it, fresh] = vertex_at[bx].emplace(by, uint32_t(out.vertices.size()));
+    const auto [it, fresh] =
+        vertex_at.emplace(std::pair{p.x(), p.y()}, uint32_t(out.vertices.size()));
     if (fresh) out.vertices.push_back(p);
     return it->second;
   };

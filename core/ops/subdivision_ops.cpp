@@ -50,12 +50,8 @@ void check_growth(const HalfedgeMesh& mesh, const SubdivisionParams& s, const ch
                   double first, double then) {
   double grown = double(mesh.n_faces());
   if (!s.selection.empty()) {
-    grown = 0;
-    for (FaceId f : mesh.faces()) {
-      bool all = true;
-      for (VertexId v : mesh.vertices(f)) all = all && s.selection[v.idx()];
-      grown += all;
-    }
+    const std::vector<uint8_t> faces = selected_faces(mesh, s.selection);
+    grown = double(std::count(faces.begin(), faces.end(), 1));
   }
   const int levels = s.levels;
   const double faces = double(mesh.n_faces()) - grown + grown * first * std::pow(then, levels - 1);

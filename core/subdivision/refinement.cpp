@@ -91,6 +91,18 @@ void require_faces(const HalfedgeMesh& mesh, size_t face_size, const char* schem
                        " sides: run mesh.triangulate first");
 }
 
+std::vector<uint8_t> selected_faces(const HalfedgeMesh& mesh,
+                                    const std::vector<uint8_t>& selection) {
+  std::vector<uint8_t> faces(mesh.faces_size(), 0);
+  for (FaceId f : mesh.faces()) {
+    bool all = true;
+    for (VertexId v : mesh.vertices(f))
+      all = all && v.idx() < selection.size() && selection[v.idx()];
+    faces[f.idx()] = all;
+  }
+  return faces;
+}
+
 HalfedgeMesh subdivide_levels(const HalfedgeMesh& mesh, const SubdivisionParams& params,
                               double growth, Progress& progress, const SubdivisionLevel& level) {
   HalfedgeMesh current = mesh;
@@ -98,15 +110,8 @@ HalfedgeMesh subdivide_levels(const HalfedgeMesh& mesh, const SubdivisionParams&
   const char* const kRefine = "f:subdivision_refine";
   if (!params.selection.empty()) {
     auto refine = current.add_face_property<uint8_t>(kRefine, 0);
-    size_t selected = 0;
-    for (FaceId f : current.faces()) {
-      bool all = true;
-      for (VertexId v : current.vertices(f))
-        all = all && v.idx() < params.selection.size() && params.selection[v.idx()];
-      refine[f] = all;
-      selected += all;
-    }
-    if (selected == 0)
+    refine.vector() = selected_faces(current, params.selection);
+    if (std::count(refine.vector().begin(), refine.vector().end(), 1) == 0)
       throw InputError(
           "the selection covers no whole face: select all the corners of the faces to refine");
   }
@@ -368,11 +373,7 @@ HalfedgeMesh Refinement::build_adaptive(LevelState& state, Progress& progress) {
   };
   std::vector<uint8_t> inside_vertex(n_vertices_, 0), inside_edge(n_edges_, 0);
   for (VertexId v : m.vertices())
-    if (!m.is_isolated(v)) {
-      std::vector<HalfedgeId> around;
-      for (HalfedgeId h : m.halfedges(v)) around.push_back(h);
-      inside_vertex[v.idx()] = all_red(around);
-    }
+    if (!m.is_isolated(v)) inside_vertex[v.idx()] = all_red(m.halfedges(v));
   for (EdgeId e : m.edges())
     inside_edge[e.idx()] =
         split[e.idx()] && all_red(std::array<HalfedgeId, 2>{m.halfedge(e, 0), m.halfedge(e, 1)});

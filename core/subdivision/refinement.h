@@ -117,6 +117,11 @@ class Refinement {
 using SubdivisionLevel = std::function<HalfedgeMesh(const HalfedgeMesh&, LevelState& state,
                                                     const SubdivisionParams&, Progress&)>;
 
+/// Per FaceId: 1 for the faces a selection (per vertex) refines, those whose corners are all
+/// selected.
+std::vector<uint8_t> selected_faces(const HalfedgeMesh& mesh,
+                                    const std::vector<uint8_t>& selection);
+
 /// Runs `params.levels` levels, starting from the boundary and the creases of `mesh` and the
 /// faces of the selection, each level given its share of the bar by the growth of the face count
 /// per level. InputError if a selection covers no whole face.

@@ -46,8 +46,8 @@ export class NetEditor {
   /** The points at the dragged one's place (patches that share a border point hold a copy
    * each, like the teapot's): they move together so the patches stay joined. */
   private together: number[] = [];
-  /** A preview is being computed; `stale` asks for another once it is done. */
-  private computing = false;
+  /** The preview being computed, if any; `stale` asks for another once it is done. */
+  private previewing: Promise<void> | null = null;
   private stale = false;
 
   constructor(
@@ -151,7 +151,7 @@ export class NetEditor {
     // Float32 places, as drawn: the step records exactly what the user saw.
     for (const j of this.together) this.moves.set(j, [positions[3 * j], positions[3 * j + 1], positions[3 * j + 2]]);
     this.show();
-    void this.refreshPreview();
+    this.refreshPreview();
   }
 
   private async pointerUp(): Promise<void> {
@@ -161,19 +161,22 @@ export class NetEditor {
     this.show();
     if (this.moves.size === 0) return;
     const moves = new Map(this.moves);
-    await this.waitForPreview();
+    await this.previewing;
     await this.commit(moves);
   }
 
   /** Tessellates the moved net in the worker, one request at a time, the newest moves winning. */
-  private async refreshPreview(): Promise<void> {
-    if (this.computing) {
+  private refreshPreview(): void {
+    if (this.previewing) {
       this.stale = true;
       return;
     }
     const step = this.step;
     if (!step) return;
-    this.computing = true;
+    this.previewing = this.previewOf(step).finally(() => (this.previewing = null));
+  }
+
+  private async previewOf(step: { params: ParamValues; input: Uint8Array }): Promise<void> {
     try {
       do {
         this.stale = false;
@@ -190,12 +193,6 @@ export class NetEditor {
       } while (this.stale);
     } catch (e) {
       this.note.textContent = e instanceof Error ? e.message : String(e);
-    } finally {
-      this.computing = false;
     }
-  }
-
-  private async waitForPreview(): Promise<void> {
-    while (this.computing) await new Promise((resolve) => setTimeout(resolve, 10));
   }
 }
