@@ -13,13 +13,6 @@ uint64_t edge_key(uint32_t u, uint32_t w) {
   return uint64_t(u) << 32 | w;
 }
 
-Vec2 circumcentre(const Vec2& a, const Vec2& b, const Vec2& c) {
-  const Vec2 ab = b - a, ac = c - a;
-  const double d = 2 * (ab.x() * ac.y() - ab.y() * ac.x());
-  const double l1 = ab.squaredNorm(), l2 = ac.squaredNorm();
-  return a + Vec2(ac.y() * l1 - ab.y() * l2, ab.x() * l2 - ac.x() * l1) / d;
-}
-
 // Where p -> q crosses the line coordinate[axis] = value, computed from the endpoints in a
 // fixed order so that the two cells sharing the segment get the same bits.
 Vec2 crossing(Vec2 p, Vec2 q, int axis, double value) {
@@ -48,6 +41,13 @@ std::vector<Vec2> clip(std::vector<Vec2> polygon, const Vec2& lo, const Vec2& hi
 }
 
 }  // namespace
+
+Vec2 circumcentre(const Vec2& a, const Vec2& b, const Vec2& c) {
+  const Vec2 ab = b - a, ac = c - a;
+  const double d = 2 * (ab.x() * ac.y() - ab.y() * ac.x());
+  const double l1 = ab.squaredNorm(), l2 = ac.squaredNorm();
+  return a + Vec2(ac.y() * l1 - ab.y() * l2, ab.x() * l2 - ac.x() * l1) / d;
+}
 
 VoronoiCells voronoi_cells(const std::vector<Vec2>& points, const Delaunay2d& d, const Vec2& lo,
                            const Vec2& hi) {

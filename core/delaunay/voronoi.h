@@ -18,6 +18,9 @@ struct VoronoiCells {
   std::vector<uint32_t> site;
 };
 
+/// The centre of the circle through a, b and c (not on one line).
+Vec2 circumcentre(const Vec2& a, const Vec2& b, const Vec2& c);
+
 /// The cells of the points the triangulation `d` uses, clipped to the box [lo, hi], which must
 /// hold them all.
 VoronoiCells voronoi_cells(const std::vector<Vec2>& points, const Delaunay2d& d, const Vec2& lo,

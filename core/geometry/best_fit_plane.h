@@ -13,7 +13,12 @@ struct PlaneFrame {
   Vec3 u = Vec3::UnitX(), v = Vec3::UnitY();  // orthonormal axes in the plane
   Vec3 normal = Vec3::UnitZ();                // u x v
 
-  Vec2 project(const Vec3& p) const { return {u.dot(p - origin), v.dot(p - origin)}; }
+  // Written out, in one order of sums: a library's dot product may group them differently
+  // when vectorized natively than in wasm, and the projected points must be the same bits.
+  Vec2 project(const Vec3& p) const {
+    const double x = p.x() - origin.x(), y = p.y() - origin.y(), z = p.z() - origin.z();
+    return {(u.x() * x + u.y() * y) + u.z() * z, (v.x() * x + v.y() * y) + v.z() * z};
+  }
   Vec3 lift(const Vec2& q) const { return origin + q.x() * u + q.y() * v; }
 };
 

@@ -63,9 +63,28 @@ Expansion grow(const Expansion& e, double b) {
   return h;
 }
 
+// e + f in one merge by magnitude (Shewchuk's LINEAR-EXPANSION-SUM with zero elimination).
 Expansion sum(const Expansion& e, const Expansion& f) {
-  Expansion h = e;
-  for (double component : f) h = grow(h, component);
+  if (e.size() < 2 || f.size() < 2) return e.size() < f.size() ? grow(f, e[0]) : grow(e, f[0]);
+  size_t i = 0, j = 0;
+  // The next component of smaller magnitude, from either.
+  auto next = [&]() {
+    if (i < e.size() && (j >= f.size() || (f[j] > e[i]) == (f[j] > -e[i]))) return e[i++];
+    return f[j++];
+  };
+  Expansion h;
+  h.reserve(e.size() + f.size());
+  const double g0 = next();
+  double big, q;
+  fast_two_sum(next(), g0, big, q);
+  for (size_t count = 2; count < e.size() + f.size(); ++count) {
+    double r, low;
+    fast_two_sum(next(), q, r, low);
+    two_sum(big, r, big, q);
+    if (low != 0) h.push_back(low);
+  }
+  if (q != 0) h.push_back(q);
+  if (big != 0 || h.empty()) h.push_back(big);
   return h;
 }
 
@@ -256,6 +275,49 @@ int insphere(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const V
   const Expansion exact = sum(sum(product(lift[3], eabc), negate(product(lift[2], edab))),
                               sum(product(lift[1], ecda), negate(product(lift[0], ebcd))));
   return sign_of(exact);
+}
+
+// The determinant of the rows [p, |p|^2, 1] is linear in each lift, so raising point r's lift by
+// its infinitesimal adds that times the cofactor: (-1)^(r + k) times the orientation of the
+// other points, in their order (k the lift's column). The largest infinitesimal, the highest
+// index's, decides unless its cofactor vanishes; then the next.
+namespace {
+
+template <int N, typename Point, typename Orient>
+int lifted_sos(const Point* const (&p)[N], const uint32_t (&id)[N], Orient orient) {
+  int order[N];
+  for (int i = 0; i < N; ++i) order[i] = i;
+  std::sort(order, order + N, [&](int u, int w) { return id[u] > id[w]; });
+  for (int r : order) {
+    const Point* others[N - 1];
+    for (int k = 0, n = 0; k < N; ++k)
+      if (k != r) others[n++] = p[k];
+    const int o = orient(others);
+    // Raising the last point's lift (r = N - 1) moves it out: the sign is -orient there.
+    if (o != 0) return (N - 1 - r) % 2 == 0 ? -o : o;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int incircle_sos(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, uint32_t ia,
+                 uint32_t ib, uint32_t ic, uint32_t id) {
+  const int exact = incircle(a, b, c, d);
+  if (exact != 0) return exact;
+  const Vec2* const p[4] = {&a, &b, &c, &d};
+  return lifted_sos<4>(p, {ia, ib, ic, id},
+                       [](const Vec2* const(&q)[3]) { return orient2d(*q[0], *q[1], *q[2]); });
+}
+
+int insphere_sos(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& e,
+                 uint32_t ia, uint32_t ib, uint32_t ic, uint32_t id, uint32_t ie) {
+  const int exact = insphere(a, b, c, d, e);
+  if (exact != 0) return exact;
+  const Vec3* const p[5] = {&a, &b, &c, &d, &e};
+  return lifted_sos<5>(p, {ia, ib, ic, id, ie}, [](const Vec3* const(&q)[4]) {
+    return orient3d(*q[0], *q[1], *q[2], *q[3]);
+  });
 }
 
 }  // namespace polylab

@@ -33,6 +33,18 @@ int incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
 /// outside, 0 on it (the signs swap when the orientation is negative).
 int insphere(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& e);
 
+/// incircle and insphere under symbolic perturbation of the lifting (Edelsbrunner and Seidel
+/// 1986; Devillers and Teillaud 2011): each point is lifted to the paraboloid and then raised
+/// by an infinitesimal that grows with its index, so ties on a circle (sphere) are broken as a
+/// regular triangulation with those weights would, consistently for every query; where the
+/// exact test is not 0 the two agree. Needs distinct indices. 0 only when every three of the
+/// points lie on one line (every four in one plane), where no triangle (tetrahedron) is asked
+/// about anyway.
+int incircle_sos(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, uint32_t ia,
+                 uint32_t ib, uint32_t ic, uint32_t id);
+int insphere_sos(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& e,
+                 uint32_t ia, uint32_t ib, uint32_t ic, uint32_t id, uint32_t ie);
+
 namespace predicates_detail {
 /// How often the exact fallback ran, for tests that check the filters let easy cases through.
 extern thread_local long exact_evaluations;

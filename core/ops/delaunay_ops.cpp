@@ -4,12 +4,17 @@
 // the holes.
 #include <string>
 
+#include "core/delaunay/alpha_shape.h"
 #include "core/delaunay/delaunay_2d.h"
+#include "core/delaunay/refine_2d.h"
 #include "core/delaunay/voronoi.h"
+#include "core/geometry/bbox.h"
 #include "core/geometry/best_fit_plane.h"
+#include "core/measures/quality.h"
 #include "core/mesh/build.h"
 #include "core/mesh/measures.h"
 #include "core/ops/registry.h"
+#include "core/pointcloud/point_cloud.h"
 #include "core/repair/orientation.h"
 
 namespace polylab {
@@ -37,6 +42,39 @@ Projected project(const HalfedgeMesh& mesh, const std::string& plane) {
   return p;
 }
 
+// The triangles as a mesh on the positions, without the points they leave out, facing the way
+// the model did (its faces, or its points' normals), not the way the plane's axes happen to
+// turn.
+HalfedgeMesh surface(const std::vector<Vec3>& positions,
+                     const std::vector<std::array<uint32_t, 3>>& triangles,
+                     const HalfedgeMesh& model) {
+  PolygonSoup soup;
+  soup.positions = positions;
+  for (const auto& t : triangles) soup.add_face({t[0], t[1], t[2]});
+  HalfedgeMesh mesh = build_mesh(soup, {NonManifoldPolicy::Reject}).mesh;
+  for (VertexId v : mesh.vertices())
+    if (mesh.is_isolated(v)) mesh.delete_vertex(v);
+  mesh.garbage_collection();
+  Vec3 side = Vec3::Zero(), faces = Vec3::Zero();
+  for (FaceId f : model.faces()) side += face_normal(model, f) * face_area(model, f);
+  if (const auto normals = model.get_vertex_property<Vec3>("v:normal"))
+    if (model.n_faces() == 0)
+      for (VertexId v : model.vertices()) side += normals[v];
+  for (FaceId f : mesh.faces()) faces += face_normal(mesh, f) * face_area(mesh, f);
+  if (side.dot(faces) < 0) flip_orientation(mesh);
+  return mesh;
+}
+
+// The model's boundary edges as segments, by projected point.
+std::vector<std::pair<uint32_t, uint32_t>> boundary_segments(const HalfedgeMesh& mesh,
+                                                             const Projected& in) {
+  std::vector<std::pair<uint32_t, uint32_t>> segments;
+  for (HalfedgeId h : mesh.halfedges())
+    if (mesh.is_boundary(h))
+      segments.emplace_back(in.index[mesh.from_vertex(h).idx()], in.index[mesh.to_vertex(h).idx()]);
+  return segments;
+}
+
 ParamSpec plane_param() {
   return ParamSpec::choice("plane", {"xy", "best_fit"}, "best_fit",
                            "The plane the points are seen in: xy (a terrain), or the one they "
@@ -60,13 +98,9 @@ void register_delaunay_operations(Registry& r) {
                              "(holes stay holes)")},
          [](Model& m, const ParamValues& p, OpContext& ctx) {
            const Projected in = project(m.mesh, p.text("plane"));
-           const std::vector<uint32_t>& index = in.index;
            Delaunay2dParams params;
            if (p.boolean("constrain_boundary")) {
-             for (HalfedgeId h : m.mesh.halfedges())
-               if (m.mesh.is_boundary(h))
-                 params.constraints.emplace_back(index[m.mesh.from_vertex(h).idx()],
-                                                 index[m.mesh.to_vertex(h).idx()]);
+             params.constraints = boundary_segments(m.mesh, in);
              if (params.constraints.empty())
                throw InputError(
                    "the model has no boundary to constrain the triangulation with; run it "
@@ -74,26 +108,62 @@ void register_delaunay_operations(Registry& r) {
              params.inside_only = true;
            }
            const Delaunay2d d = delaunay_2d(in.flat, params, ctx.progress);
-           PolygonSoup soup;
-           soup.positions = in.positions;
-           for (const auto& t : d.triangles) soup.add_face({t[0], t[1], t[2]});
-           HalfedgeMesh mesh = build_mesh(soup, {NonManifoldPolicy::Reject}).mesh;
-           for (VertexId v : mesh.vertices())
-             if (mesh.is_isolated(v)) mesh.delete_vertex(v);
-           mesh.garbage_collection();
-           // Facing the way the model did (its faces, or its points' normals), not the way the
-           // plane's axes happen to turn.
-           Vec3 side = Vec3::Zero(), faces = Vec3::Zero();
-           for (FaceId f : m.mesh.faces()) side += face_normal(m.mesh, f) * face_area(m.mesh, f);
-           if (const auto normals = m.mesh.get_vertex_property<Vec3>("v:normal"))
-             if (m.mesh.n_faces() == 0)
-               for (VertexId v : m.mesh.vertices()) side += normals[v];
-           for (FaceId f : mesh.faces()) faces += face_normal(mesh, f) * face_area(mesh, f);
-           if (side.dot(faces) < 0) flip_orientation(mesh);
-           m.mesh = std::move(mesh);
+           m.mesh = surface(in.positions, d.triangles, m.mesh);
            ctx.figures["triangles"] = d.triangles.size();
            ctx.figures["duplicates"] = d.duplicates;
            ctx.figures["constraints"] = params.constraints.size();
+         }});
+
+  r.add({"delaunay.refine",
+         "Delaunay refinement of the vertices seen in a plane, inside the model's boundary (or "
+         "the points' hull), to a smallest angle and a largest area",
+         "Ruppert 1995 with concentric shells; Shewchuk 2002, Delaunay refinement algorithms; "
+         "Bærentzen et al. 2012, ch. 14",
+         Effect::Rebuilds,
+         InputKind::Any,
+         {plane_param(),
+          ParamSpec::number("min_angle", 20, 0, 34,
+                            "The smallest angle wanted, in degrees (proved to end up to 20.7, "
+                            "in practice up to about 33)"),
+          ParamSpec::number("max_area_ratio", 0, 0, 1,
+                            "The largest triangle area as a fraction of the area meshed; 0 for "
+                            "no limit")},
+         [](Model& m, const ParamValues& p, OpContext& ctx) {
+           const Projected in = project(m.mesh, p.text("plane"));
+           Delaunay2dParams params;
+           params.constraints = boundary_segments(m.mesh, in);
+           params.inside_only = !params.constraints.empty();
+           Refine2dParams refine;
+           refine.min_angle = p.number("min_angle");
+           refine.max_area_fraction = p.number("max_area_ratio");
+           const Refined2d r = delaunay_refine_2d(in.flat, params, refine, ctx.progress);
+           // New points take their height (and place off the plane) from the surface before.
+           std::vector<Vec3> positions = in.positions;
+           for (const SteinerPoint& s : r.new_points) {
+             Vec3 q = Vec3::Zero();
+             for (int k = 0; k < 3; ++k) q += s.weights[k] * in.positions[s.corners[k]];
+             positions.push_back(q);
+           }
+           m.mesh = surface(positions, r.triangulation.triangles, m.mesh);
+           // The smallest angle as meshed, in the plane.
+           std::vector<Vec3> flat;
+           for (const Vec2& q : in.flat) flat.emplace_back(q.x(), q.y(), 0);
+           for (const SteinerPoint& s : r.new_points)
+             flat.emplace_back(s.position.x(), s.position.y(), 0);
+           double smallest = 180;
+           for (const auto& t : r.triangulation.triangles)
+             smallest = std::min(smallest, triangle_min_angle(flat[t[0]], flat[t[1]], flat[t[2]]));
+           ctx.figures["min_angle"] = smallest;
+           ctx.figures["triangles"] = r.triangulation.triangles.size();
+           ctx.figures["new_points"] = r.new_points.size();
+           ctx.figures["below_min_angle"] = r.small_input_angle_triangles;
+           if (r.capped)
+             ctx.figures["note"] = "stopped at " + std::to_string(refine.max_new_points) +
+                                   " new points: raise max_area_ratio or lower min_angle";
+           else if (r.small_input_angle_triangles > 0)
+             ctx.figures["note"] = std::to_string(r.small_input_angle_triangles) +
+                                   " triangles stay below the angle, in input angles smaller "
+                                   "than it";
          }});
 
   r.add({"delaunay.voronoi",
@@ -118,6 +188,48 @@ void register_delaunay_operations(Registry& r) {
            m.mesh = build_mesh(soup, {NonManifoldPolicy::Reject}).mesh;
            ctx.figures["cells"] = cells.cells.size();
            ctx.figures["vertices"] = m.mesh.n_vertices();
+         }});
+
+  r.add({"recon.alpha_shape",
+         "Alpha shape of the vertices: the surface an empty ball of radius alpha can touch, from "
+         "the 3D Delaunay tetrahedralization",
+         "Edelsbrunner and Mücke 1994; Bowyer–Watson on exact in-sphere tests",
+         Effect::Rebuilds,
+         InputKind::Any,
+         {ParamSpec::number("alpha_ratio", 0, 0, 10,
+                            "The ball's radius as a fraction of the bounding-box diagonal: "
+                            "above the points' spacing, below the gaps to keep; 0 picks "
+                            "6 times the mean spacing")},
+         [](Model& m, const ParamValues& p, OpContext& ctx) {
+           std::vector<Vec3> points;
+           for (VertexId v : m.mesh.vertices()) points.push_back(m.mesh.position(v));
+           const double diagonal = BoundingBox::of(points).diagonal();
+           const double alpha = p.number("alpha_ratio") > 0 ? p.number("alpha_ratio") * diagonal
+                                                            : 6 * mean_point_spacing(points);
+           const AlphaShape shape = alpha_shape(points, alpha, ctx.progress);
+           if (shape.triangles.empty())
+             throw InputError(
+                 "the alpha shape is empty: alpha is below the points' spacing; raise "
+                 "alpha_ratio");
+           PolygonSoup soup;
+           soup.positions = points;
+           for (const auto& t : shape.triangles) soup.add_face({t[0], t[1], t[2]});
+           BuildResult built = build_mesh(soup, {NonManifoldPolicy::Split});
+           HalfedgeMesh mesh = std::move(built.mesh);
+           for (VertexId v : mesh.vertices())
+             if (mesh.is_isolated(v)) mesh.delete_vertex(v);
+           mesh.garbage_collection();
+           m.mesh = std::move(mesh);
+           ctx.figures["faces"] = m.mesh.n_faces();
+           ctx.figures["vertices"] = m.mesh.n_vertices();
+           ctx.figures["alpha_ratio"] = alpha / diagonal;
+           ctx.figures["tetrahedra"] = shape.tetrahedra;
+           ctx.figures["solid_tetrahedra"] = shape.solid_tetrahedra;
+           ctx.figures["manifold"] = built.report.manifold();
+           if (!built.report.manifold())
+             ctx.figures["note"] = std::to_string(built.report.non_manifold_edges +
+                                                  built.report.non_manifold_vertices) +
+                                   " non-manifold edges and vertices were cut apart";
          }});
 }
 

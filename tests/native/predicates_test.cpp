@@ -3,8 +3,11 @@
 // signs of simple configurations.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <random>
+#include <vector>
 
 #include "core/geometry/predicates.h"
 
@@ -286,4 +289,102 @@ TEST(Predicates, SimulationOfSimplicityBreaksEveryTieConsistently) {
           const int bcd = orient2d_sos(p[b], p[c], p[d], b, c, d);
           EXPECT_FALSE(abc == -abd && abc == acd && abc == -bcd);
         }
+}
+
+namespace {
+
+// The determinant of an n x n integer matrix by cofactors along the first row.
+i128 det(const std::vector<std::vector<i128>>& m) {
+  const size_t n = m.size();
+  if (n == 1) return m[0][0];
+  i128 out = 0;
+  for (size_t c = 0; c < n; ++c) {
+    std::vector<std::vector<i128>> minor;
+    for (size_t r = 1; r < n; ++r) {
+      std::vector<i128> row;
+      for (size_t k = 0; k < n; ++k)
+        if (k != c) row.push_back(m[r][k]);
+      minor.push_back(row);
+    }
+    out += (c % 2 == 0 ? 1 : -1) * m[0][c] * det(minor);
+  }
+  return out;
+}
+
+// The sign of det [p, L |p|^2 + E^rank, 1] for small integer points: the lift perturbed for real
+// by powers of E that grow with the index's rank, L far above them all, as the perturbation
+// the SoS predicates simulate. The sign convention is incircle's and insphere's.
+template <int D>
+int perturbed_lift_sign(const std::vector<Eigen::Matrix<double, D, 1>>& p,
+                        const std::vector<uint32_t>& id, int lift_shift, int rank_shift) {
+  std::vector<std::vector<i128>> m;
+  for (size_t r = 0; r < p.size(); ++r) {
+    int rank = 0;
+    for (uint32_t other : id) rank += other < id[r];
+    std::vector<i128> row;
+    i128 lift = 0;
+    for (int k = 0; k < D; ++k) {
+      row.push_back(I(p[r][k]));
+      lift += I(p[r][k]) * I(p[r][k]);
+    }
+    row.push_back((lift << lift_shift) + (i128(1) << (rank_shift * rank)));
+    row.push_back(1);
+    m.push_back(row);
+  }
+  return sign(det(m));
+}
+
+}  // namespace
+
+TEST(Predicates, PerturbedLiftingBreaksCocircularAndCosphericalTiesAsARealPerturbation) {
+  // Points on the circle x^2 + y^2 = 25 and on the sphere of radius 3, with collinear and
+  // coplanar ones among them, in every order and with indices in every order.
+  const std::vector<Vec2> circle = {{5, 0},   {3, 4},  {0, 5}, {-4, 3}, {-5, 0},
+                                    {-3, -4}, {4, -3}, {0, 0}, {0, -5}, {4, 3}};
+  std::mt19937 random(7);
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::vector<Vec2> q;
+    std::vector<uint32_t> id;
+    std::vector<uint32_t> pick(circle.size());
+    std::iota(pick.begin(), pick.end(), 0u);
+    std::shuffle(pick.begin(), pick.end(), random);
+    for (int k = 0; k < 4; ++k) {
+      q.push_back(circle[pick[size_t(k)]]);
+      id.push_back(uint32_t(random() % 1000) * 4 + uint32_t(k));  // distinct
+    }
+    if (orient2d(q[0], q[1], q[2]) == 0 && orient2d(q[0], q[1], q[3]) == 0) continue;
+    const int sos = incircle_sos(q[0], q[1], q[2], q[3], id[0], id[1], id[2], id[3]);
+    ASSERT_NE(sos, 0);
+    ASSERT_EQ(sos, perturbed_lift_sign<2>(q, id, 60, 12)) << "trial " << trial;
+    const int exact = incircle(q[0], q[1], q[2], q[3]);
+    if (exact != 0) {
+      ASSERT_EQ(sos, exact);
+    }
+  }
+  std::vector<Vec3> sphere = {{3, 0, 0}, {0, 3, 0},  {0, 0, 3},  {-3, 0, 0}, {0, -3, 0}, {0, 0, -3},
+                              {1, 2, 2}, {2, -1, 2}, {-2, 2, 1}, {2, 2, -1}, {0, 0, 0},  {1, 1, 1}};
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::vector<Vec3> q;
+    std::vector<uint32_t> id;
+    std::vector<uint32_t> pick(sphere.size());
+    std::iota(pick.begin(), pick.end(), 0u);
+    std::shuffle(pick.begin(), pick.end(), random);
+    for (int k = 0; k < 5; ++k) {
+      q.push_back(sphere[pick[size_t(k)]]);
+      id.push_back(uint32_t(random() % 1000) * 5 + uint32_t(k));
+    }
+    const int sos = insphere_sos(q[0], q[1], q[2], q[3], q[4], id[0], id[1], id[2], id[3], id[4]);
+    ASSERT_EQ(sos, perturbed_lift_sign<3>(q, id, 90, 16)) << "trial " << trial;
+    const int exact = insphere(q[0], q[1], q[2], q[3], q[4]);
+    if (exact != 0) {
+      ASSERT_EQ(sos, exact);
+    }
+  }
+  // A cocircular square: of its two diagonals exactly one is Delaunay under the perturbation.
+  const Vec2 a(0, 0), b(1, 0), c(1, 1), d(0, 1);
+  for (uint32_t shift = 0; shift < 4; ++shift) {
+    const uint32_t i[4] = {shift, (shift + 1) % 4, (shift + 2) % 4, (shift + 3) % 4};
+    EXPECT_EQ(incircle_sos(a, b, c, d, i[0], i[1], i[2], i[3]),
+              -incircle_sos(b, c, d, a, i[1], i[2], i[3], i[0]));
+  }
 }

@@ -235,6 +235,30 @@ describe('Polylab API in Node', () => {
     for (const m of [cloud, gyroid]) await m.dispose();
   });
 
+  it('gives the native core’s hulls, triangulations, refinements, cells and alpha shapes', async () => {
+    // The figures the native CLI prints for the same runs on sample:points-bunny: every
+    // decision is an exact predicate, and ties break by index, so the two agree exactly.
+    const cases: [string, Record<string, number | string>, Record<string, number | boolean>][] = [
+      ['hull.convex', {}, { hull_vertices: 1377, faces: 2750 }],
+      ['delaunay.triangulate', {}, { triangles: 39931 }],
+      ['delaunay.refine', { min_angle: 25, max_area_ratio: 0.0001 }, { triangles: 109755, new_points: 35620 }],
+      ['delaunay.voronoi', {}, { cells: 20000, vertices: 40002 }],
+      ['recon.alpha_shape', {}, { faces: 39072, vertices: 19538, tetrahedra: 133856, manifold: true }],
+    ];
+    for (const [op, params, figures] of cases) {
+      const model = await Polylab.load('sample:points-bunny');
+      const r = await model.run(op, params);
+      expect(r.figures, op).toMatchObject(figures);
+      await model.dispose();
+    }
+    const r = await Polylab.load('sample:points-bunny');
+    const refined = await r.run('delaunay.refine', { min_angle: 25, max_area_ratio: 0.0001 });
+    expect(refined.figures.min_angle as number).toBeGreaterThanOrEqual(25);
+    await expect(r.run('delaunay.refine', { min_angle: 40 })).rejects.toThrow(/min_angle/);
+    expect(r.stats().faces).toBe(109755); // the refused run changed nothing
+    await r.dispose();
+  });
+
   it('lists the operations with their schemas', async () => {
     const ops = await Polylab.operations();
     const fill = ops.find((o) => o.name === 'mesh.fill_holes')!;
