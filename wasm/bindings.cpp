@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "core/delaunay/planar_drawing.h"
 #include "core/error.h"
 #include "core/io/io.h"
 #include "core/io/snapshot.h"
@@ -417,6 +418,10 @@ EMSCRIPTEN_BINDINGS(polylab) {
   function(
       "curveDrawingJson", +[](const std::string& request) {
         return guarded([&] { return curve_drawing_json(request); });
+      });
+  function(
+      "planarDrawingJson", +[](const std::string& request) {
+        return guarded([&] { return planar_drawing_json(request); });
       });
   function(
       "operationsJson", +[] { return operations_json().dump(); });

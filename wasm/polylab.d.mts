@@ -47,6 +47,7 @@ export interface PolylabWasmModule {
   parseParams(operation: string, given: string, asText: boolean): string;
   /** The curve editor's drawing (CurveDrawing JSON) of a CurveRequest (JSON). */
   curveDrawingJson(request: string): string;
+  planarDrawingJson(request: string): string;
   /** Mesh objects created and not yet deleted. */
   liveMeshCount(): number;
   HEAPU8: Uint8Array;

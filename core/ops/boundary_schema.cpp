@@ -147,6 +147,39 @@ Json boundary_schema() {
               {"knots", array("number"), ""},
               {"parameter", "number", "t in the curve's own range"},
               {"degree", "int", ""}}));
+  const Json indices = array("int");
+  add("PlanarCircle", "A circle in the plane.",
+      object({{"centre", point, ""}, {"radius", "number", ""}}));
+  add("PlanarRequest", "A point set for the 2D Delaunay view (core/delaunay/planar_drawing.h).",
+      object({{"points", array(point), "[x, y] each"},
+              {"segments", array(indices), "constraints: [i, j] point indices each"},
+              {"step", "int", "the insertion step to show; -1 for the finished triangulation"},
+              {"box", array("number"), "[x0, y0, x1, y1]: Voronoi cells are clipped to it"},
+              {"circles", "bool", "the circumcircle of every triangle too"}}));
+  add("PlanarEventKind", "A decision of the insertion with Lawson's flips.",
+      words({"insert", "split_edge", "flip", "duplicate"}));
+  add("PlanarEvent", "The decision at a step (core/delaunay/lawson_trace.h).",
+      object({{"kind", ref("PlanarEventKind"), ""},
+              {"point", "int",
+               "insert, split_edge, duplicate: the point inserted; flip: the corner inside the "
+               "triangle's circumcircle"},
+              {"triangle", indices,
+               "the triangle the point lands in, or whose circumcircle holds it; -1 is the "
+               "vertex at infinity of a ghost triangle"},
+              {"edge", indices, "split_edge: the edge split; flip: the edge flipped"}}));
+  add("PlanarDrawing", "What the 2D Delaunay view draws for a PlanarRequest.",
+      object({{"triangles", array(indices), "counter-clockwise, by point index"},
+              {"constraints", array(indices), "the segments as edges, split at points on them"},
+              {"circles", array(ref("PlanarCircle")), "of the triangles, if asked for"},
+              {"hull", indices, "the convex hull's corners, counter-clockwise"},
+              {"cells", array(array(point)), "Voronoi cells, counter-clockwise polygons"},
+              {"sites", indices, "the point of each cell"},
+              {"steps", "int", "decisions of the insertion with Lawson's flips"},
+              {"step", "int", "the one shown; steps when finished"},
+              {"inserted", "int", "points inserted by then"},
+              optional({"event", ref("PlanarEvent"), "the decision at step, unless finished"}),
+              optional({"circle", ref("PlanarCircle"), "the circumcircle of the event's triangle"}),
+              {"note", "string", "what could not be drawn, and why"}}));
   return {{"version", 1}, {"types", std::move(types)}};
 }
 

@@ -721,3 +721,94 @@ describe('links', () => {
     await page.close();
   });
 });
+
+describe('hulls and Delaunay', () => {
+  it('runs the hull and the alpha shape of a scan from the panel', async () => {
+    const page = await openPage(`${inject('baseUrl')}#model=sample:points-bunny`);
+    await runFromPanel(page, 'recon.alpha_shape');
+    expect(await stat(page, 'faces')).toBe('39,072'); // as natively (tests/web/api.test.ts)
+    expect(await page.locator('[data-testid="figures"] [data-figure="manifold"]').textContent()).toBe('true');
+    await runFromPanel(page, 'hull.convex');
+    expect(await stat(page, 'faces')).toBe('2,750');
+    expect(await stat(page, 'genus')).toBe('0');
+    expect(browser.errors).toEqual([]);
+    await page.close();
+  });
+
+  it('triangulates points as they are clicked and dragged, and steps through the insertion', async () => {
+    const page = await openPage(`${inject('baseUrl')}#model=sample:points-bunny&view=delaunay:1`);
+    const canvas = page.locator('[data-testid="delaunay-canvas"]');
+    const data = (name: string) => canvas.getAttribute(`data-${name}`);
+    const note = page.locator('[data-testid="delaunay-note"]');
+    // It opens on twelve points: their triangulation and hull.
+    await expect.poll(() => data('triangles')).not.toBe('0');
+    expect(await data('points')).toBe('12');
+    expect(await data('event')).toBe('finished');
+    const box = (await canvas.boundingBox())!;
+    const screen = async (u: number, v: number) => {
+      const [cx, cy, scale] = (await data('transform'))!.split(',').map(Number);
+      return { x: box.x + box.width / 2 + (u - cx) * scale, y: box.y + box.height / 2 + (cy - v) * scale };
+    };
+    const picture = () => canvas.evaluate((c: HTMLCanvasElement) => c.toDataURL());
+    // A click adds a point: n points with h on the hull make 2n - h - 2 triangles.
+    const added = await screen(0.5, 0.55);
+    await page.mouse.click(added.x, added.y);
+    await expect.poll(() => data('points')).toBe('13');
+    await expect.poll(async () => Number(await data('triangles'))).toBe(2 * 13 - Number(await data('hull')) - 2);
+    // Dragging it far out makes it a hull corner; the triangulation follows.
+    const before = await picture();
+    const out = await screen(1.3, 0.55);
+    await page.mouse.move(added.x, added.y);
+    await page.mouse.down();
+    await page.mouse.move(out.x, out.y, { steps: 5 });
+    await page.mouse.up();
+    expect(await data('points')).toBe('13');
+    await expect.poll(picture).not.toBe(before);
+    await expect.poll(() => note.textContent()).toMatch(/^13 points: \d+ triangles, \d+ hull corners$/);
+    // Voronoi cells: one per point.
+    await page.check('[data-testid="delaunay-show-voronoi"]');
+    await expect.poll(() => data('cells')).toBe('13');
+    // A segment from point 0 to point 3 is kept as a constraint.
+    await page.selectOption('[data-testid="delaunay-mode"]', 'segments');
+    const a = await screen(0.12, 0.18),
+      b = await screen(0.93, 0.5);
+    await page.mouse.move(a.x, a.y);
+    await page.mouse.down();
+    await page.mouse.move(b.x, b.y, { steps: 6 });
+    await page.mouse.up();
+    await expect.poll(() => data('segments')).toBe('1');
+    expect(Number(await data('constraints'))).toBeGreaterThanOrEqual(1);
+    // The step-through: the first step inserts the fourth point; stepping and playing move on.
+    await page.click('[data-testid="delaunay-first"]');
+    await expect.poll(() => data('event')).toBe('insert');
+    expect(await data('step')).toBe('0');
+    await expect
+      .poll(() => page.locator('[data-testid="delaunay-step-text"]').textContent())
+      .toMatch(/^Step 1 of \d+: point 3 /);
+    await page.click('[data-testid="delaunay-next"]');
+    await expect.poll(() => data('step')).toBe('1');
+    await page.click('[data-testid="delaunay-play"]');
+    await expect.poll(async () => Number(await data('step')), { timeout: 5000 }).toBeGreaterThan(2);
+    await page.click('[data-testid="delaunay-play"]');
+    const steps = Number(await data('steps'));
+    expect(steps).toBeGreaterThan(10);
+    await page.locator('[data-testid="delaunay-step"]').fill(String(steps));
+    await expect.poll(() => data('event')).toBe('finished');
+    // The link holds the points and the segment.
+    await expect.poll(() => page.evaluate(() => location.hash)).toMatch(/delaunay:1;sites:[^&]*%3B0,3/);
+    const again = await openPage(`${inject('baseUrl')}${await page.evaluate(() => location.hash)}`);
+    const canvas2 = again.locator('[data-testid="delaunay-canvas"]');
+    await expect.poll(() => canvas2.getAttribute('data-segments')).toBe('1');
+    expect(await canvas2.getAttribute('data-points')).toBe('13');
+    await again.close();
+    // The model's vertices, seen from above; and Clear says what to do.
+    await page.click('[data-testid="delaunay-from-model"]');
+    await expect.poll(() => data('points')).toBe('2000');
+    await expect.poll(() => note.textContent()).toMatch(/every 10th of the model's 20000 vertices/);
+    expect(Number(await data('triangles'))).toBeGreaterThan(3000);
+    await page.click('[data-testid="delaunay-clear"]');
+    await expect.poll(() => note.textContent()).toMatch(/click to add points/);
+    expect(browser.errors).toEqual([]);
+    await page.close();
+  });
+});

@@ -3,11 +3,15 @@
 // collinear points, 1e9 offsets) give valid triangulations or clear refusals.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "core/delaunay/delaunay_2d.h"
+#include "core/delaunay/lawson_trace.h"
+#include "core/delaunay/planar_drawing.h"
 #include "core/delaunay/voronoi.h"
 #include "core/geometry/predicates.h"
 #include "core/geometry/random.h"
@@ -310,4 +314,167 @@ TEST(Voronoi, TheOperationTilesThePlaneOfAScan) {
   EXPECT_EQ(r.figures.at("cells"), sites);
   EXPECT_EQ(connected_components(scan.mesh).info.size(), 1u);
   EXPECT_EQ(boundary_loops(scan.mesh).size(), 1u);
+}
+
+namespace {
+
+// The finished Lawson trace as a triangulation, its duplicate points counted.
+Delaunay2d lawson_result(const std::vector<Vec2>& points) {
+  const LawsonTrace trace = lawson_trace(points, SIZE_MAX);
+  Delaunay2d d{trace.triangles, 0};
+  for (const LawsonEvent& e : trace.events) d.duplicates += e.kind == LawsonEvent::kDuplicate;
+  return d;
+}
+
+// Triangles as sets of corners, whatever corner they start at, and whichever of the points at
+// one place they use (by the first of them).
+std::set<std::array<uint32_t, 3>> triangle_set(const std::vector<Vec2>& points,
+                                               const Delaunay2d& d) {
+  std::map<std::pair<double, double>, uint32_t> first;
+  for (uint32_t i = 0; i < points.size(); ++i)
+    first.emplace(std::pair{points[i].x(), points[i].y()}, i);
+  std::set<std::array<uint32_t, 3>> out;
+  for (auto t : d.triangles) {
+    for (uint32_t& i : t) i = first.at({points[i].x(), points[i].y()});
+    std::sort(t.begin(), t.end());
+    out.insert(t);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(LawsonTrace, EndsDelaunayOnDegenerateInputs) {
+  Random random(11);
+  std::vector<Vec2> far;
+  for (int i = 0; i < 500; ++i)
+    far.emplace_back(1e9 + random.uniform(-1, 1), -1e9 + random.uniform(-1, 1));
+  for (int i = 0; i < 50; ++i) far.push_back(far[size_t(i) * 7]);
+  expect_delaunay(far, lawson_result(far));
+  // The same triangles as the cavity insertion, for points in general position.
+  EXPECT_EQ(triangle_set(far, lawson_result(far)), triangle_set(far, delaunay_2d(far, {}, quiet)));
+
+  std::vector<Vec2> grid;  // starts on a line: the first triangle comes late
+  for (int i = 0; i < 15; ++i)
+    for (int j = 0; j < 15; ++j) grid.emplace_back(i, j);
+  const Delaunay2d lattice = lawson_result(grid);
+  expect_delaunay(grid, lattice);
+  EXPECT_EQ(lattice.triangles.size(), 2u * 14 * 14);
+
+  std::vector<Vec2> circle;  // cocircular, with points on a diameter, some on hull edges
+  for (int k = 0; k < 48; ++k)
+    circle.emplace_back(std::cos(k * M_PI / 24), std::sin(k * M_PI / 24));
+  for (int k = -10; k <= 10; ++k) circle.emplace_back(k * 0.05, 0.0);
+  circle.emplace_back(0.5, 0.5 * (std::sin(M_PI / 24) + 1));
+  expect_delaunay(circle, lawson_result(circle));
+
+  std::vector<Vec2> outward;  // each point outside the hull so far, along a line, then off it
+  for (int i = 0; i < 30; ++i) outward.emplace_back(i, i % 3 == 0 ? 0.0 : 0.5 * i);
+  expect_delaunay(outward, lawson_result(outward));
+
+  // Points landing on hull edges and on inner edges: the triangles beside split in four.
+  const std::vector<Vec2> on_edges{{0, 0}, {4, 0}, {0, 4}, {2, 0}, {2, 2}, {1, 0}, {0, 2}, {1, 1},
+                                   {0, 1}, {3, 0}, {1, 2}, {2, 1}, {1, 3}, {3, 1}, {0, 3}};
+  const Delaunay2d split = lawson_result(on_edges);
+  expect_delaunay(on_edges, split);
+  EXPECT_EQ(split.triangles.size(), 16u);
+
+  EXPECT_TRUE(lawson_trace({{0, 0}, {1, 1}, {2, 2}, {0, 0}}, SIZE_MAX).events.empty());
+}
+
+TEST(LawsonTrace, EachStepIsTheDecisionItSays) {
+  Random random(12);
+  std::vector<Vec2> points;
+  for (int i = 0; i < 80; ++i) points.emplace_back(random.uniform(), random.uniform());
+  points.push_back(points[5]);
+  points.emplace_back((points[0] + points[1]) / 2);  // on an edge perhaps, a hull edge perhaps
+  const LawsonTrace all = lawson_trace(points, SIZE_MAX);
+  size_t placed = 0, flips = 0;
+  for (size_t k = 0; k < all.events.size(); ++k) {
+    const LawsonEvent& e = all.events[k];
+    const LawsonTrace at = lawson_trace(points, k);
+    ASSERT_EQ(at.events.size(), all.events.size());
+    const auto& t = e.triangle;
+    const bool finite = t[0] != LawsonTrace::kInfinite && t[1] != LawsonTrace::kInfinite &&
+                        t[2] != LawsonTrace::kInfinite;
+    if (e.kind == LawsonEvent::kFlip) {
+      ++flips;
+      // The corner across the edge lies in the circle of the triangle with the new point (or
+      // beyond the hull edge, for a ghost).
+      if (finite) {
+        EXPECT_EQ(incircle(points[t[0]], points[t[1]], points[t[2]], points[e.point]), 1);
+      }
+      continue;
+    }
+    ++placed;
+    // Before a point goes in, the triangulation is the Delaunay triangulation of those in.
+    Delaunay2d d{at.triangles, 0};
+    for (const auto& x : d.triangles)
+      for (uint32_t i : at.inserted)
+        ASSERT_LE(incircle(points[x[0]], points[x[1]], points[x[2]], points[i]), 0);
+    EXPECT_EQ(d.triangles.size() > 0, true);
+    if (e.kind == LawsonEvent::kDuplicate) {
+      EXPECT_EQ(points[e.edge[0]], points[e.point]);
+    } else if (finite) {
+      for (int i = 0; i < 3; ++i)
+        EXPECT_GE(orient2d(points[t[i]], points[t[(i + 1) % 3]], points[e.point]), 0);
+    }
+  }
+  EXPECT_EQ(placed, points.size() - 3);
+  EXPECT_GT(flips, points.size());  // random insertion flips about 3 edges per point
+}
+
+TEST(PlanarDrawing, DrawsStepsAndSaysWhatItCannotDraw) {
+  const std::string square = R"("points": [[0, 0], [1, 0], [1, 1], [0, 1], [0.5, 0.4]])";
+  auto drawing = [&](const std::string& rest) {
+    return nlohmann::json::parse(planar_drawing_json("{" + square + ", " + rest + "}"));
+  };
+  const auto finished =
+      drawing(R"("segments": [[0, 2]], "step": -1, "box": [0, 0, 1, 1], "circles": true)");
+  EXPECT_EQ(finished["triangles"].size(), 4u);
+  EXPECT_EQ(finished["hull"].size(), 4u);
+  ASSERT_EQ(finished["circles"].size(), 4u);
+  const double corners[5][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, 0.4}};
+  for (size_t t = 0; t < 4; ++t) {  // each circle through its triangle's corners
+    const auto& c = finished["circles"][t];
+    for (const auto& i : finished["triangles"][t])
+      EXPECT_NEAR(std::hypot(corners[i.get<int>()][0] - c["centre"][0].get<double>(),
+                             corners[i.get<int>()][1] - c["centre"][1].get<double>()),
+                  c["radius"].get<double>(), 1e-12);
+  }
+  EXPECT_EQ(finished["constraints"], nlohmann::json::parse("[[0, 2]]"));
+  EXPECT_EQ(finished["cells"].size(), 5u);
+  EXPECT_EQ(finished["step"], finished["steps"]);
+  EXPECT_FALSE(finished.contains("event"));
+
+  const auto first = drawing(R"("segments": [], "step": 0, "box": [0, 0, 1, 1], "circles": true)");
+  EXPECT_EQ(first["triangles"].size(), 1u);
+  EXPECT_EQ(first["event"]["point"], 3);
+  EXPECT_EQ(first["inserted"], 3);
+  EXPECT_EQ(first["event"]["kind"], "insert");
+  EXPECT_EQ(first["event"]["triangle"].dump().find("-1") != std::string::npos, true);
+  EXPECT_FALSE(first.contains("circle"));  // point 3 lands outside the hull, in a ghost
+  // (0, 1) is on the circle of the first triangle: no flip. (0.5, 0.4) lands in it, and the
+  // circle of its triangle with the diagonal holds (0, 1), so the diagonal flips.
+  const auto inner = drawing(R"("segments": [], "step": 1, "box": [0, 0, 1, 1], "circles": true)");
+  EXPECT_EQ(inner["event"]["kind"], "insert");
+  EXPECT_EQ(inner["event"]["point"], 4);
+  EXPECT_EQ(inner["triangles"].size(), 2u);
+  const auto flip = drawing(R"("segments": [], "step": 2, "box": [0, 0, 1, 1], "circles": true)");
+  EXPECT_EQ(flip["event"]["kind"], "flip");
+  EXPECT_EQ(flip["event"]["point"], 3);
+  EXPECT_EQ(flip["triangles"].size(), 4u);
+  EXPECT_EQ(flip["cells"].size(), 0u);  // mid-flips the dual is no Voronoi diagram
+  EXPECT_NEAR(inner["circle"]["radius"].get<double>(), std::sqrt(0.5), 1e-15);
+
+  const auto crossing =
+      drawing(R"("segments": [[0, 2], [1, 3]], "step": -1, "box": [0, 0, 1, 1], "circles": true)");
+  EXPECT_NE(crossing["note"].get<std::string>().find("cross"), std::string::npos);
+  EXPECT_EQ(crossing["triangles"].size(), 4u);
+
+  const auto two = nlohmann::json::parse(planar_drawing_json(
+      R"({"points": [[0, 0], [1, 0]], "segments": [], "step": -1, "box": [0, 0, 1, 1], "circles": false})"));
+  EXPECT_NE(two["note"].get<std::string>().find("3"), std::string::npos);
+  EXPECT_NE(error_of([] { planar_drawing_json(R"({"points": 3})"); }).find("planar request"),
+            std::string::npos);
 }

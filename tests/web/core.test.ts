@@ -262,3 +262,50 @@ describe('the typed boundary', () => {
     );
   });
 });
+
+describe('the 2D Delaunay view', () => {
+  // The square with a point inside, as the native PlanarDrawing test has it.
+  const square: [number, number][] = [
+    [0, 0],
+    [1, 0],
+    [1, 1],
+    [0, 1],
+    [0.5, 0.4],
+  ];
+  const draw = (step: number, segments: [number, number][] = []) =>
+    core.planar({ points: square, segments, step, box: [0, 0, 1, 1], circles: true });
+
+  it('draws the triangulation, hull, cells and each step of the insertion as the native core does', () => {
+    const finished = draw(-1, [[0, 2]]);
+    expect(finished.triangles).toHaveLength(4);
+    expect(finished.hull).toEqual([0, 1, 2, 3]);
+    expect(finished.constraints).toEqual([[0, 2]]);
+    expect(finished.cells).toHaveLength(5);
+    expect(finished.circles).toHaveLength(4);
+    expect(finished.step).toBe(finished.steps);
+    expect(finished.event).toBeUndefined();
+    expect(draw(0).event).toEqual({ kind: 'insert', point: 3, triangle: [0, 2, -1], edge: [0, 0] });
+    const inner = draw(1);
+    expect(inner.event?.kind).toBe('insert');
+    expect(inner.circle?.radius).toBeCloseTo(Math.SQRT1_2, 15);
+    const flip = draw(2);
+    expect(flip.event).toMatchObject({ kind: 'flip', point: 3 });
+    expect(flip.cells).toHaveLength(0);
+  });
+
+  it('says what it cannot draw, and refuses a malformed request', () => {
+    expect(
+      draw(-1, [
+        [0, 2],
+        [1, 3],
+      ]).note,
+    ).toMatch(/cross/);
+    expect(core.planar({ points: [[0, 0]], segments: [], step: -1, box: [0, 0, 1, 1], circles: false }).note).toMatch(
+      /needs 3/,
+    );
+    expect(
+      thrown(() => core.planar({ points: [[0, NaN]], segments: [], step: -1, box: [0, 0, 1, 1], circles: false }))
+        .message,
+    ).toMatch(/not a number|planar request/);
+  });
+});

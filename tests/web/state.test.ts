@@ -50,11 +50,23 @@ describe('links', () => {
         clamp: 5,
         curves: true,
         curve: 'nurbs,2,0.25,0.1,0.2,1,0.5,0.9,2.5,0.9,0.1,1',
+        delaunay: true,
+        sites: '0.1,0.2,0.5,0.9,-3,1e-7;0,2',
         camera: [1, 2, 3, 0, 0, 0, 40],
       },
     };
     const hash = encodeState(state);
     expect(hash).toContain('curves:1;curve:nurbs,2,0.25,0.1,0.2,1,0.5,0.9,2.5,0.9,0.1,1');
+    expect(hash).toContain('delaunay:1;sites:0.1,0.2,0.5,0.9,-3,1e-7%3B0,2');
+    expect(await failure('#model=sample:bunny&view=sites:0.1,0.2,0.5')).toMatch(/point set is not valid: .*pairs/);
+    expect(await failure('#model=sample:bunny&view=sites:0,0,1,1%3B0,2')).toMatch(/indices of the points/);
+    // A point set too long for a link stays out of it.
+    const many = Array.from({ length: 1000 }, (_, i) => `${i / 1000},0.123456`).join(',');
+    expect(encodeState({ ...state, view: { ...state.view, sites: many } })).not.toContain('sites:');
+    // No points at all is not the set the view opens with.
+    const none = { ...state, view: { ...state.view, sites: '-' } };
+    expect(encodeState(none)).toContain('sites:-');
+    expect(await decode(`#${encodeState(none)}`)).toEqual(none);
     expect(await failure('#model=sample:bunny&view=curve:spiral,3,0.5')).toMatch(/curve is not valid: a curve is/);
     expect(await failure('#model=sample:bunny&view=curve:bspline,3,0.5,2,0,1')).toMatch(/unit square/);
     expect(hash).toMatch(

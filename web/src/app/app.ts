@@ -8,6 +8,7 @@ import type { Engine, RunResult } from '../engine/engine';
 import {
   PolylabError,
   type CurveRequest,
+  type PlanarRequest,
   type FileFormat,
   type OperationInfo,
   type ParamValues,
@@ -93,6 +94,8 @@ export class App {
     const services = {
       curve: (request: CurveRequest) => engine.curve(request),
       curveChanged: (spec: string) => this.view.set({ curve: spec }),
+      planar: (request: PlanarRequest) => engine.planar(request),
+      sitesChanged: (spec: string) => this.view.set({ sites: spec }),
     };
     this.views = new ViewHost(builtinViews(services), {
       main: element('views'),
@@ -409,6 +412,8 @@ export class App {
       uv: this.view.value.uv,
       curves: this.view.value.curves,
       curve: this.view.value.curve,
+      delaunay: this.view.value.delaunay,
+      sites: this.view.value.sites,
       result: this.result.result,
     };
     this.views.update(display);

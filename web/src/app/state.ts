@@ -11,6 +11,7 @@
 // the core's own parser (the `parse` argument), and failures name what is wrong.
 import type { ParamValue, ParamValues, SampleInfo } from '../engine/types';
 import { curveSpecText, parseCurveSpec } from '../shared/curve_spec';
+import { MAX_LINKED_SITES, parsePlanarSpec, planarSpecText } from '../shared/planar_spec';
 import { parseSourceText, urlFileName } from '../shared/source';
 import { COLORMAPS, type Colormap } from '../view/colormap';
 
@@ -46,6 +47,10 @@ export interface ViewState {
   curves: boolean;
   /** The curve editor's polygon (shared/curve_spec.ts), or '' for the one it starts with. */
   curve: string;
+  /** The 2D Delaunay view beside the 3D view. */
+  delaunay: boolean;
+  /** Its point set (shared/planar_spec.ts), or '' for the one it starts with. */
+  sites: string;
   /** Camera position and target (7 numbers with the vertical field of view), or empty. */
   camera: number[];
 }
@@ -79,6 +84,8 @@ export const DEFAULT_VIEW: ViewState = {
   uv: false,
   curves: false,
   curve: '',
+  delaunay: false,
+  sites: '',
   camera: [],
 };
 
@@ -136,6 +143,8 @@ export function encodeState(state: LabState): string {
   if (v.uv) view.push('uv:1');
   if (v.curves) view.push('curves:1');
   if (v.curve) view.push(`curve:${encodeText(v.curve)}`);
+  if (v.delaunay) view.push('delaunay:1');
+  if (v.sites && v.sites.length <= MAX_LINKED_SITES) view.push(`sites:${encodeText(v.sites)}`);
   if (v.camera.length === 7) view.push(`camera:${v.camera.map((x) => Number(x.toPrecision(6))).join(',')}`);
   if (view.length) parts.push(`view=${view.join(';')}`);
   return parts.join('&');
@@ -282,6 +291,7 @@ function parseView(value: string, view: ViewState): void {
       case 'checker':
       case 'uv':
       case 'curves':
+      case 'delaunay':
         view[key] = raw === '1' || raw === 'true';
         break;
       case 'points':
@@ -303,6 +313,12 @@ function parseView(value: string, view: ViewState): void {
         const spec = parseCurveSpec(raw);
         if (typeof spec === 'string') throw new LinkError(`the link's curve is not valid: ${spec}`);
         view.curve = curveSpecText(spec);
+        break;
+      }
+      case 'sites': {
+        const spec = parsePlanarSpec(raw);
+        if (typeof spec === 'string') throw new LinkError(`the link's point set is not valid: ${spec}`);
+        view.sites = planarSpecText(spec);
         break;
       }
       case 'camera': {

@@ -1,5 +1,5 @@
 // The toolbar's view settings: shading, wireframe, point size, the checker and the UV layout
-// (offered only for models with UVs), the curve editor, and Fit.
+// (offered only for models with UVs), the curve editor, the Delaunay view, and Fit.
 import type { ViewSettings } from '../view/display';
 import { element } from './dom';
 import type { ViewStateModel } from './view_state';
@@ -10,6 +10,7 @@ export class ViewControls {
   private checker = element<HTMLInputElement>('checker-toggle');
   private uv = element<HTMLInputElement>('uv-toggle');
   private curves = element<HTMLInputElement>('curve-toggle');
+  private delaunay = element<HTMLInputElement>('delaunay-toggle');
   private pointSize = element<HTMLInputElement>('point-size');
   private settingsValue: ViewSettings;
 
@@ -25,6 +26,7 @@ export class ViewControls {
     this.checker.addEventListener('change', () => view.set({ checker: this.checker.checked }));
     this.uv.addEventListener('change', () => view.set({ uv: this.uv.checked }));
     this.curves.addEventListener('change', () => view.set({ curves: this.curves.checked }));
+    this.delaunay.addEventListener('change', () => view.set({ delaunay: this.delaunay.checked }));
     this.pointSize.addEventListener('input', () => view.set({ pointSize: Number(this.pointSize.value) }));
     element('fit-view').addEventListener('click', fit);
     view.changed.subscribe(() => this.show());
@@ -66,5 +68,6 @@ export class ViewControls {
     this.checker.checked = v.checker;
     this.uv.checked = v.uv;
     this.curves.checked = v.curves;
+    this.delaunay.checked = v.delaunay;
   }
 }

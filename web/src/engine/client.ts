@@ -13,6 +13,8 @@ import {
   type ErrorCode,
   type CurveDrawing,
   type CurveRequest,
+  type PlanarDrawing,
+  type PlanarRequest,
   type FieldLocation,
   type FileFormat,
   type MeshStats,
@@ -135,6 +137,10 @@ export class WorkerEngine implements Engine {
 
   curve(request: CurveRequest): Promise<CurveDrawing> {
     return this.call({ kind: 'curve', request });
+  }
+
+  planar(request: PlanarRequest): Promise<PlanarDrawing> {
+    return this.call({ kind: 'planar', request });
   }
 
   async loadBytes(bytes: Uint8Array, name: string, options: LoadOptions = {}): Promise<LoadedModel> {

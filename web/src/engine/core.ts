@@ -7,6 +7,8 @@ import {
   PolylabError,
   type CurveDrawing,
   type CurveRequest,
+  type PlanarDrawing,
+  type PlanarRequest,
   type FieldLocation,
   type FileFormat,
   type MeshArrays,
@@ -167,6 +169,14 @@ export class Core {
     return parseBoundary(
       'CurveDrawing',
       call(() => this.module.curveDrawingJson(JSON.stringify(request))),
+    );
+  }
+
+  /** The 2D Delaunay view's drawing of a point set (core/delaunay/planar_drawing.h). */
+  planar(request: PlanarRequest): PlanarDrawing {
+    return parseBoundary(
+      'PlanarDrawing',
+      call(() => this.module.planarDrawingJson(JSON.stringify(request))),
     );
   }
 

@@ -6,6 +6,8 @@ import {
   PolylabError,
   type CurveDrawing,
   type CurveRequest,
+  type PlanarDrawing,
+  type PlanarRequest,
   type FieldLocation,
   type FileFormat,
   type MeshArrays,
@@ -55,6 +57,8 @@ export interface Engine {
   parseParams(operation: string, given: Record<string, unknown>, asText: boolean): Promise<ParamValues>;
   /** A control polygon's curve and its construction (see Core.curve). */
   curve(request: CurveRequest): Promise<CurveDrawing>;
+  /** A point set's hull, triangulation, Voronoi cells and insertion steps (see Core.planar). */
+  planar(request: PlanarRequest): Promise<PlanarDrawing>;
   loadBytes(bytes: Uint8Array, name: string, options?: LoadOptions): Promise<LoadedModel>;
   loadSample(name: string, options?: LoadOptions): Promise<LoadedModel>;
   loadSnapshot(bytes: Uint8Array, options?: LoadOptions): Promise<LoadedModel>;
@@ -102,6 +106,10 @@ export class LocalEngine implements Engine {
 
   async curve(request: CurveRequest): Promise<CurveDrawing> {
     return this.core.curve(request);
+  }
+
+  async planar(request: PlanarRequest): Promise<PlanarDrawing> {
+    return this.core.planar(request);
   }
 
   async loadBytes(bytes: Uint8Array, name: string, options: LoadOptions = {}): Promise<LoadedModel> {

@@ -1,12 +1,13 @@
 // Messages between WorkerEngine (client.ts) and the worker (worker.ts).
 import type { LoadOptions } from './engine';
-import type { CurveRequest, FieldLocation, FileFormat, ParamValue } from './types';
+import type { CurveRequest, FieldLocation, FileFormat, ParamValue, PlanarRequest } from './types';
 
 export type Request =
   | { kind: 'samples' }
   | { kind: 'operations' }
   | { kind: 'parseParams'; operation: string; given: Record<string, unknown>; asText: boolean }
   | { kind: 'curve'; request: CurveRequest }
+  | { kind: 'planar'; request: PlanarRequest }
   | { kind: 'loadBytes'; bytes: Uint8Array; name: string; options: LoadOptions }
   | { kind: 'loadSample'; name: string; options: LoadOptions }
   | { kind: 'loadSnapshot'; bytes: Uint8Array; options: LoadOptions }

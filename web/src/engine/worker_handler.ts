@@ -18,6 +18,8 @@ function perform(engine: LocalEngine, id: number, request: Request, post: Post):
       return engine.parseParams(request.operation, request.given, request.asText);
     case 'curve':
       return engine.curve(request.request);
+    case 'planar':
+      return engine.planar(request.request);
     case 'loadBytes':
       return engine.loadBytes(request.bytes, request.name, request.options);
     case 'loadSample':

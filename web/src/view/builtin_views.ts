@@ -1,6 +1,7 @@
 // The views Polylab has, registered in one place: a new view is one module and one entry here.
-import type { CurveDrawing, CurveRequest } from '../engine/types';
+import type { CurveDrawing, CurveRequest, PlanarDrawing, PlanarRequest } from '../engine/types';
 import { CurveEditor } from './curve_editor';
+import { DelaunayView } from './delaunay_view';
 import { iterationSeries } from './display';
 import { ModelView } from './model_view';
 import { ConvergencePlot, FieldHistogram } from './plots';
@@ -12,6 +13,9 @@ export interface ViewServices {
   curve(request: CurveRequest): Promise<CurveDrawing>;
   /** The curve editor's polygon changed (for the link). */
   curveChanged(spec: string): void;
+  planar(request: PlanarRequest): Promise<PlanarDrawing>;
+  /** The Delaunay view's point set changed (for the link). */
+  sitesChanged(spec: string): void;
 }
 
 export function builtinViews(services: ViewServices): ViewRegistry {
@@ -40,6 +44,18 @@ export function builtinViews(services: ViewServices): ViewRegistry {
         container,
         (request) => services.curve(request),
         (spec) => services.curveChanged(spec),
+      ),
+  });
+  views.register({
+    id: 'delaunay',
+    title: 'Delaunay 2D',
+    slot: 'main',
+    when: (d) => d.delaunay,
+    create: (container) =>
+      new DelaunayView(
+        container,
+        (request) => services.planar(request),
+        (spec) => services.sitesChanged(spec),
       ),
   });
   views.register({

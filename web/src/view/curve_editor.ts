@@ -5,6 +5,8 @@
 import type { CurveDrawing, CurveRequest } from '../engine/types';
 import { curveSpecText, MAX_CURVE_POINTS, parseCurveSpec, type CurveKind } from '../shared/curve_spec';
 import { formatNumber } from '../shared/format';
+import { dot, NewestAnswer, nearestPoint, polyline } from './canvas_2d';
+import { fillChoices, labelled } from './controls';
 import type { Display } from './display';
 import type { ViewInstance } from './registry';
 
@@ -15,7 +17,6 @@ const POINT = '#aebbd0';
 const SELECTED = '#ffb347';
 const CURVE = '#4fc3f7';
 const ROUNDS = ['#7e8cff', '#b57bff', '#ff7bd5', '#ff8a65', '#ffd54f', '#aed581', '#4db6ac'];
-const HIT_RADIUS = 12; // CSS pixels
 
 /** A starting polygon, so the editor opens on a curve rather than on nothing. */
 const START: [number, number][] = [
@@ -48,8 +49,7 @@ export class CurveEditor implements ViewInstance {
   private dragging = false;
   private drawing: CurveDrawing | null = null;
   private error = '';
-  /** Requests are answered in order, but only the newest is drawn. */
-  private asked = 0;
+  private answers = new NewestAnswer();
   /** The polygon as the link has it: what this editor last showed or said. */
   private spec = START_SPEC;
 
@@ -68,18 +68,16 @@ export class CurveEditor implements ViewInstance {
 
     const controls = document.createElement('div');
     controls.className = 'curve-controls';
-    for (const [value, label] of [
-      ['bspline', 'B-spline'],
-      ['bezier', 'Bézier'],
-      ['nurbs', 'NURBS'],
-    ]) {
-      const o = document.createElement('option');
-      o.value = value;
-      o.textContent = label;
-      this.kind.appendChild(o);
-    }
-    this.kind.dataset.testid = 'curve-kind';
-    this.kind.setAttribute('aria-label', 'Kind of curve');
+    fillChoices(
+      this.kind,
+      [
+        ['bspline', 'B-spline'],
+        ['bezier', 'Bézier'],
+        ['nurbs', 'NURBS'],
+      ],
+      'curve-kind',
+      'Kind of curve',
+    );
     this.degree.type = 'number';
     this.degree.min = '1';
     this.degree.max = '9';
@@ -215,18 +213,16 @@ export class CurveEditor implements ViewInstance {
       t,
       samples: 256,
     };
-    const ticket = ++this.asked;
-    this.curve(request).then(
+    this.answers.ask(
+      this.curve(request),
       (drawing) => {
-        if (ticket !== this.asked) return;
         this.drawing = drawing;
         this.error = '';
         this.draw();
       },
-      (e: unknown) => {
-        if (ticket !== this.asked) return;
+      (message) => {
         this.drawing = null;
-        this.error = e instanceof Error ? e.message : String(e);
+        this.error = message;
         this.draw();
       },
     );
@@ -259,18 +255,11 @@ export class CurveEditor implements ViewInstance {
   private hit(e: PointerEvent): number {
     const r = this.canvas.getBoundingClientRect();
     const side = Math.min(r.width, r.height);
-    let best = -1,
-      bestDistance = HIT_RADIUS;
-    this.points.forEach(([u, v], i) => {
-      const px = r.left + (r.width - side) / 2 + u * side;
-      const py = r.top + (r.height - side) / 2 + (1 - v) * side;
-      const d = Math.hypot(e.clientX - px, e.clientY - py);
-      if (d < bestDistance) {
-        best = i;
-        bestDistance = d;
-      }
-    });
-    return best;
+    const onScreen = this.points.map(([u, v]): [number, number] => [
+      r.left + (r.width - side) / 2 + u * side,
+      r.top + (r.height - side) / 2 + (1 - v) * side,
+    ]);
+    return nearestPoint(onScreen, e.clientX, e.clientY);
   }
 
   private draw(): void {
@@ -283,11 +272,11 @@ export class CurveEditor implements ViewInstance {
     g.strokeStyle = GRID;
     g.lineWidth = ratio;
     for (let i = 0; i <= 10; ++i) {
-      line(g, [
+      polyline(g, [
         [x(i / 10), y(0)],
         [x(i / 10), y(1)],
       ]);
-      line(g, [
+      polyline(g, [
         [x(0), y(i / 10)],
         [x(1), y(i / 10)],
       ]);
@@ -295,7 +284,7 @@ export class CurveEditor implements ViewInstance {
     const screen = (p: number[]): [number, number] => [x(p[0]), y(p[1])];
     g.strokeStyle = POLYGON;
     g.lineWidth = 1.5 * ratio;
-    line(g, this.points.map(screen));
+    polyline(g, this.points.map(screen));
     const d = this.drawing;
     if (d) {
       // The rounds of the construction after the acting control points, each a polyline.
@@ -303,12 +292,12 @@ export class CurveEditor implements ViewInstance {
         if (r === 0) return;
         g.strokeStyle = g.fillStyle = ROUNDS[(r - 1) % ROUNDS.length];
         g.lineWidth = 1.25 * ratio;
-        line(g, round.map(screen));
+        polyline(g, round.map(screen));
         for (const p of round) dot(g, screen(p), 3 * ratio);
       });
       g.strokeStyle = CURVE;
       g.lineWidth = 2.5 * ratio;
-      line(g, d.curve.map(screen));
+      polyline(g, d.curve.map(screen));
       const last = d.construction[d.construction.length - 1];
       if (last?.length) {
         g.fillStyle = '#ffffff';
@@ -335,26 +324,6 @@ export class CurveEditor implements ViewInstance {
   }
 }
 
-function labelled(text: string, input: HTMLElement): HTMLLabelElement {
-  const label = document.createElement('label');
-  label.append(`${text} `, input);
-  return label;
-}
-
 function clamp01(x: number): number {
   return Math.min(1, Math.max(0, x));
-}
-
-function line(g: CanvasRenderingContext2D, pts: [number, number][]): void {
-  if (pts.length < 2) return;
-  g.beginPath();
-  g.moveTo(pts[0][0], pts[0][1]);
-  for (const p of pts.slice(1)) g.lineTo(p[0], p[1]);
-  g.stroke();
-}
-
-function dot(g: CanvasRenderingContext2D, p: [number, number], radius: number): void {
-  g.beginPath();
-  g.arc(p[0], p[1], Math.max(radius, 1), 0, 2 * Math.PI);
-  g.fill();
 }

@@ -80,6 +80,9 @@ export interface Display {
   /** The curve editor is asked for, with its polygon (shared/curve_spec.ts; '' to start). */
   curves: boolean;
   curve: string;
+  /** The 2D Delaunay view is asked for, with its points (shared/planar_spec.ts; '' to start). */
+  delaunay: boolean;
+  sites: string;
   /** The control net being edited, or null. */
   net: NetOverlay | null;
   /** The last operation's result, for its plots. */
@@ -98,6 +101,8 @@ export const EMPTY_DISPLAY: Display = {
   uv: false,
   curves: false,
   curve: '',
+  delaunay: false,
+  sites: '',
   net: null,
   result: null,
 };
