@@ -181,7 +181,7 @@ rmSync(inputs, { recursive: true, force: true });
 // A case's reported figures, compactly: "flipped 0, angle_distortion_mean 0.0123".
 const figureText = (f) =>
   Object.entries(f ?? {})
-    .map(([k, v]) => `${k} ${Number(v.toPrecision(3))}`)
+    .map(([k, v]) => `${k} ${Number.isInteger(v) ? v : Number(v.toPrecision(3))}`)
     .join(', ');
 const fmt = (v, d = 1) => (v === undefined ? '–' : v.toFixed(d));
 const lines = [

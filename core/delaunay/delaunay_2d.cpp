@@ -62,20 +62,32 @@ Triangulation2d constrained_delaunay(const std::vector<Vec2>& points,
     ++third;
   if (third == order.size())
     throw InputError("all the points lie on one line: there is no triangle to make");
-  Triangulation2d tri(points);
-  tri.start(order[0], order[second], order[third]);
-  duplicates = 0;
+  // The points in their order of insertion, so that points near in the plane are near in
+  // memory too while they go in; numbered back to the caller's indices after.
+  std::vector<Vec2> sorted(points.size());
+  for (size_t k = 0; k < order.size(); ++k) sorted[k] = points[order[k]];
+  Triangulation2d tri(std::move(sorted));
+  tri.reserve(points.size());
+  tri.start(0, uint32_t(second), uint32_t(third));
+  // Points at the place of one inserted before, and that one.
+  std::vector<std::pair<uint32_t, uint32_t>> repeated;
+  for (size_t k = 1; k < second; ++k) repeated.emplace_back(order[k], order[0]);
+  for (uint32_t k = uint32_t(second) + 1; k < order.size(); ++k) {
+    if (k == third) continue;
+    if (k % 4096 == 0) progress.step(double(k) / double(order.size()), "inserting points");
+    const uint32_t at = tri.insert(k);
+    if (at != k) repeated.emplace_back(order[k], order[at]);
+  }
+  tri.renumber(order, points);
+  duplicates = repeated.size();
+  if (params.constraints.empty()) {
+    tri.mark_inside(params.inside_only);
+    return tri;
+  }
   std::vector<uint32_t> same(points.size());  // the inserted point at each point's place
   std::iota(same.begin(), same.end(), 0u);
-  for (size_t k = 1; k < order.size(); ++k) {
-    if (k == second || k == third) continue;
-    if (k % 4096 == 0) progress.step(double(k) / double(order.size()), "inserting points");
-    same[order[k]] = tri.insert(order[k]);
-    duplicates += same[order[k]] != order[k];
-  }
-  same[order[0]] = order[0];
-  for (size_t k = 1; k < second; ++k) same[order[k]] = order[0];
-  if (!params.constraints.empty()) tri.track_vertices();
+  for (const auto& [point, at] : repeated) same[point] = at;
+  tri.track_vertices();
   for (const auto& [a, b] : params.constraints) {
     if (a >= points.size() || b >= points.size())
       throw InputError("a constraint names point " + std::to_string(std::max(a, b)) +

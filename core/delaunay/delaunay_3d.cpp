@@ -54,6 +54,14 @@ class Tetrahedralization {
   }
 
   // The first tetrahedron, of four points not in one plane, and its four ghosts.
+  /// Room for the tetrahedra of n points in general position (about 6.7 per point).
+  void reserve(size_t n) {
+    const size_t tetrahedra = 7 * n + 64;
+    t_.reserve(tetrahedra);
+    mark_.reserve(tetrahedra);
+    dead_.reserve(tetrahedra);
+  }
+
   void start(uint32_t a, uint32_t b, uint32_t c, uint32_t d) {
     if (orient3d(p_[a], p_[b], p_[c], p_[d]) < 0) std::swap(a, b);
     const uint32_t f = make(a, b, c, d);
@@ -215,13 +223,22 @@ class Tetrahedralization {
         edges_.push_back({std::min(u, w) | uint64_t(std::max(u, w)) << 32, t, k});
       }
     }
-    std::sort(edges_.begin(), edges_.end(), [](const EdgeSlot& x, const EdgeSlot& y) {
-      return x.key != y.key ? x.key < y.key : x.t < y.t;
-    });
-    for (size_t k = 0; k + 1 < edges_.size(); k += 2) {
-      const EdgeSlot &x = edges_[k], &y = edges_[k + 1];
+    // Each edge of the cavity's boundary is in two new tetrahedra: the first one seen waits in
+    // a small open-addressed table until the second comes (Knuth's linear probing).
+    size_t size = 16;
+    while (size < 2 * edges_.size()) size *= 2;
+    waiting_.assign(size, kNone);
+    for (uint32_t e = 0; e < edges_.size(); ++e) {
+      const uint64_t key = edges_[e].key;
+      size_t h = size_t((key * 0x9E3779B97F4A7C15ull) >> 40) & (size - 1);
+      while (waiting_[h] != kNone && edges_[waiting_[h]].key != key) h = (h + 1) & (size - 1);
+      if (waiting_[h] == kNone) {
+        waiting_[h] = e;
+        continue;
+      }
+      const EdgeSlot &x = edges_[waiting_[h]], &y = edges_[e];
       t_[x.t].n[x.corner] = y.t;
-      t_[y.t].n[y.corner] = x.t;
+      t_[y.t].n[y.corner] = x.t;  // an edge comes twice only: the slot may stay
     }
     hint_ = made_.back();
   }
@@ -237,6 +254,7 @@ class Tetrahedralization {
   std::vector<uint32_t> free_, cavity_, made_;
   std::vector<Face> faces_;
   std::vector<EdgeSlot> edges_;
+  std::vector<uint32_t> waiting_;
   std::vector<uint64_t> mark_;
   uint64_t round_ = 0;
   uint32_t hint_ = 0;
@@ -274,15 +292,22 @@ Delaunay3d delaunay_3d(const std::vector<Vec3>& points, Progress& progress) {
     ++fourth;
   if (fourth == order.size())
     throw InputError("all the points lie in one plane: there is no tetrahedron to make");
-  Tetrahedralization tet(points);
-  tet.start(order[0], order[second], order[third], order[fourth]);
+  // The points in their order of insertion, so that points near in space are near in memory
+  // too; numbered back to the caller's indices at the end.
+  std::vector<Vec3> sorted(points.size());
+  for (size_t k = 0; k < order.size(); ++k) sorted[k] = points[order[k]];
+  Tetrahedralization tet(sorted);
+  tet.reserve(sorted.size());
+  tet.start(0, uint32_t(second), uint32_t(third), uint32_t(fourth));
   size_t duplicates = second - 1;
-  for (size_t k = 1; k < order.size(); ++k) {
-    if (k == second || k == third || k == fourth) continue;
+  for (uint32_t k = uint32_t(second) + 1; k < order.size(); ++k) {
+    if (k == third || k == fourth) continue;
     if (k % 4096 == 0) progress.step(double(k) / double(order.size()), "inserting points");
-    if (k > second) duplicates += tet.insert(order[k]) != order[k];
+    duplicates += tet.insert(k) != k;
   }
   Delaunay3d out = tet.finite();
+  for (auto& t : out.tetrahedra)
+    for (uint32_t& v : t) v = order[v];
   out.duplicates = duplicates;
   return out;
 }

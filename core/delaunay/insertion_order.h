@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <numeric>
+#include <utility>
 #include <vector>
 
 #include "core/geometry/random.h"
@@ -20,11 +21,15 @@ inline std::vector<uint32_t> biased_randomized_order(const std::vector<uint64_t>
   std::iota(order.begin(), order.end(), 0u);
   Random random(seed);
   for (size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[random.below(i)]);
+  // Each round sorted as (key, index) pairs, which sort in cache where the keys looked up
+  // through the indices would not.
+  std::vector<std::pair<uint64_t, uint32_t>> round;
   size_t begin = 0, end = std::min<size_t>(order.size(), 64);
   while (begin < order.size()) {
-    std::sort(order.begin() + long(begin), order.begin() + long(end), [&](uint32_t a, uint32_t b) {
-      return curve_keys[a] != curve_keys[b] ? curve_keys[a] < curve_keys[b] : a < b;
-    });
+    round.clear();
+    for (size_t k = begin; k < end; ++k) round.emplace_back(curve_keys[order[k]], order[k]);
+    std::sort(round.begin(), round.end());
+    for (size_t k = begin; k < end; ++k) order[k] = round[k - begin].second;
     begin = end;
     end = std::min(order.size(), 2 * end);
   }

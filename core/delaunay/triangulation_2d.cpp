@@ -9,6 +9,25 @@
 
 namespace polylab {
 
+void Triangulation2d::reserve(size_t n) {
+  // 2n - h - 2 finite triangles and h ghosts; a cavity's triangles are freed after its new
+  // ones are made, so a few more.
+  const size_t triangles = 2 * n + 64;
+  t_.reserve(triangles);
+  mark_.reserve(triangles);
+  dead_.reserve(triangles);
+  inside_.reserve(triangles);
+  free_.reserve(64);
+}
+
+void Triangulation2d::renumber(const std::vector<uint32_t>& index, std::vector<Vec2> points) {
+  for (Triangle& x : t_)
+    for (uint32_t& v : x.v)
+      if (v != kInfinite && v < index.size()) v = index[v];
+  p_ = std::move(points);
+  if (!at_vertex_.empty()) track_vertices();
+}
+
 void Triangulation2d::track_vertices() {
   at_vertex_.assign(p_.size(), kNone);
   for (uint32_t t = 0; t < t_.size(); ++t)
@@ -80,19 +99,27 @@ uint32_t Triangulation2d::locate(const Vec2& q, uint32_t from) {
     while (t_[t].v[i] != kInfinite) ++i;
     t = t_[t].n[i];
   }
+  uint32_t came_from = kNone;  // q is on the inner side of the edge walked through
   for (;;) {
     if (ghost(t)) return t;
-    const uint32_t first = uint32_t(walk_random_.below(3));
-    bool moved = false;
-    for (uint32_t k = 0; k < 3 && !moved; ++k) {
+    // A random first edge (the remembering stochastic walk of Devillers, Pion and Teillaud
+    // 2002), which ends in any triangulation, constrained ones too.
+    walk_state_ ^= walk_state_ << 13, walk_state_ ^= walk_state_ >> 17,
+        walk_state_ ^= walk_state_ << 5;
+    const uint32_t first = uint32_t((uint64_t(walk_state_) * 3) >> 32);
+    const Triangle& x = t_[t];
+    uint32_t next = kNone;
+    for (uint32_t k = 0; k < 3; ++k) {
       const uint32_t i = (first + k) % 3;
-      const Triangle& x = t_[t];
+      if (x.n[i] == came_from) continue;
       if (orient2d(p_[x.v[(i + 1) % 3]], p_[x.v[(i + 2) % 3]], q) < 0) {
-        t = x.n[i];
-        moved = true;
+        next = x.n[i];
+        break;
       }
     }
-    if (!moved) return t;
+    if (next == kNone) return t;
+    came_from = t;
+    t = next;
   }
 }
 
@@ -144,6 +171,8 @@ const std::vector<uint32_t>& Triangulation2d::fill_cavity(uint32_t i) {
       if (back == t) back = nt;
     created_.push_back(nt);
   }
+  // Around i the new triangles form one fan: (u, w, i) is followed by the one starting at w.
+  // A cavity has a handful, so a search among them beats any lookup by vertex out of cache.
   for (uint32_t nt : created_) {
     const uint32_t u = t_[nt].v[0], w = t_[nt].v[1];
     for (uint32_t other : created_) {

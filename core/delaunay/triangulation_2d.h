@@ -13,7 +13,6 @@
 #include <vector>
 
 #include "core/delaunay/delaunay_2d.h"
-#include "core/geometry/random.h"
 
 namespace polylab {
 
@@ -32,6 +31,11 @@ class Triangulation2d {
     return uint32_t(p_.size() - 1);
   }
 
+  /// Room for the triangles of a triangulation of n points.
+  void reserve(size_t n);
+  /// Renames vertex k to index[k] everywhere, the points becoming `points` (with
+  /// points[index[k]] the old point k); before any edge is kept.
+  void renumber(const std::vector<uint32_t>& index, std::vector<Vec2> points);
   /// The first triangle, of three points not on one line.
   void start(uint32_t a, uint32_t b, uint32_t c);
   /// Inserts point i; returns i, or the point already at its place.
@@ -119,7 +123,7 @@ class Triangulation2d {
   std::unordered_set<uint64_t> kept_;
   uint64_t round_ = 0;
   uint32_t hint_ = 0;
-  Random walk_random_{99};
+  uint32_t walk_state_ = 99;  // xorshift32
 };
 
 /// The (constrained) Delaunay triangulation of the points with its domain marked, and how many

@@ -320,4 +320,89 @@ int insphere_sos(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, con
   });
 }
 
+namespace {
+
+// The terms of det [p_r + e_r, 1] (rows r = 0..3, e_r the perturbation of row r) in the order
+// of their size: a term perturbs rows r_1.. in columns c_1.. (distinct both), and its power of
+// eps is the sum of 2^(3 rank(r_i) + c_i), distinct for distinct terms. Its coefficient is
+// the complementary minor with the Laplace sign.
+struct SosTerm {
+  int count;           // perturbed entries, 1 to 3
+  int row[3], col[3];  // by rank of the row's index (0: lowest index, moved most)
+  uint32_t power;
+};
+
+std::vector<SosTerm> orient3d_terms() {
+  std::vector<SosTerm> terms;
+  for (int mask = 1; mask < (1 << 12); ++mask) {  // a subset of the 4 x 3 entries
+    SosTerm t{0, {0, 0, 0}, {0, 0, 0}, 0};
+    int rows = 0, cols = 0;
+    bool valid = true;
+    for (int e = 0; e < 12 && valid; ++e)
+      if (mask & (1 << e)) {
+        const int r = e / 3, c = e % 3;
+        if ((rows & (1 << r)) || (cols & (1 << c)) || t.count == 3) {
+          valid = false;
+          break;
+        }
+        rows |= 1 << r, cols |= 1 << c;
+        t.row[t.count] = r, t.col[t.count] = c, ++t.count;
+        t.power += 1u << (3 * r + c);
+      }
+    if (valid) terms.push_back(t);
+  }
+  std::sort(terms.begin(), terms.end(),
+            [](const SosTerm& x, const SosTerm& y) { return x.power < y.power; });
+  return terms;
+}
+
+}  // namespace
+
+int orient3d_sos(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, uint32_t ia,
+                 uint32_t ib, uint32_t ic, uint32_t id) {
+  const int exact = orient3d(a, b, c, d);
+  if (exact != 0) return exact;
+  static const std::vector<SosTerm> terms = orient3d_terms();
+  // Rows sorted by index; the sort's parity multiplies every coefficient.
+  const Vec3* p[4] = {&a, &b, &c, &d};
+  uint32_t idx[4] = {ia, ib, ic, id};
+  int parity = 1;
+  for (int pass = 0; pass < 3; ++pass)
+    for (int k = 0; k + 1 < 4 - pass; ++k)
+      if (idx[k] > idx[k + 1]) {
+        std::swap(idx[k], idx[k + 1]);
+        std::swap(p[k], p[k + 1]);
+        parity = -parity;
+      }
+  for (const SosTerm& t : terms) {
+    // The rows and columns left, in order (column 3 is the column of ones).
+    int rows[4], cols[4], nr = 0, nc = 0;
+    for (int r = 0; r < 4; ++r)
+      if (std::find(t.row, t.row + t.count, r) == t.row + t.count) rows[nr++] = r;
+    for (int col = 0; col < 4; ++col)
+      if (std::find(t.col, t.col + t.count, col) == t.col + t.count) cols[nc++] = col;
+    int minor;
+    if (t.count == 1) {  // a 3 x 3 minor: two coordinates and the ones, an orient2d
+      const auto at = [&](int r) { return Vec2((*p[rows[r]])[cols[0]], (*p[rows[r]])[cols[1]]); };
+      minor = orient2d(at(0), at(1), at(2));
+    } else if (t.count == 2) {  // [[x_p, 1], [x_q, 1]]: x_p - x_q
+      const double xp = (*p[rows[0]])[cols[0]], xq = (*p[rows[1]])[cols[0]];
+      minor = xp > xq ? 1 : (xp < xq ? -1 : 0);
+    } else {
+      minor = 1;
+    }
+    if (minor == 0) continue;
+    // Laplace's sign: (-1)^(sum of rows and columns) times the parity of the columns taken
+    // in the order of their rows.
+    int sign = 1;
+    for (int i = 0; i < t.count; ++i) {
+      if ((t.row[i] + t.col[i]) % 2) sign = -sign;
+      for (int j = i + 1; j < t.count; ++j)
+        if ((t.row[i] < t.row[j]) != (t.col[i] < t.col[j])) sign = -sign;
+    }
+    return parity * sign * minor;
+  }
+  return 0;  // not reached: the terms of three entries have coefficient +-1
+}
+
 }  // namespace polylab

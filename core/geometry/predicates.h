@@ -25,6 +25,11 @@ int orient2d_sos(const Vec2& a, const Vec2& b, const Vec2& c, uint32_t ia, uint3
 /// on the side opposite to (b - a) x (c - a)), -1 above, 0 coplanar.
 int orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
+/// orient3d under simulation of simplicity, as orient2d_sos: coordinate k of the point of rank
+/// m among the indices moves by eps^(2^(3m + k)); never 0 for distinct indices.
+int orient3d_sos(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, uint32_t ia,
+                 uint32_t ib, uint32_t ic, uint32_t id);
+
 /// For a, b, c counter-clockwise: +1 if d lies inside their circumcircle, -1 outside, 0 on it
 /// (the signs swap for a clockwise triangle).
 int incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);

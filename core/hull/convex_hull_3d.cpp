@@ -1,5 +1,6 @@
 #include "core/hull/convex_hull_3d.h"
 
+#include <cmath>
 #include <tuple>
 #include <unordered_map>
 
@@ -15,24 +16,49 @@ struct Face {
   uint32_t v[3];
   uint32_t neighbour[3];  // across the edge v[i] -> v[i + 1]
   std::vector<uint32_t> outside;
-  Vec3 normal;  // for distances only
+  Vec3 normal;     // (b - a) x (c - a) in floating point
+  Vec3 magnitude;  // its components' terms in absolute value, for the error bound
   bool alive = true;
 };
+
+// The sum of the products, in one order everywhere (native and wasm must round alike).
+double dot(const Vec3& a, const Vec3& b) {
+  return a.x() * b.x() + a.y() * b.y() + a.z() * b.z();
+}
 
 class Quickhull {
  public:
   explicit Quickhull(const std::vector<Vec3>& p) : p_(p) {}
 
+  // Whether point i is strictly above face f, exactly. Most points are decided by the face's
+  // normal, computed once, and an error bound (a semi-static filter after Shewchuk's): with
+  // u = b - a, v = c - a and w = p - a rounded, the computed normal is off by at most
+  // 4.01 eps (|u_y v_z| + |u_z v_y|, ...) per component, and n . w by at most 8.04 eps
+  // sum(magnitude_k |w_k|); the test allows 16 eps. What the bound cannot decide, or values so
+  // small that rounding is not relative, goes to the exact orient3d.
   bool sees(const Face& f, uint32_t i) const {
+    const Vec3 w = p_[i] - p_[f.v[0]];
+    const double d = dot(f.normal, w);
+    const double scale = dot(f.magnitude, w.cwiseAbs());
+    if (scale > 1e-280) {
+      const double bound = 1.7763568394002505e-15 * scale;  // 16 * 2^-53
+      if (d > bound) return true;
+      if (d < -bound) return false;
+    }
     return orient3d(p_[f.v[0]], p_[f.v[1]], p_[f.v[2]], p_[i]) < 0;
   }
-  double distance(const Face& f, uint32_t i) const { return f.normal.dot(p_[i] - p_[f.v[0]]); }
+  double distance(const Face& f, uint32_t i) const { return dot(f.normal, p_[i] - p_[f.v[0]]); }
 
   uint32_t add_face(uint32_t a, uint32_t b, uint32_t c) {
     Face f;
     f.v[0] = a, f.v[1] = b, f.v[2] = c;
     f.neighbour[0] = f.neighbour[1] = f.neighbour[2] = kNone;
-    f.normal = (p_[b] - p_[a]).cross(p_[c] - p_[a]);
+    const Vec3 u = p_[b] - p_[a], v = p_[c] - p_[a];
+    f.normal = Vec3(u.y() * v.z() - u.z() * v.y(), u.z() * v.x() - u.x() * v.z(),
+                    u.x() * v.y() - u.y() * v.x());
+    f.magnitude = Vec3(std::abs(u.y() * v.z()) + std::abs(u.z() * v.y()),
+                       std::abs(u.z() * v.x()) + std::abs(u.x() * v.z()),
+                       std::abs(u.x() * v.y()) + std::abs(u.y() * v.x()));
     faces_.push_back(std::move(f));
     return uint32_t(faces_.size() - 1);
   }

@@ -388,3 +388,45 @@ TEST(Predicates, PerturbedLiftingBreaksCocircularAndCosphericalTiesAsARealPertur
               -incircle_sos(b, c, d, a, i[1], i[2], i[3], i[0]));
   }
 }
+
+TEST(Predicates, SimulationOfSimplicityIn3dBreaksEveryTieConsistently) {
+  // Coplanar, collinear and repeated points: never 0 for distinct indices, antisymmetric in
+  // any two points, equal to orient3d wherever that is not 0, and realizable: the five
+  // orientations of five points obey sum (-1)^i [p without p_i] = 0, so they cannot all be
+  // of the one alternating pattern.
+  const std::vector<Vec3> p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {2, 2, 0},
+                               {1, 1, 0}, {0, 0, 1}, {3, 0, 0}, {0, 0, 2}, {1, 0, 1}};
+  const uint32_t n = uint32_t(p.size());
+  auto o = [&](uint32_t i, uint32_t j, uint32_t k, uint32_t l) {
+    return orient3d_sos(p[i], p[j], p[k], p[l], i, j, k, l);
+  };
+  for (uint32_t i = 0; i < n; ++i)
+    for (uint32_t j = 0; j < n; ++j)
+      for (uint32_t k = 0; k < n; ++k)
+        for (uint32_t l = 0; l < n; ++l) {
+          if (i == j || i == k || i == l || j == k || j == l || k == l) continue;
+          const int s = o(i, j, k, l);
+          ASSERT_NE(s, 0);
+          ASSERT_EQ(o(j, i, k, l), -s);
+          ASSERT_EQ(o(i, k, j, l), -s);
+          ASSERT_EQ(o(i, j, l, k), -s);
+          const int exact = orient3d(p[i], p[j], p[k], p[l]);
+          if (exact != 0) {
+            ASSERT_EQ(s, exact);
+          }
+        }
+  for (uint32_t a = 0; a < n; ++a)
+    for (uint32_t b = a + 1; b < n; ++b)
+      for (uint32_t c = b + 1; c < n; ++c)
+        for (uint32_t d = c + 1; d < n; ++d)
+          for (uint32_t e = d + 1; e < n; ++e) {
+            const int s0 = o(b, c, d, e), s1 = o(a, c, d, e), s2 = o(a, b, d, e),
+                      s3 = o(a, b, c, e), s4 = o(a, b, c, d);
+            EXPECT_FALSE(s0 == -s1 && s0 == s2 && s0 == -s3 && s0 == s4) << a << b << c << d << e;
+          }
+  // Four points in the plane z = 0: the lowest index, at the origin, moves most, in x first
+  // and y (which leave b, c, d degenerate in the planes they span), then up in z, which
+  // decides: det [[0, 0, eps, 1], [1, 0, 0, 1], [0, 1, 0, 1], [1, 1, 0, 1]] = -eps.
+  EXPECT_EQ(orient3d_sos({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, 0, 1, 2, 3), -1);
+  EXPECT_EQ(orient3d_sos({1, 0, 0}, {0, 0, 0}, {0, 1, 0}, {1, 1, 0}, 1, 0, 2, 3), 1);
+}
