@@ -154,6 +154,25 @@ int orient2d(const Vec2& a, const Vec2& b, const Vec2& c) {
                         difference(b.x(), c.x()), difference(b.y(), c.y())));
 }
 
+namespace {
+
+// Sorts the points by their indices (a bubble sort: at most four), returning the parity of the
+// swaps: a determinant of their rows changes sign with each.
+template <int N, typename Point>
+int sort_by_index(const Point* (&p)[N], uint32_t (&id)[N]) {
+  int parity = 1;
+  for (int pass = 0; pass + 1 < N; ++pass)
+    for (int k = 0; k + 1 < N - pass; ++k)
+      if (id[k] > id[k + 1]) {
+        std::swap(id[k], id[k + 1]);
+        std::swap(p[k], p[k + 1]);
+        parity = -parity;
+      }
+  return parity;
+}
+
+}  // namespace
+
 int orient2d_sos(const Vec2& a, const Vec2& b, const Vec2& c, uint32_t ia, uint32_t ib,
                  uint32_t ic) {
   const int exact = orient2d(a, b, c);
@@ -164,14 +183,7 @@ int orient2d_sos(const Vec2& a, const Vec2& b, const Vec2& c, uint32_t ia, uint3
   // d/dx_j = y_k - y_i, and d2/dx_j dy_i = -1, which never vanishes.
   const Vec2* p[3] = {&a, &b, &c};
   uint32_t id[3] = {ia, ib, ic};
-  int parity = 1;
-  for (int pass = 0; pass < 2; ++pass)
-    for (int k = 0; k + 1 < 3 - pass; ++k)
-      if (id[k] > id[k + 1]) {
-        std::swap(id[k], id[k + 1]);
-        std::swap(p[k], p[k + 1]);
-        parity = -parity;
-      }
+  const int parity = sort_by_index(p, id);
   const Vec2 &pi = *p[0], &pj = *p[1], &pk = *p[2];
   for (const double term : {pj.y() - pk.y(), pk.x() - pj.x(), pk.y() - pi.y()})
     if (term != 0) return parity * sign_of(term);
@@ -366,14 +378,7 @@ int orient3d_sos(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, uin
   // Rows sorted by index; the sort's parity multiplies every coefficient.
   const Vec3* p[4] = {&a, &b, &c, &d};
   uint32_t idx[4] = {ia, ib, ic, id};
-  int parity = 1;
-  for (int pass = 0; pass < 3; ++pass)
-    for (int k = 0; k + 1 < 4 - pass; ++k)
-      if (idx[k] > idx[k + 1]) {
-        std::swap(idx[k], idx[k + 1]);
-        std::swap(p[k], p[k + 1]);
-        parity = -parity;
-      }
+  const int parity = sort_by_index(p, idx);
   for (const SosTerm& t : terms) {
     // The rows and columns left, in order (column 3 is the column of ones).
     int rows[4], cols[4], nr = 0, nc = 0;
