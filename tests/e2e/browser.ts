@@ -31,12 +31,17 @@ export async function openBrowser(): Promise<Browser> {
       '--enable-unsafe-swiftshader',
     ],
   });
-  const page = context.pages()[0] ?? (await context.newPage());
+  // Errors of every page the tests open, not only the first.
   const errors: string[] = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  page.on('console', (m) => {
-    if (m.type() === 'error' && !m.text().includes('favicon')) errors.push(m.text());
-  });
+  const listen = (p: Page) => {
+    p.on('pageerror', (e) => errors.push(e.message));
+    p.on('console', (m) => {
+      if (m.type() === 'error' && !m.text().includes('favicon')) errors.push(m.text());
+    });
+  };
+  context.on('page', listen);
+  for (const p of context.pages()) listen(p);
+  const page = context.pages()[0] ?? (await context.newPage());
   return {
     context,
     page,

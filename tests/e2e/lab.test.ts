@@ -801,6 +801,10 @@ describe('hulls and Delaunay', () => {
     await expect.poll(() => canvas2.getAttribute('data-segments')).toBe('1');
     expect(await canvas2.getAttribute('data-points')).toBe('13');
     await again.close();
+    // A link with fewer points than the view opens with: the old drawing is not drawn on them.
+    const few = await openPage(`${inject('baseUrl')}#model=sample:points-bunny&view=delaunay:1;sites:0,0,1,0,0,1`);
+    await expect.poll(() => few.locator('[data-testid="delaunay-canvas"]').getAttribute('data-triangles')).toBe('1');
+    await few.close();
     // The model's vertices, seen from above; and Clear says what to do.
     await page.click('[data-testid="delaunay-from-model"]');
     await expect.poll(() => data('points')).toBe('2000');

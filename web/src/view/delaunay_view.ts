@@ -68,6 +68,8 @@ export class DelaunayView implements ViewInstance {
   private step = -1;
   private timer: ReturnType<typeof setInterval> | null = null;
   private drawing: PlanarDrawing | null = null;
+  /** How many points the drawing is of: one of fewer or more points cannot be drawn on these. */
+  private drawingPoints = 0;
   private error = '';
   private answers = new NewestAnswer();
   private spec = START_SPEC;
@@ -443,6 +445,7 @@ export class DelaunayView implements ViewInstance {
       this.planar(request),
       (drawing) => {
         this.drawing = drawing;
+        this.drawingPoints = request.points.length;
         this.draw();
       },
       (message) => {
@@ -481,7 +484,7 @@ export class DelaunayView implements ViewInstance {
     const g0 = this.gesture;
     const rubberBand: [[number, number], [number, number]] | null =
       g0?.kind === 'segment' ? [this.points[g0.from], g0.to] : null;
-    const d = this.drawing;
+    const d = this.drawingPoints === this.points.length ? this.drawing : null;
     drawPlanar(g, w, h, transform, this.points, this.segments, d, layers, this.selected, rubberBand);
 
     const steps = d?.steps ?? 0;
@@ -509,7 +512,8 @@ export class DelaunayView implements ViewInstance {
     if (this.error) return `${n} points: ${this.error}`;
     if (!d) return '';
     if (d.note) return `${n} points: ${d.note}`;
-    const segments = this.segments.length ? `, ${this.segments.length} segments` : '';
+    const m = this.segments.length;
+    const segments = m ? `, ${m} segment${m === 1 ? '' : 's'}` : '';
     const unlinked = this.spec.length > MAX_LINKED_SITES ? ' (too many points for the link)' : '';
     return `${n} points${segments}: ${d.triangles.length} triangles, ${d.hull.length} hull corners${unlinked}`;
   }
