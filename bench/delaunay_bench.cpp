@@ -2,6 +2,8 @@
 // delaunator and CGAL; the same points go to delaunator in scripts/bench_peers.mjs. Also
 // Delaunay refinement of a polygon with a hole to 30 degrees and a million triangles, the 3D
 // Delaunay tetrahedralization of points in a ball, and the alpha shape of a scanned sphere.
+#include <cmath>
+
 #include "bench.h"
 #include "core/delaunay/alpha_shape.h"
 #include "core/delaunay/delaunay_2d.h"
@@ -20,7 +22,10 @@ const std::vector<Vec2>& square() {
   static const std::vector<Vec2> points = [] {
     std::vector<Vec2> p;
     Random random(2027);
-    for (int i = 0; i < 1000000; ++i) p.emplace_back(random.uniform(), random.uniform());
+    for (int i = 0; i < 1000000; ++i) {
+      const double x = random.uniform(), y = random.uniform();  // in this order everywhere
+      p.emplace_back(x, y);
+    }
     return p;
   }();
   return points;
@@ -72,8 +77,8 @@ const std::vector<Vec3>& ball() {
     std::vector<Vec3> p;
     Random random(2028);
     while (p.size() < 200000) {
-      const Vec3 q(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
-      if (q.squaredNorm() <= 1) p.push_back(q);
+      const double x = random.uniform(-1, 1), y = random.uniform(-1, 1), z = random.uniform(-1, 1);
+      if (x * x + y * y + z * z <= 1) p.emplace_back(x, y, z);
     }
     return p;
   }();
@@ -96,14 +101,24 @@ const Registrar delaunay_3d_ball({"delaunay.3d_200k_ball", "points",
                                  [] { ball(); });
 
 // A scan of the unit sphere: noise of 0.02% along the normal, half the density on one side.
+// Made without std::log or std::sin (Box-Muller), whose last bits differ between the C
+// libraries of the CLI and of wasm: directions by rejection from the cube, noise as a sum of
+// uniforms; and the random numbers drawn one statement each, since the compilers evaluate a
+// constructor's arguments in different orders. So both measure the same points.
 const std::vector<Vec3>& scan() {
   static const std::vector<Vec3> points = [] {
     std::vector<Vec3> p;
     Random random(2029);
     while (p.size() < 100000) {
-      const Vec3 d = Vec3(random.normal(), random.normal(), random.normal()).normalized();
-      if (d.x() < 0 && random.uniform() < 0.5) continue;
-      p.push_back(d * (1 + 0.0002 * random.normal()));
+      const double x = random.uniform(-1, 1), y = random.uniform(-1, 1), z = random.uniform(-1, 1);
+      const double r2 = x * x + y * y + z * z;
+      if (r2 > 1 || r2 < 1e-6) continue;
+      const double r = std::sqrt(r2);
+      if (x < 0 && random.uniform() < 0.5) continue;
+      double noise = -6;  // Irwin-Hall: the sum of 12 uniforms, less 6, is nearly N(0, 1)
+      for (int k = 0; k < 12; ++k) noise += random.uniform();
+      const double scale = (1 + 0.0002 * noise) / r;
+      p.emplace_back(x * scale, y * scale, z * scale);
     }
     return p;
   }();
@@ -120,6 +135,8 @@ const Registrar alpha({"recon.alpha_shape_100k_scan", "points",
                        3,
                        [] {
                          report_figure("faces", double(shape.triangles.size()));
+                         report_figure("tetrahedra", double(shape.tetrahedra));
+                         report_figure("solid", double(shape.solid_tetrahedra));
                          report_figure("memory_mb", memory_mb());
                        }},
                       [] { scan(); });

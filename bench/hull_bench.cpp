@@ -16,8 +16,9 @@ const std::vector<Vec3>& ball() {
     std::vector<Vec3> p;
     Random random(2026);
     while (p.size() < 1000000) {
-      const Vec3 q(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
-      if (q.squaredNorm() <= 1) p.push_back(q);
+      // One statement each: GCC and Clang evaluate a constructor's arguments in other orders.
+      const double x = random.uniform(-1, 1), y = random.uniform(-1, 1), z = random.uniform(-1, 1);
+      if (x * x + y * y + z * z <= 1) p.emplace_back(x, y, z);
     }
     return p;
   }();
