@@ -1,0 +1,143 @@
+// The trees a user sees (k-d tree, octree) answer random k-nearest and radius queries exactly
+// as brute force does, ties by index, on uniform, clustered, duplicated, flat and far-off
+// points; their nodes hold their points and keep within their leaf size; and the search
+// opens a small part of the tree.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "core/geometry/random.h"
+#include "core/spatial/point_tree.h"
+#include "test_util.h"
+
+using namespace polylab;
+
+namespace {
+
+double d2(const Vec3& p, const Vec3& q) {
+  const double x = p.x() - q.x(), y = p.y() - q.y(), z = p.z() - q.z();
+  return x * x + y * y + z * z;
+}
+
+std::vector<uint32_t> brute_knn(const std::vector<Vec3>& p, const Vec3& q, size_t k) {
+  std::vector<std::pair<double, uint32_t>> all;
+  for (uint32_t i = 0; i < p.size(); ++i) all.emplace_back(d2(p[i], q), i);
+  std::sort(all.begin(), all.end());
+  std::vector<uint32_t> out;
+  for (size_t i = 0; i < std::min(k, all.size()); ++i) out.push_back(all[i].second);
+  return out;
+}
+
+std::vector<uint32_t> brute_within(const std::vector<Vec3>& p, const Vec3& q, double r) {
+  std::vector<uint32_t> out;
+  for (uint32_t i = 0; i < p.size(); ++i)
+    if (d2(p[i], q) <= r * r) out.push_back(i);
+  return out;
+}
+
+std::vector<std::pair<const char*, std::vector<Vec3>>> point_sets() {
+  Random random(31);
+  std::vector<Vec3> uniform, clustered, flat, far;
+  for (int i = 0; i < 4000; ++i) {
+    const double x = random.uniform(), y = random.uniform(), z = random.uniform();
+    uniform.emplace_back(x, 2 * y, 0.5 * z);
+    flat.emplace_back(x, y, 0.0);
+    far.emplace_back(1e9 + x, -1e9 + y, 1e9 + z);
+  }
+  for (int c = 0; c < 8; ++c) {
+    const double cx = random.uniform(), cy = random.uniform(), cz = random.uniform();
+    for (int i = 0; i < 400; ++i) {
+      const double x = random.uniform(-1, 1), y = random.uniform(-1, 1), z = random.uniform(-1, 1);
+      clustered.emplace_back(cx + 0.01 * x * x * x, cy + 0.01 * y * y * y, cz + 0.01 * z);
+    }
+  }
+  for (int i = 0; i < 800; ++i) clustered.push_back(clustered[size_t(i) * 3]);  // duplicates
+  return {{"uniform", uniform}, {"clustered", clustered}, {"flat", flat}, {"far", far}};
+}
+
+}  // namespace
+
+TEST(PointTree, AnswersAsBruteForceDoesAndHoldsItsPoints) {
+  Random random(32);
+  for (const auto& [name, points] : point_sets())
+    for (const PointTreeKind kind : {PointTreeKind::KdTree, PointTreeKind::Octree})
+      for (const size_t leaf_size : {size_t(1), size_t(16)}) {
+        SCOPED_TRACE(std::string(name) + (kind == PointTreeKind::KdTree ? " kd" : " octree") +
+                     " leaf " + std::to_string(leaf_size));
+        PointTreeParams params;
+        params.kind = kind;
+        params.leaf_size = leaf_size;
+        params.max_depth = 24;
+        const PointTree tree(points, params);
+        // Every point in exactly one leaf, inside its box; leaves within their size unless
+        // at the depth limit (duplicates can be split no further).
+        size_t in_leaves = 0;
+        for (const auto& n : tree.nodes()) {
+          if (n.first_child != PointTree::kNone) continue;
+          in_leaves += n.count;
+          if (n.depth < params.max_depth) {
+            EXPECT_LE(n.count, leaf_size);
+          }
+          for (uint32_t j = n.first; j < n.first + n.count; ++j) {
+            const Vec3& p = points[tree.order()[j]];
+            ASSERT_TRUE((p.array() >= n.lo.array()).all() && (p.array() <= n.hi.array()).all());
+          }
+        }
+        EXPECT_EQ(in_leaves, points.size());
+        const TreeStats stats = tree.stats();
+        EXPECT_EQ(stats.nodes, tree.nodes().size());
+        EXPECT_LE(stats.depth, params.max_depth);
+        size_t opened = 0;
+        for (int query = 0; query < 60; ++query) {
+          const Vec3& base = points[random.below(points.size())];
+          const double x = random.uniform(-1, 1), y = random.uniform(-1, 1),
+                       z = random.uniform(-1, 1);
+          const Vec3 q = base + 0.05 * Vec3(x, y, z);
+          for (const size_t k : {size_t(1), size_t(7), size_t(40)}) {
+            std::vector<uint32_t> visited;
+            ASSERT_EQ(tree.knn(q, k, &visited), brute_knn(points, q, k));
+            opened += visited.size();
+          }
+          const double r = 0.002 + 0.05 * random.uniform();
+          ASSERT_EQ(tree.within(q, r), brute_within(points, q, r));
+        }
+        // The search opens a small part of the tree (here under a tenth on average).
+        EXPECT_LT(double(opened) / (60 * 3), 0.1 * double(tree.nodes().size()));
+      }
+}
+
+TEST(PointTree, BreaksTiesOnALatticeByIndex) {
+  // A lattice in reverse order, queried at lattice points and half-way between them: many
+  // points at one distance, and box sides through the points.
+  std::vector<Vec3> lattice;
+  for (int i = 15; i >= 0; --i)
+    for (int j = 15; j >= 0; --j)
+      for (int k = 15; k >= 0; --k) lattice.emplace_back(i / 16.0, j / 16.0, k / 16.0);
+  for (const PointTreeKind kind : {PointTreeKind::KdTree, PointTreeKind::Octree}) {
+    PointTreeParams params;
+    params.kind = kind;
+    params.leaf_size = 4;
+    const PointTree tree(lattice, params);
+    Random random(33);
+    for (int query = 0; query < 300; ++query) {
+      const Vec3 q(double(random.below(32)) / 32, double(random.below(32)) / 32,
+                   double(random.below(32)) / 32);
+      for (const size_t k : {size_t(1), size_t(6), size_t(27)})
+        ASSERT_EQ(tree.knn(q, k), brute_knn(lattice, q, k));
+      ASSERT_EQ(tree.within(q, 1.0 / 16), brute_within(lattice, q, 1.0 / 16));
+    }
+  }
+}
+
+TEST(PointTree, RefusesWhatItCannotBuild) {
+  PointTreeParams params;
+  params.leaf_size = 0;
+  EXPECT_NE(error_of([&] { PointTree({{0, 0, 0}}, params); }).find("leaf size"), std::string::npos);
+  EXPECT_NE(error_of([] {
+              PointTree({{0, 0, 0}, {0, std::nan(""), 0}}, {});
+            }).find("point 1"),
+            std::string::npos);
+  const PointTree empty({}, {});
+  EXPECT_TRUE(empty.knn(Vec3::Zero(), 3).empty());
+  EXPECT_EQ(empty.stats().leaves, 1u);
+}
