@@ -123,6 +123,7 @@ const Registry& registry() {
     register_spline_operations(r);
     register_hull_operations(r);
     register_delaunay_operations(r);
+    register_spatial_operations(r);
     return r;
   }();
   return instance;

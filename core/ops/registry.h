@@ -148,5 +148,6 @@ void register_subdivision_operations(Registry& registry);
 void register_spline_operations(Registry& registry);
 void register_hull_operations(Registry& registry);
 void register_delaunay_operations(Registry& registry);
+void register_spatial_operations(Registry& registry);
 
 }  // namespace polylab

@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/geometry/random.h"
+#include "core/ops/registry.h"
 #include "core/spatial/point_tree.h"
 #include "test_util.h"
 
@@ -140,4 +142,64 @@ TEST(PointTree, RefusesWhatItCannotBuild) {
   const PointTree empty({}, {});
   EXPECT_TRUE(empty.knn(Vec3::Zero(), 3).empty());
   EXPECT_EQ(empty.stats().leaves, 1u);
+}
+
+namespace {
+
+Progress quiet;
+
+OpResult run_knn(Model& m, std::vector<std::pair<std::string, std::string>> params) {
+  const Operation& o = registry().get("points.knn");
+  return run_operation(m, o, o.parse(params), quiet);
+}
+
+}  // namespace
+
+TEST(KnnOperation, DistancesAreTheKthNeighboursAndTheDensityCountsPointsPerArea) {
+  // A scan-like sampling of the unit sphere, uneven (a denser cap), with copies of points.
+  Random random(34);
+  std::vector<Vec3> points;
+  while (points.size() < 6000) {
+    const double x = random.uniform(-1, 1), y = random.uniform(-1, 1), z = random.uniform(-1, 1);
+    const double r = std::sqrt(x * x + y * y + z * z);
+    if (r > 1 || r < 1e-3) continue;
+    if (z / r < 0.5 && random.uniform() < 0.5) continue;  // the cap z > 0.5 is twice as dense
+    points.emplace_back(x / r, y / r, z / r);
+  }
+  for (int i = 0; i < 30; ++i) points.push_back(points[size_t(i)]);
+  Model cloud;
+  for (const Vec3& p : points) cloud.mesh.new_vertex(p);
+  const OpResult r = run_knn(cloud, {{"k", "6"}});
+  const auto& distance = cloud.mesh.vertex_property<double>("v:knn_distance").vector();
+  const auto& density = cloud.mesh.vertex_property<double>("v:density").vector();
+  for (uint32_t i = 0; i < 200; ++i) {  // the 6th nearest other point, by brute force
+    std::vector<double> d;
+    for (uint32_t j = 0; j < points.size(); ++j)
+      if (j != i) d.push_back(std::sqrt(d2(points[i], points[j])));
+    std::nth_element(d.begin(), d.begin() + 5, d.end());
+    ASSERT_DOUBLE_EQ(distance[i], d[5]);
+  }
+  // The density tells the cap from the rest: about twice, where the sampling is twice.
+  double cap = 0, rest = 0;
+  size_t in_cap = 0, in_rest = 0;
+  for (uint32_t i = 0; i < points.size(); ++i) {
+    ASSERT_TRUE(std::isfinite(density[i]));
+    if (points[i].z() > 0.6) cap += density[i], ++in_cap;
+    if (points[i].z() < 0.4) rest += density[i], ++in_rest;
+  }
+  EXPECT_NEAR((cap / in_cap) / (rest / in_rest), 2.0, 0.25);
+  // And its scale: points per unit area (the sphere's area is 4 pi).
+  const double expected_rest = double(in_rest) / (2 * M_PI * 1.4);  // z in [-1, 0.4]
+  EXPECT_NEAR(rest / in_rest / expected_rest, 1.0, 0.25);
+  EXPECT_EQ(r.figures.at("coincident_points"), 0);  // six neighbours: a copy is only one
+  EXPECT_LT(r.figures.at("nodes_visited_per_query").get<double>(), 60);
+
+  // More neighbours than points: refused with a message, the model unchanged.
+  Model few;
+  for (int i = 0; i < 5; ++i) few.mesh.new_vertex(Vec3(i, 0, 0));
+  EXPECT_NE(error_of([&] {
+              run_knn(few, {{"k", "8"}});
+            }).find("at least 9 points"),
+            std::string::npos);
+  EXPECT_FALSE(few.mesh.has_vertex_property("v:knn_distance"));
 }

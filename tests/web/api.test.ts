@@ -235,7 +235,7 @@ describe('Polylab API in Node', () => {
     for (const m of [cloud, gyroid]) await m.dispose();
   });
 
-  it('gives the native core’s hulls, triangulations, refinements, cells and alpha shapes', async () => {
+  it('gives the native core’s hulls, triangulations, refinements, cells, alpha shapes and neighbour distances', async () => {
     // The figures the native CLI prints for the same runs on sample:points-bunny: every
     // decision is an exact predicate, and ties break by index, so the two agree exactly.
     const cases: [string, Record<string, number | string>, Record<string, number | boolean>][] = [
@@ -244,6 +244,7 @@ describe('Polylab API in Node', () => {
       ['delaunay.refine', { min_angle: 25, max_area_ratio: 0.0001 }, { triangles: 109755, new_points: 35620 }],
       ['delaunay.voronoi', {}, { cells: 20000, vertices: 40002 }],
       ['recon.alpha_shape', {}, { faces: 39072, vertices: 19538, tetrahedra: 133856, manifold: true }],
+      ['points.knn', {}, { tree_nodes: 4095, tree_depth: 11, nodes_visited_per_query: 28.6122 }],
     ];
     for (const [op, params, figures] of cases) {
       const model = await Polylab.load('sample:points-bunny');
@@ -257,6 +258,12 @@ describe('Polylab API in Node', () => {
     await expect(r.run('delaunay.refine', { min_angle: 40 })).rejects.toThrow(/min_angle/);
     expect(r.stats().faces).toBe(109755); // the refused run changed nothing
     await r.dispose();
+    // The k-th neighbour distances to the last bit.
+    const cloud = await Polylab.load('sample:points-bunny');
+    const knn = await cloud.run('points.knn');
+    expect((knn.figures.knn_distance as Record<string, number>).mean).toBe(0.16376495959657436);
+    expect((knn.figures.density as Record<string, number>).median).toBe(95.99073094684536);
+    await cloud.dispose();
   });
 
   it('lists the operations with their schemas', async () => {
