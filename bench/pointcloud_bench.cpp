@@ -10,6 +10,7 @@
 #include "core/pointcloud/point_cloud.h"
 #include "core/samples/samples.h"
 #include "core/spatial/point_kdtree.h"
+#include "core/spatial/point_tree.h"
 
 namespace polylab::bench {
 
@@ -21,7 +22,11 @@ const std::vector<Vec3>& million_points() {
   static const std::vector<Vec3> points = [] {
     Random rng(11);
     std::vector<Vec3> p(1000000);
-    for (Vec3& x : p) x = Vec3(rng.uniform(), rng.uniform(), rng.uniform());
+    for (Vec3& x : p) {
+      // One statement each: GCC and Clang evaluate a constructor's arguments in other orders.
+      const double a = rng.uniform(), b = rng.uniform(), c = rng.uniform();
+      x = Vec3(a, b, c);
+    }
     return p;
   }();
   return points;
@@ -44,6 +49,23 @@ const Registrar knn({"spatial.knn8_1M_random_order", "queries",
                      },
                      3},
                     [] { million_points(); });
+// The same build and queries through the trees a user sees (core/spatial/point_tree.h), beside
+// nanoflann's above in the same run.
+double point_tree_knn(PointTreeKind kind) {
+  PointTreeParams params;
+  params.kind = kind;
+  const PointTree tree(million_points(), params);
+  double sum = 0;
+  for (const Vec3& q : million_points()) sum += double(tree.knn(q, 8).back());
+  return sum > 0 ? double(million_points().size()) : 0.0;
+}
+const Registrar kd_knn({"spatial.kdtree_knn8_1M_random_order", "queries",
+                        [] { return point_tree_knn(PointTreeKind::KdTree); }, 3},
+                       [] { million_points(); });
+const Registrar octree_knn({"spatial.octree_knn8_1M_random_order", "queries",
+                            [] { return point_tree_knn(PointTreeKind::Octree); }, 3},
+                           [] { million_points(); });
+
 const Registrar self_knn_case({"spatial.self_knn8_1M", "queries",
                                [] {
                                  const PointKdTree tree(million_points());

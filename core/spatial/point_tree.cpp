@@ -16,11 +16,14 @@ double box_squared_distance(const Vec3& lo, const Vec3& hi, const Vec3& q) {
   return d2;
 }
 
-double PointTree::squared_distance(uint32_t i, const Vec3& q) const {
-  const Vec3& p = points_[i];
+namespace {
+
+double squared_distance(const Vec3& p, const Vec3& q) {
   const double x = p.x() - q.x(), y = p.y() - q.y(), z = p.z() - q.z();
   return x * x + y * y + z * z;
 }
+
+}  // namespace
 
 PointTree::PointTree(std::vector<Vec3> points, const PointTreeParams& params)
     : points_(std::move(points)) {
@@ -51,6 +54,8 @@ PointTree::PointTree(std::vector<Vec3> points, const PointTreeParams& params)
     else
       split_octree(node, params);
   }
+  in_order_.reserve(order_.size());
+  for (uint32_t i : order_) in_order_.push_back(points_[i]);
 }
 
 void PointTree::split_kd(uint32_t node, const PointTreeParams&) {
@@ -146,7 +151,9 @@ std::vector<uint32_t> PointTree::knn(const Vec3& q, size_t k,
   std::vector<std::pair<double, uint32_t>> best;
   if (k == 0 || points_.empty()) return {};
   auto worst = [&] { return best.size() < k ? INFINITY : best.back().first; };
-  std::vector<std::pair<double, uint32_t>> stack{{0.0, 0u}};  // (box distance, node)
+  std::vector<std::pair<double, uint32_t>> stack;  // (box distance, node)
+  stack.reserve(64);
+  stack.emplace_back(0.0, 0u);
   while (!stack.empty()) {
     const auto [box_d2, node] = stack.back();
     stack.pop_back();
@@ -155,23 +162,28 @@ std::vector<uint32_t> PointTree::knn(const Vec3& q, size_t k,
     const Node& n = nodes_[node];
     if (n.first_child == kNone) {
       for (uint32_t j = n.first; j < n.first + n.count; ++j) {
-        const uint32_t i = order_[j];
-        const std::pair<double, uint32_t> candidate{squared_distance(i, q), i};
+        const std::pair<double, uint32_t> candidate{squared_distance(in_order_[j], q), order_[j]};
         if (best.size() == k && !(candidate < best.back())) continue;
         best.insert(std::upper_bound(best.begin(), best.end(), candidate), candidate);
         if (best.size() > k) best.pop_back();
       }
       continue;
     }
-    // Children farthest first onto the stack, so the nearest is opened next.
+    // Children onto the stack farthest first, so the nearest is opened next; those beyond
+    // the k-th best so far are not worth a place.
     std::pair<double, uint32_t> children[8];
+    uint32_t open = 0;
     for (uint32_t c = 0; c < n.children; ++c) {
       const Node& child = nodes_[n.first_child + c];
-      children[c] = {box_squared_distance(child.lo, child.hi, q), n.first_child + c};
+      if (child.count == 0) continue;
+      const double d2 = box_squared_distance(child.lo, child.hi, q);
+      if (d2 <= worst()) children[open++] = {d2, n.first_child + c};
     }
-    std::sort(children, children + n.children, std::greater<>());
-    for (uint32_t c = 0; c < n.children; ++c)
-      if (nodes_[children[c].second].count > 0) stack.push_back(children[c]);
+    // Farthest first (an insertion sort: eight at most).
+    for (uint32_t a = 1; a < open; ++a)
+      for (uint32_t b = a; b > 0 && children[b - 1] < children[b]; --b)
+        std::swap(children[b - 1], children[b]);
+    stack.insert(stack.end(), children, children + open);
   }
   std::vector<uint32_t> out;
   for (const auto& [d2, i] : best) out.push_back(i);
@@ -192,7 +204,7 @@ std::vector<uint32_t> PointTree::within(const Vec3& q, double radius,
     if (visited) visited->push_back(node);
     if (n.first_child == kNone) {
       for (uint32_t j = n.first; j < n.first + n.count; ++j)
-        if (squared_distance(order_[j], q) <= r2) out.push_back(order_[j]);
+        if (squared_distance(in_order_[j], q) <= r2) out.push_back(order_[j]);
     } else {
       for (uint32_t c = n.children; c-- > 0;) stack.push_back(n.first_child + c);
     }

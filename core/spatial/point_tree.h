@@ -64,10 +64,10 @@ class PointTree {
  private:
   void split_kd(uint32_t node, const PointTreeParams& params);
   void split_octree(uint32_t node, const PointTreeParams& params);
-  double squared_distance(uint32_t i, const Vec3& q) const;
 
   std::vector<Vec3> points_;
   std::vector<uint32_t> order_;
+  std::vector<Vec3> in_order_;  // points_ in order_: a leaf's points side by side in memory
   std::vector<Node> nodes_;
 };
 
