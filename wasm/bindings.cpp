@@ -13,7 +13,9 @@
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
 
+#include <cmath>
 #include <map>
+#include <memory>
 #include <new>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -30,6 +32,7 @@
 #include "core/ops/registry.h"
 #include "core/parametrization/atlas.h"
 #include "core/samples/samples.h"
+#include "core/spatial/triangle_bvh.h"
 #include "core/splines/curve_drawing.h"
 
 using emscripten::val;
@@ -142,12 +145,29 @@ class Mesh {
   Mesh* clone() const { return new Mesh(model_.mesh, model_.repairs); }
   const Model& model() const { return model_; }
 
+  /// The first point of the surface on the ray origin + t direction (t > 0), through the
+  /// mesh's bounding-volume hierarchy (built at the first pick): [x, y, z, t, face], or an
+  /// empty array for a miss or a model without faces.
+  val pick(double ox, double oy, double oz, double dx, double dy, double dz) const {
+    return guarded([&] {
+      std::vector<double> out;
+      if (model_.mesh.n_faces() == 0) return to_typed_array(out, "Float64Array");
+      if (!bvh_) bvh_ = std::make_unique<TriangleBvh>(model_.mesh);
+      const TriangleBvh::Hit hit = bvh_->raycast(Vec3(ox, oy, oz), Vec3(dx, dy, dz));
+      if (std::isfinite(hit.distance))
+        out = {hit.point.x(), hit.point.y(), hit.point.z(), hit.distance,
+               double(bvh_->face(hit.triangle).idx())};
+      return to_typed_array(out, "Float64Array");
+    });
+  }
+
   /// Runs a registered operation atomically. `params` is a JSON object; `progress(fraction,
   /// stage)` is called at most every 50 ms and cancels the run by returning true. Returns JSON
   /// {figures, fields: [{name, location}], seconds}.
   std::string run(const std::string& name, const std::string& params, val progress_callback,
                   val references) {
     return guarded([&] {
+      bvh_.reset();  // the geometry may change
       const Operation& op = registry().get(name);
       nlohmann::json json_params;
       try {
@@ -358,6 +378,7 @@ class Mesh {
   }
 
   Model model_;
+  mutable std::unique_ptr<TriangleBvh> bvh_;  // for picking, built when first asked
 };
 
 // The registry's parser on the web's behalf (forms, links, scripts), so parameters are checked
@@ -400,6 +421,7 @@ EMSCRIPTEN_BINDINGS(polylab) {
       .function("setField", &Mesh::set_field)
       .function("snapshot", &Mesh::snapshot)
       .function("clone", &Mesh::clone, allow_raw_pointers())
+      .function("pick", &Mesh::pick)
       .function("statsJson", &Mesh::stats_json)
       .function("vertexCount", &Mesh::vertex_count)
       .function("faceCount", &Mesh::face_count)

@@ -14,6 +14,8 @@ export interface WasmMesh {
   seams(): Uint32Array;
   edges(): Uint32Array;
   exportBytes(format: string, binary: boolean): Uint8Array;
+  /** The first hit of a ray, through the mesh's BVH: [x, y, z, t, face], or empty. */
+  pick(ox: number, oy: number, oz: number, dx: number, dy: number, dz: number): Float64Array;
   /** Runs an operation; params is a JSON object; progress returns true to cancel. Returns JSON. */
   run(
     name: string,

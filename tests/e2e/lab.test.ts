@@ -406,7 +406,8 @@ describe('registration', () => {
     ];
     for (const [fx, fy] of spots)
       for (let twice = 0; twice < 2; ++twice) await page.mouse.click(box.x + fx * box.width, box.y + fy * box.height);
-    expect(await page.locator('[data-testid="pick-note"]').textContent()).toContain('3 pairs');
+    // Picks on the model go through its BVH in the worker: their answers come a moment later.
+    await expect.poll(() => page.locator('[data-testid="pick-note"]').textContent()).toBe('3 pairs: Run aligns them');
     expect(await page.locator('[data-testid="op-select"]').inputValue()).toBe('register.pairs');
     expect((await page.locator('[data-testid="param-pairs"]').inputValue()).split(';').length).toBe(3);
     const before = await runs(page);

@@ -9,7 +9,9 @@
 
 #include "core/geometry/random.h"
 #include "core/ops/registry.h"
+#include "core/samples/samples.h"
 #include "core/spatial/point_tree.h"
+#include "core/spatial/triangle_bvh.h"
 #include "test_util.h"
 
 using namespace polylab;
@@ -202,4 +204,61 @@ TEST(KnnOperation, DistancesAreTheKthNeighboursAndTheDensityCountsPointsPerArea)
             }).find("at least 9 points"),
             std::string::npos);
   EXPECT_FALSE(few.mesh.has_vertex_property("v:knn_distance"));
+}
+
+namespace {
+
+// Moller-Trumbore against one triangle: the ray parameter, or infinity.
+double ray_triangle(const Vec3& o, const Vec3& d, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 e1 = b - a, e2 = c - a, h = d.cross(e2);
+  const double det = e1.dot(h);
+  if (std::abs(det) < 1e-300) return INFINITY;
+  const Vec3 s = o - a;
+  const double u = s.dot(h) / det;
+  if (u < 0 || u > 1) return INFINITY;
+  const Vec3 q = s.cross(e1);
+  const double v = d.dot(q) / det;
+  if (v < 0 || u + v > 1) return INFINITY;
+  const double t = e2.dot(q) / det;
+  return t > 0 ? t : INFINITY;
+}
+
+}  // namespace
+
+TEST(TriangleBvh, PicksTheFirstTriangleOnARayAsBruteForceDoes) {
+  // A bumpy torus (quads, fan-triangulated by the BVH), rays from all around at random.
+  HalfedgeMesh mesh = make_torus(1.0, 0.4, 96, 48);
+  Random random(35);
+  for (VertexId v : mesh.vertices()) {
+    const double bump = random.uniform(-0.01, 0.01);
+    mesh.position(v) *= 1 + bump;
+  }
+  std::vector<std::array<Vec3, 3>> triangles;
+  for (FaceId f : mesh.faces()) {
+    std::vector<Vec3> corner;
+    for (VertexId v : mesh.vertices(f)) corner.push_back(mesh.position(v));
+    for (size_t k = 1; k + 1 < corner.size(); ++k)
+      triangles.push_back({corner[0], corner[k], corner[k + 1]});
+  }
+  const TriangleBvh bvh(mesh);
+  size_t hits = 0;
+  for (int ray = 0; ray < 400; ++ray) {
+    const double x = random.uniform(-1, 1), y = random.uniform(-1, 1), z = random.uniform(-1, 1);
+    const Vec3 origin = 3 * Vec3(x, y, z);
+    const double tx = random.uniform(-1.4, 1.4), ty = random.uniform(-1.4, 1.4),
+                 tz = random.uniform(-0.4, 0.4);
+    const Vec3 direction = (Vec3(tx, ty, tz) - origin).normalized();
+    double nearest = INFINITY;
+    for (const auto& t : triangles)
+      nearest = std::min(nearest, ray_triangle(origin, direction, t[0], t[1], t[2]));
+    const TriangleBvh::Hit hit = bvh.raycast(origin, direction);
+    if (std::isinf(nearest)) {
+      EXPECT_TRUE(std::isinf(hit.distance));
+      continue;
+    }
+    ++hits;
+    ASSERT_NEAR(hit.distance, nearest, 1e-12);
+    EXPECT_NEAR((hit.point - (origin + nearest * direction)).norm(), 0, 1e-12);
+  }
+  EXPECT_GT(hits, 150u);  // most rays aim at the torus
 }

@@ -309,3 +309,71 @@ describe('the 2D Delaunay view', () => {
     ).toMatch(/not a number|planar request/);
   });
 });
+
+describe('picking', () => {
+  it('finds the first triangle on a ray through the BVH, as brute force does', () => {
+    using(core.meshFromSample('bunny'), (m) => {
+      const { positions: p, triangles } = m.arrays();
+      const sub = (a: number, b: number) => [
+        p[3 * a] - p[3 * b],
+        p[3 * a + 1] - p[3 * b + 1],
+        p[3 * a + 2] - p[3 * b + 2],
+      ];
+      const cross = (u: number[], v: number[]) => [
+        u[1] * v[2] - u[2] * v[1],
+        u[2] * v[0] - u[0] * v[2],
+        u[0] * v[1] - u[1] * v[0],
+      ];
+      const dot = (u: number[], v: number[]) => u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+      // Moller-Trumbore over every triangle (positions are single precision here: loose t).
+      const brute = (o: number[], d: number[]) => {
+        let best = Infinity;
+        for (let t = 0; t < triangles.length; t += 3) {
+          const [a, b, c] = [triangles[t], triangles[t + 1], triangles[t + 2]];
+          const e1 = sub(b, a),
+            e2 = sub(c, a),
+            h = cross(d, e2),
+            det = dot(e1, h);
+          if (Math.abs(det) < 1e-300) continue;
+          const s = [o[0] - p[3 * a], o[1] - p[3 * a + 1], o[2] - p[3 * a + 2]];
+          const u = dot(s, h) / det;
+          if (u < 0 || u > 1) continue;
+          const q = cross(s, e1);
+          const v = dot(d, q) / det;
+          if (v < 0 || u + v > 1) continue;
+          const hit = dot(e2, q) / det;
+          if (hit > 0) best = Math.min(best, hit);
+        }
+        return best;
+      };
+      const box = m.stats().bbox;
+      const centre = [0, 1, 2].map((k) => (box.min[k] + box.max[k]) / 2);
+      let hits = 0;
+      for (let ray = 0; ray < 40; ++ray) {
+        const a = (2 * Math.PI * ray) / 40;
+        const origin = [
+          centre[0] + 3 * box.diagonal * Math.cos(a),
+          centre[1] + 0.05 * ray - 1,
+          centre[2] + 3 * box.diagonal * Math.sin(a),
+        ];
+        const target = [centre[0] + 0.01 * ray, centre[1], centre[2]];
+        const length = Math.hypot(...target.map((x, k) => x - origin[k]));
+        const direction = target.map((x, k) => (x - origin[k]) / length);
+        const hit = m.pick(origin, direction);
+        const expected = brute(origin, direction);
+        if (!Number.isFinite(expected)) {
+          expect(hit).toBeNull();
+          continue;
+        }
+        ++hits;
+        expect(hit!.distance).toBeCloseTo(expected, 4);
+        expect(hit!.face).toBeGreaterThanOrEqual(0);
+      }
+      expect(hits).toBeGreaterThan(20);
+      // A ray that misses, and a ray that is not one.
+      expect(m.pick([centre[0], centre[1] + 10 * box.diagonal, centre[2]], [0, 1, 0])).toBeNull();
+      expect(() => m.pick([0, 0], [0, 0, 1])).toThrow(/a ray is/);
+    });
+    using(core.meshFromSample('points-bunny'), (m) => expect(m.pick([0, 0, 10], [0, 0, -1])).toBeNull());
+  });
+});

@@ -129,7 +129,7 @@ export class App {
       showError: (error) => this.notices.error(error),
     });
     this.picking = new Picking(this.model.viewer.canvas, {
-      pick: (x, y, on) => this.model.viewer.pick(x, y, on),
+      pick: (x, y, on) => this.pick(x, y, on),
       hasVisibleScene: () => this.scene.models.some((m) => m.visible),
       offer: (pairs) => {
         this.operationPanel.show('register.pairs', { pairs });
@@ -339,6 +339,22 @@ export class App {
         throw new PolylabError(`${operation}: there is no previous step to compare with`, 'input');
     }
     return out;
+  }
+
+  /**
+   * The point under a click: on the edited mesh through its BVH in the core (a ray cast costs
+   * O(log n) there, however large the mesh), on point clouds and scene models through the view.
+   */
+  private async pick(x: number, y: number, on: 'model' | 'scene'): Promise<number[] | null> {
+    const current = this.session.current;
+    if (on === 'scene' || !current || current.stats.faces === 0) return this.model.viewer.pick(x, y, on);
+    const { origin, direction } = this.model.viewer.rayAt(x, y);
+    try {
+      const hit = await this.engine.pick(current.model, origin, direction);
+      return hit?.point ?? null;
+    } catch {
+      return this.model.viewer.pick(x, y, on); // the worker is restarting: the view can tell
+    }
   }
 
   /** Shows the session's current model in the panels and views. */

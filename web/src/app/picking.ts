@@ -8,6 +8,7 @@ export class Picking {
   readonly changed = new Signal<void>();
   pairs: PointPair[] = [];
   private on = false;
+  private picks: Promise<void> = Promise.resolve();
   private toggle = element('pick-pairs');
   private note = element('pick-note');
 
@@ -15,7 +16,7 @@ export class Picking {
     canvas: HTMLCanvasElement,
     private actions: {
       /** The point under a click on the model or on a visible scene model. */
-      pick: (x: number, y: number, on: 'model' | 'scene') => number[] | null;
+      pick: (x: number, y: number, on: 'model' | 'scene') => Promise<number[] | null>;
       hasVisibleScene: () => boolean;
       /** Fills register.pairs with the pairs' text. */
       offer: (pairsText: string) => void;
@@ -26,7 +27,11 @@ export class Picking {
     let down: { x: number; y: number } | null = null;
     canvas.addEventListener('pointerdown', (e) => (down = { x: e.clientX, y: e.clientY }));
     canvas.addEventListener('pointerup', (e) => {
-      if (this.on && down && Math.hypot(e.clientX - down.x, e.clientY - down.y) < 4) this.pickAt(e.clientX, e.clientY);
+      if (this.on && down && Math.hypot(e.clientX - down.x, e.clientY - down.y) < 4) {
+        const [x, y] = [e.clientX, e.clientY];
+        // One pick after the other: each decides from the pairs the one before left.
+        this.picks = this.picks.then(() => this.pickAt(x, y));
+      }
       down = null;
     });
   }
@@ -48,10 +53,10 @@ export class Picking {
     if (this.on && !this.actions.hasVisibleScene()) this.set(false);
   }
 
-  private pickAt(x: number, y: number): void {
+  private async pickAt(x: number, y: number): Promise<void> {
     const open = this.pairs.length > 0 && !this.pairs[this.pairs.length - 1].to;
-    const point = this.actions.pick(x, y, open ? 'scene' : 'model');
-    if (!point) return;
+    const point = await this.actions.pick(x, y, open ? 'scene' : 'model');
+    if (!point || !this.on) return;
     if (open) this.pairs = [...this.pairs.slice(0, -1), { ...this.pairs[this.pairs.length - 1], to: point }];
     else this.pairs = [...this.pairs, { from: point }];
     this.update();

@@ -6,6 +6,7 @@
 // (a static host without COOP/COEP headers) the worker is terminated and a new one started.
 // The engine keeps the latest snapshot of every model it holds, so after a restart each model
 // is restored under the same handle: callers never notice, and nothing is lost.
+import type { PickHit } from './core';
 import type { Engine, LoadedModel, LoadOptions, RunOptions, RunResult } from './engine';
 import { transferablesOf, type Request, type ResponseMessage } from './protocol';
 import {
@@ -200,6 +201,10 @@ export class WorkerEngine implements Engine {
 
   async field(model: number, name: string): Promise<Float32Array> {
     return this.send({ kind: 'field', model: await this.local(model), name }, false);
+  }
+
+  async pick(model: number, origin: number[], direction: number[]): Promise<PickHit | null> {
+    return this.send({ kind: 'pick', model: await this.local(model), origin, direction }, false);
   }
 
   async vectorField(model: number, name: string): Promise<Float32Array> {

@@ -20,6 +20,13 @@ import {
   type SampleInfo,
 } from './types';
 
+/** Where a ray meets a model: the point, its parameter along the ray, the face. */
+export interface PickHit {
+  point: number[];
+  distance: number;
+  face: number;
+}
+
 /** Called with progress; return true to cancel. */
 export type ProgressCallback = (fraction: number, stage: string) => boolean | void;
 
@@ -116,6 +123,16 @@ export class CoreMesh {
 
   clone(): CoreMesh {
     return new CoreMesh(call(() => this.live.clone()));
+  }
+
+  /** The first point where the ray origin + t direction (t > 0) meets the surface, or null. */
+  pick(origin: readonly number[], direction: readonly number[]): PickHit | null {
+    if (origin.length !== 3 || direction.length !== 3 || ![...origin, ...direction].every(Number.isFinite))
+      throw new PolylabError('a ray is an origin and a direction of 3 finite numbers each', 'input');
+    const [ox, oy, oz] = origin,
+      [dx, dy, dz] = direction;
+    const hit = call(() => this.live.pick(ox, oy, oz, dx, dy, dz));
+    return hit.length ? { point: [hit[0], hit[1], hit[2]], distance: hit[3], face: hit[4] } : null;
   }
 
   delete(): void {

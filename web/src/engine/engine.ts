@@ -1,7 +1,7 @@
 // The engine interface: models live in the core, addressed by number. LocalEngine runs the core
 // in this thread (Node, tests, and inside the worker); WorkerEngine (client.ts) forwards the same
 // calls to a Web Worker so the page never blocks.
-import type { Core, CoreMesh } from './core';
+import type { Core, CoreMesh, PickHit } from './core';
 import {
   PolylabError,
   type CurveDrawing,
@@ -69,6 +69,8 @@ export interface Engine {
     options?: RunOptions & LoadOptions,
   ): Promise<RunResult>;
   field(model: number, name: string): Promise<Float32Array>;
+  /** Where a ray first meets the model's surface, through its BVH (see CoreMesh.pick). */
+  pick(model: number, origin: number[], direction: number[]): Promise<PickHit | null>;
   vectorField(model: number, name: string): Promise<Float32Array>;
   /** Sets a scalar field; returns the model's updated statistics. */
   setField(
@@ -156,6 +158,10 @@ export class LocalEngine implements Engine {
 
   async field(model: number, name: string): Promise<Float32Array> {
     return this.get(model).field(name);
+  }
+
+  async pick(model: number, origin: number[], direction: number[]): Promise<PickHit | null> {
+    return this.get(model).pick(origin, direction);
   }
 
   async vectorField(model: number, name: string): Promise<Float32Array> {

@@ -22,6 +22,7 @@ export type Request =
       references?: Record<string, Uint8Array>;
     }
   | { kind: 'field'; model: number; name: string }
+  | { kind: 'pick'; model: number; origin: number[]; direction: number[] }
   | { kind: 'vectorField'; model: number; name: string }
   | { kind: 'setField'; model: number; name: string; values: Float32Array | Float64Array; location: FieldLocation }
   | { kind: 'exportModel'; model: number; format: FileFormat; binary: boolean }

@@ -37,6 +37,8 @@ function perform(engine: LocalEngine, id: number, request: Request, post: Post):
     }
     case 'field':
       return engine.field(request.model, request.name);
+    case 'pick':
+      return engine.pick(request.model, request.origin, request.direction);
     case 'vectorField':
       return engine.vectorField(request.model, request.name);
     case 'setField':

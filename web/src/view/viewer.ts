@@ -208,9 +208,22 @@ export class Viewer {
     this.requestRender();
   }
 
+  /** The ray from the eye through a point of the canvas, in model coordinates. */
+  rayAt(clientX: number, clientY: number): { origin: number[]; direction: number[] } {
+    const rect = this.canvas.getBoundingClientRect();
+    const ndc = new THREE.Vector2(
+      ((clientX - rect.left) / rect.width) * 2 - 1,
+      -((clientY - rect.top) / rect.height) * 2 + 1,
+    );
+    this.raycaster.setFromCamera(ndc, this.camera);
+    const { origin, direction } = this.raycaster.ray;
+    return { origin: origin.toArray(), direction: direction.toArray() };
+  }
+
   /**
    * The point under a click on the edited model ('model') or on a visible scene model
-   * ('scene'), or null; point clouds are hit within a few pixels of a point.
+   * ('scene'), or null; point clouds are hit within a few pixels of a point. (Picking on the
+   * edited mesh goes through the core's BVH instead: see rayAt.)
    */
   pick(clientX: number, clientY: number, on: 'model' | 'scene'): number[] | null {
     const rect = this.canvas.getBoundingClientRect();
