@@ -145,6 +145,9 @@ class Mesh {
   Mesh* clone() const { return new Mesh(model_.mesh, model_.repairs); }
   const Model& model() const { return model_; }
 
+  /// The boxes the last operation drew (a spatial structure's nodes): lo, hi, depth, leaf.
+  val boxes() const { return to_typed_array(boxes_, "Float32Array"); }
+
   /// The first point of the surface on the ray origin + t direction (t > 0), through the
   /// mesh's bounding-volume hierarchy (built at the first pick): [x, y, z, t, face], or an
   /// empty array for a miss or a model without faces.
@@ -168,6 +171,7 @@ class Mesh {
                   val references) {
     return guarded([&] {
       bvh_.reset();  // the geometry may change
+      boxes_.clear();
       const Operation& op = registry().get(name);
       nlohmann::json json_params;
       try {
@@ -200,7 +204,9 @@ class Mesh {
         throw InputError("there is no model '" + other +
                          "' to use here; use original, previous or sample:NAME");
       };
-      return run_result_json(run_operation(model_, op, values, progress, &resolver)).dump();
+      OpResult result = run_operation(model_, op, values, progress, &resolver);
+      boxes_ = std::move(result.boxes);
+      return run_result_json(result).dump();
     });
   }
 
@@ -379,6 +385,7 @@ class Mesh {
 
   Model model_;
   mutable std::unique_ptr<TriangleBvh> bvh_;  // for picking, built when first asked
+  std::vector<float> boxes_;                  // the last run's overlay (OpResult::boxes)
 };
 
 // The registry's parser on the web's behalf (forms, links, scripts), so parameters are checked
@@ -422,6 +429,7 @@ EMSCRIPTEN_BINDINGS(polylab) {
       .function("snapshot", &Mesh::snapshot)
       .function("clone", &Mesh::clone, allow_raw_pointers())
       .function("pick", &Mesh::pick)
+      .function("boxes", &Mesh::boxes)
       .function("statsJson", &Mesh::stats_json)
       .function("vertexCount", &Mesh::vertex_count)
       .function("faceCount", &Mesh::face_count)

@@ -56,6 +56,9 @@ class OpContext {
   Progress& progress;
   /// Figures the operation reports (counts, errors, times); printed by `--json`, shown in the UI.
   nlohmann::ordered_json figures = nlohmann::ordered_json::object();
+  /// Boxes to draw over the model (a spatial structure's nodes): 8 numbers each, the corners
+  /// lo and hi, the depth in the tree and 1 for a leaf (else 0), shallowest first.
+  std::vector<float> boxes;
 
   /// Declares a scalar field the operation wrote into the double property v:NAME or f:NAME.
   void add_field(const std::string& name, FieldLocation location) {
@@ -113,6 +116,7 @@ struct OpResult {
   std::vector<FieldInfo> fields;
   /// Fields (scalar and direction) the model had before and lost because its geometry changed.
   std::vector<std::string> dropped_fields;
+  std::vector<float> boxes;  // OpContext::boxes
   double seconds = 0;
 };
 

@@ -1,15 +1,90 @@
-// Registration of the spatial queries (OPERATIONS.md): points.knn, the k-th neighbour distance
-// and the density it gives, through the k-d tree a user can see (core/spatial/point_tree.h).
+// Registration of the spatial structures and queries (OPERATIONS.md): spatial.kdtree,
+// spatial.octree and spatial.aabb_tree build a tree and hand its nodes' boxes to the view, and
+// points.knn gives the k-th neighbour distance and the density, through the k-d tree a user
+// can see (core/spatial/point_tree.h).
 #include <algorithm>
 #include <cmath>
 
 #include "core/ops/op_support.h"
 #include "core/ops/registry.h"
 #include "core/spatial/point_tree.h"
+#include "core/spatial/triangle_bvh.h"
 
 namespace polylab {
 
+namespace {
+
+void add_box(std::vector<float>& boxes, const Vec3& lo, const Vec3& hi, uint32_t depth,
+             bool leaf) {
+  for (const Vec3& corner : {lo, hi})
+    for (int k = 0; k < 3; ++k) boxes.push_back(float(corner[k]));
+  boxes.push_back(float(depth));
+  boxes.push_back(leaf ? 1.0f : 0.0f);
+}
+
+std::vector<Vec3> vertex_positions(const HalfedgeMesh& mesh) {
+  std::vector<Vec3> points;
+  for (VertexId v : mesh.vertices()) points.push_back(mesh.position(v));
+  return points;
+}
+
+// spatial.kdtree and spatial.octree: the tree over the vertices, its nodes as boxes.
+Operation point_tree_operation(const char* name, PointTreeKind kind) {
+  const bool kd = kind == PointTreeKind::KdTree;
+  return {name,
+          kd ? "k-d tree over the vertices (median splits on the longest side), drawn box by box"
+             : "Octree over the vertices (cubes split in eight), drawn box by box",
+          kd ? "Bentley 1975, \"Multidimensional binary search trees used for associative "
+               "searching\"; Baerentzen et al. 2012, ch. 12"
+             : "Meagher 1982, \"Geometric modeling using octree encoding\"; Baerentzen et al. "
+               "2012, ch. 12",
+          Effect::Measures,
+          InputKind::Any,
+          {ParamSpec::integer("leaf_size", 16, 1, 100000, "A node with more points is split"),
+           ParamSpec::integer("max_depth", 24, 0, 64, "Nodes this deep are not split")},
+          [kind](Model& m, const ParamValues& p, OpContext& ctx) {
+            PointTreeParams params;
+            params.kind = kind;
+            params.leaf_size = size_t(p.integer("leaf_size"));
+            params.max_depth = size_t(p.integer("max_depth"));
+            const PointTree tree(vertex_positions(m.mesh), params);
+            for (const PointTree::Node& n : tree.nodes())
+              if (n.count > 0)
+                add_box(ctx.boxes, n.lo, n.hi, n.depth, n.first_child == PointTree::kNone);
+            const TreeStats s = tree.stats();
+            ctx.figures["points"] = tree.points().size();
+            ctx.figures["nodes"] = s.nodes;
+            ctx.figures["leaves"] = s.leaves;
+            ctx.figures["empty_leaves"] = s.empty_leaves;
+            ctx.figures["depth"] = s.depth;
+            ctx.figures["max_leaf_size"] = s.max_leaf_size;
+            ctx.figures["mean_leaf_size"] = s.mean_leaf_size;
+          }};
+}
+
+}  // namespace
+
 void register_spatial_operations(Registry& r) {
+  r.add(point_tree_operation("spatial.kdtree", PointTreeKind::KdTree));
+  r.add(point_tree_operation("spatial.octree", PointTreeKind::Octree));
+  r.add({"spatial.aabb_tree",
+         "Bounding-volume hierarchy of axis-aligned boxes over the faces (the one picking, "
+         "distances and remeshing use), drawn box by box",
+         "Baerentzen et al. 2012, Guide to Computational Geometry Processing, ch. 12",
+         Effect::Measures,
+         InputKind::Mesh,
+         {},
+         [](Model& m, const ParamValues&, OpContext& ctx) {
+           const TriangleBvh bvh(m.mesh);
+           size_t depth = 0;
+           for (const TriangleBvh::NodeBox& b : bvh.node_boxes()) {
+             add_box(ctx.boxes, b.min, b.max, b.depth, b.leaf);
+             depth = std::max<size_t>(depth, b.depth);
+           }
+           ctx.figures["triangles"] = bvh.size();
+           ctx.figures["nodes"] = ctx.boxes.size() / 8;
+           ctx.figures["depth"] = depth;
+         }});
   r.add({"points.knn",
          "Distance to the k-th nearest neighbour of every vertex, and the density it gives",
          "Bentley 1975, \"Multidimensional binary search trees used for associative "

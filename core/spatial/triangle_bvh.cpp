@@ -75,8 +75,10 @@ void TriangleBvh::build(uint32_t node, uint32_t first, uint32_t count, int depth
   std::vector<uint32_t> order(count);
   for (uint32_t i = 0; i < count; ++i) order[i] = first + i;
   std::nth_element(
-      order.begin(), order.begin() + (mid - first), order.end(),
-      [&](uint32_t x, uint32_t y) { return centroid(triangles_[x]) < centroid(triangles_[y]); });
+      order.begin(), order.begin() + (mid - first), order.end(), [&](uint32_t x, uint32_t y) {
+        const double cx = centroid(triangles_[x]), cy = centroid(triangles_[y]);
+        return cx != cy ? cx < cy : x < y;  // ties by index: the same tree in every library
+      });
   std::vector<Triangle> tris(count);
   std::vector<uint32_t> faces(count);
   for (uint32_t i = 0; i < count; ++i) {
@@ -92,6 +94,23 @@ void TriangleBvh::build(uint32_t node, uint32_t first, uint32_t count, int depth
   nodes_[node].count = 0;
   build(left, first, mid - first, depth + 1);
   build(left + 1, mid, first + count - mid, depth + 1);
+}
+
+std::vector<TriangleBvh::NodeBox> TriangleBvh::node_boxes() const {
+  std::vector<NodeBox> out;
+  if (nodes_.empty() || triangles_.empty()) return out;
+  std::vector<std::pair<uint32_t, uint32_t>> level{{0, 0}}, next;  // (node, depth)
+  while (!level.empty()) {  // breadth first: shallowest first
+    next.clear();
+    for (const auto& [node, depth] : level) {
+      const Node& n = nodes_[node];
+      out.push_back({n.min, n.max, depth, n.count > 0});
+      if (n.count == 0)
+        for (uint32_t c = 0; c < 2; ++c) next.emplace_back(n.left_or_first + c, depth + 1);
+    }
+    std::swap(level, next);
+  }
+  return out;
 }
 
 TriangleBvh::Hit TriangleBvh::closest(const Vec3& p) const {

@@ -49,6 +49,13 @@ class TriangleBvh {
   Vec3 triangle_normal(uint32_t triangle) const;
 
   size_t size() const { return triangles_.size(); }
+  /// The nodes' boxes, shallowest first.
+  struct NodeBox {
+    Vec3 min, max;
+    uint32_t depth;
+    bool leaf;
+  };
+  std::vector<NodeBox> node_boxes() const;
   FaceId face(uint32_t triangle) const { return FaceId(face_of_[triangle]); }
   /// Barycentric coordinates of a point on triangle t (for interpolating attributes).
   Vec3 barycentric(uint32_t triangle, const Vec3& p) const;

@@ -817,3 +817,27 @@ describe('hulls and Delaunay', () => {
     await page.close();
   });
 });
+
+describe('spatial structures', () => {
+  it('draws a k-d tree level by level over a scan, and undo takes it away', async () => {
+    const page = await openPage(`${inject('baseUrl')}#model=sample:points-bunny`);
+    const viewport = page.locator('[data-testid="viewport"]');
+    const picture = () => viewport.evaluate((c: HTMLCanvasElement) => c.toDataURL());
+    const plain = await picture();
+    await runFromPanel(page, 'spatial.kdtree');
+    expect(await page.locator('[data-testid="figures"] [data-figure="nodes"]').textContent()).toBe('4,095');
+    const depth = page.locator('[data-testid="overlay-depth"]');
+    expect(await depth.getAttribute('max')).toBe('11'); // 20,000 points in leaves of up to 16
+    expect(await depth.inputValue()).toBe('3');
+    await expect.poll(picture).not.toBe(plain);
+    const level3 = await picture();
+    await depth.fill('8');
+    await expect.poll(() => page.locator('[data-testid="overlay-depth-value"]').textContent()).toBe('8');
+    await expect.poll(picture).not.toBe(level3);
+    await page.click('[data-testid="undo"]');
+    await expect.poll(() => page.locator('#overlay-depth-label').isHidden()).toBe(true);
+    await expect.poll(picture).toBe(plain);
+    expect(browser.errors).toEqual([]);
+    await page.close();
+  });
+});

@@ -262,3 +262,43 @@ TEST(TriangleBvh, PicksTheFirstTriangleOnARayAsBruteForceDoes) {
   }
   EXPECT_GT(hits, 150u);  // most rays aim at the torus
 }
+
+TEST(SpatialOperations, EachLevelsBoxesCoverTheModel) {
+  // The view draws, at depth d, the boxes at d and the leaves above it: together they must
+  // hold every point (k-d tree, octree) or every face (the BVH), at every depth.
+  for (const char* op : {"spatial.kdtree", "spatial.octree", "spatial.aabb_tree"}) {
+    SCOPED_TRACE(op);
+    Model m{make_sample("scan-torus"), {}};
+    if (std::string(op) == "spatial.aabb_tree") m = Model{make_sample("bunny"), {}};
+    const Operation& o = registry().get(op);
+    const OpResult r =
+        run_operation(m, o, o.parse(std::vector<std::pair<std::string, std::string>>{}), quiet);
+    const std::vector<float>& boxes = r.boxes;
+    ASSERT_EQ(boxes.size() % 8, 0u);
+    ASSERT_GT(boxes.size(), 8u);
+    std::vector<Vec3> targets;
+    if (m.mesh.n_faces() == 0) {
+      for (VertexId v : m.mesh.vertices()) targets.push_back(m.mesh.position(v));
+    } else {
+      for (FaceId f : m.mesh.faces()) {
+        Vec3 c = Vec3::Zero();
+        int n = 0;
+        for (VertexId v : m.mesh.vertices(f)) c += m.mesh.position(v), ++n;
+        targets.push_back(c / n);
+      }
+    }
+    const int deepest = r.figures.at("depth").get<int>();
+    for (int depth = 0; depth <= deepest; ++depth)
+      for (const Vec3& p : targets) {
+        bool inside = false;
+        for (size_t b = 0; b < boxes.size() && !inside; b += 8) {
+          const int level = int(boxes[b + 6]);
+          if (!(level == depth || (boxes[b + 7] == 1 && level < depth))) continue;
+          inside = true;
+          for (int k = 0; k < 3; ++k)  // the boxes are single precision: a little slack
+            inside = inside && p[k] >= boxes[b + k] - 1e-5 && p[k] <= boxes[b + 3 + k] + 1e-5;
+        }
+        ASSERT_TRUE(inside) << "depth " << depth;
+      }
+  }
+}

@@ -117,7 +117,10 @@ export class App {
       redo: () => void this.moveTo(this.session.history.position + 1),
       go: (index) => void this.moveTo(index),
     });
-    this.result = new ResultPanel(() => void this.moveTo(this.session.history.position - 1));
+    this.result = new ResultPanel(
+      () => void this.moveTo(this.session.history.position - 1),
+      () => this.refresh(),
+    );
     this.levels = new LevelsPanel(engine, this.tasks);
     this.levels.changed.subscribe(() => this.refresh());
     this.netEditor = new NetEditor(engine, this.model.viewer, (moves) => this.editNet(moves));
@@ -431,6 +434,7 @@ export class App {
       delaunay: this.view.value.delaunay,
       sites: this.view.value.sites,
       result: this.result.result,
+      boxes: this.result.boxes,
     };
     this.views.update(display);
   }

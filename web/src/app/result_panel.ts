@@ -3,6 +3,7 @@
 // choice to keep the result or to discard it (an undo).
 import type { JsonValue, RunInfo } from '../engine/types';
 import { formatNumber } from '../shared/format';
+import { deepestLevel } from '../view/box_lines';
 import { element, make } from './dom';
 
 function figureText(key: string, value: JsonValue): string {
@@ -31,7 +32,13 @@ export class ResultPanel {
   private section = element('result-section');
   private choice = element('result-choice');
 
-  constructor(discard: () => void) {
+  constructor(discard: () => void, changed: () => void) {
+    this.depth.addEventListener('input', () => {
+      if (!this.boxes) return;
+      this.boxes = { data: this.boxes.data, depth: Number(this.depth.value) };
+      element('overlay-depth-value').textContent = this.depth.value;
+      changed();
+    });
     element('result-apply').addEventListener('click', () => (this.choice.hidden = true));
     element('result-discard').addEventListener('click', () => {
       this.choice.hidden = true;
@@ -47,10 +54,24 @@ export class ResultPanel {
   hide(): void {
     this.section.hidden = true;
     this.result = null;
+    this.boxes = null;
   }
 
-  show(operation: string, info: RunInfo, options: { offerDiscard: boolean }): void {
+  /** A spatial structure's boxes from the last result, at the depth the slider shows. */
+  boxes: { data: Float32Array; depth: number } | null = null;
+  private depth = element<HTMLInputElement>('overlay-depth');
+
+  show(operation: string, info: RunInfo & { boxes?: Float32Array }, options: { offerDiscard: boolean }): void {
     this.result = { operation, info };
+    // A tree's boxes: the slider walks its levels, starting a few down.
+    const boxes = info.boxes && info.boxes.length > 0 ? info.boxes : null;
+    const deepest = boxes ? deepestLevel(boxes) : 0;
+    const start = Math.min(deepest, 3);
+    this.boxes = boxes ? { data: boxes, depth: start } : null;
+    element('overlay-depth-label').hidden = !boxes;
+    this.depth.max = String(deepest);
+    this.depth.value = String(start);
+    element('overlay-depth-value').textContent = String(start);
     this.section.hidden = false;
     element('result-title').textContent = `${operation} · ${formatNumber(Number(info.seconds.toPrecision(3)))} s`;
     const rows: HTMLElement[] = [];

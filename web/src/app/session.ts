@@ -119,11 +119,12 @@ export class Session {
         stats: result.stats,
         figures: result.figures,
       });
-      const info: RunInfo = {
+      const info: RunInfo & { boxes: Float32Array } = {
         figures: result.figures,
         fields: result.fields,
         dropped_fields: result.dropped_fields,
         seconds: result.seconds,
+        boxes: result.boxes,
       };
       this.adopt(current.name, result, new Map(Object.entries(result.fieldValues)));
       return info;

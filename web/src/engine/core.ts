@@ -125,6 +125,11 @@ export class CoreMesh {
     return new CoreMesh(call(() => this.live.clone()));
   }
 
+  /** The boxes the last run drew (a spatial structure's nodes): lo xyz, hi xyz, depth, leaf. */
+  boxes(): Float32Array {
+    return call(() => this.live.boxes());
+  }
+
   /** The first point where the ray origin + t direction (t > 0) meets the surface, or null. */
   pick(origin: readonly number[], direction: readonly number[]): PickHit | null {
     if (origin.length !== 3 || direction.length !== 3 || ![...origin, ...direction].every(Number.isFinite))

@@ -32,6 +32,8 @@ export interface LoadedModel {
  * values of the fields it produced. */
 export interface RunResult extends LoadedModel, RunInfo {
   fieldValues: Record<string, Float32Array>;
+  /** Boxes to draw over the model (spatial.* operations): lo xyz, hi xyz, depth, leaf each. */
+  boxes: Float32Array;
 }
 
 export interface RunOptions {
@@ -153,7 +155,7 @@ export class LocalEngine implements Engine {
     }
     const fieldValues: Record<string, Float32Array> = {};
     for (const f of info.fields) fieldValues[f.name] = mesh.field(f.name);
-    return { ...this.describe(model, mesh, options), ...info, fieldValues };
+    return { ...this.describe(model, mesh, options), ...info, fieldValues, boxes: mesh.boxes() };
   }
 
   async field(model: number, name: string): Promise<Float32Array> {

@@ -83,6 +83,8 @@ export interface Display {
   /** The 2D Delaunay view is asked for, with its points (shared/planar_spec.ts; '' to start). */
   delaunay: boolean;
   sites: string;
+  /** A spatial structure's boxes (view/box_lines.ts) and the depth of the tree shown, or null. */
+  boxes: { data: Float32Array; depth: number } | null;
   /** The control net being edited, or null. */
   net: NetOverlay | null;
   /** The last operation's result, for its plots. */
@@ -103,6 +105,7 @@ export const EMPTY_DISPLAY: Display = {
   curve: '',
   delaunay: false,
   sites: '',
+  boxes: null,
   net: null,
   result: null,
 };

@@ -14,6 +14,7 @@ const WIRE_COLOR = 0x1c2430;
 const POINT_COLOR = 0x8fb8ff;
 const SEAM_COLOR = 0xff5a36;
 const NET_COLOR = 0xffb347;
+const BOX_COLOR = 0x7ee0a0;
 const NET_SELECTED_COLOR = 0xffffff;
 const CHECKER_SQUARES = 16; // squares along each side of the unit UV square
 
@@ -70,6 +71,7 @@ export class Viewer {
   private sceneGroup = new THREE.Group(); // the other models of the scene
   private markers = new THREE.Group(); // picked point pairs
   private netGroup = new THREE.Group(); // the control net being edited
+  private boxes: THREE.LineSegments | null = null; // a spatial structure's boxes
   private raycaster = new THREE.Raycaster();
   private surfaceMaterial = createSurfaceMaterial();
   private wireMaterial = new THREE.LineBasicMaterial({ color: WIRE_COLOR, transparent: true, opacity: 0.55 });
@@ -241,6 +243,27 @@ export class Viewer {
       on === 'model' ? (this.surface ? [this.surface] : []) : this.sceneGroup.children.filter((c) => c.visible);
     const hit = this.raycaster.intersectObjects(objects, false)[0];
     return hit ? [hit.point.x, hit.point.y, hit.point.z] : null;
+  }
+
+  /** Draws a spatial structure's boxes (two points per segment), or removes them. */
+  setBoxes(segments: Float32Array | null): void {
+    if (this.boxes) {
+      this.scene.remove(this.boxes);
+      this.boxes.geometry.dispose();
+      (this.boxes.material as THREE.Material).dispose();
+      this.boxes = null;
+    }
+    if (segments && segments.length > 0) {
+      const geometry = new THREE.BufferGeometry();
+      geometry.setAttribute('position', new THREE.BufferAttribute(segments, 3));
+      this.boxes = new THREE.LineSegments(
+        geometry,
+        new THREE.LineBasicMaterial({ color: BOX_COLOR, transparent: true, opacity: 0.55, depthWrite: false }),
+      );
+      this.boxes.renderOrder = 2;
+      this.scene.add(this.boxes);
+    }
+    this.requestRender();
   }
 
   /** Draws a control net over everything: its edges, its points, the selected one in white. */
