@@ -145,7 +145,7 @@ class Mesh {
   Mesh* clone() const { return new Mesh(model_.mesh, model_.repairs); }
   const Model& model() const { return model_; }
 
-  /// The boxes the last operation drew (a spatial structure's nodes): lo, hi, depth, leaf.
+  /// The boxes the last operation drew (a spatial structure's nodes): OpResult::boxes.
   val boxes() const { return to_typed_array(boxes_, "Float32Array"); }
 
   /// The first point of the surface on the ray origin + t direction (t > 0), through the

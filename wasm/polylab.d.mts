@@ -16,7 +16,7 @@ export interface WasmMesh {
   exportBytes(format: string, binary: boolean): Uint8Array;
   /** The first hit of a ray, through the mesh's BVH: [x, y, z, t, face], or empty. */
   pick(ox: number, oy: number, oz: number, dx: number, dy: number, dz: number): Float64Array;
-  /** The boxes the last run drew: lo xyz, hi xyz, depth, leaf (1 or 0) each; empty if none. */
+  /** The boxes the last run drew: centre xyz, three half axes xyz, depth, leaf (1 or 0) each; empty if none. */
   boxes(): Float32Array;
   /** Runs an operation; params is a JSON object; progress returns true to cancel. Returns JSON. */
   run(

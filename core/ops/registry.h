@@ -56,8 +56,9 @@ class OpContext {
   Progress& progress;
   /// Figures the operation reports (counts, errors, times); printed by `--json`, shown in the UI.
   nlohmann::ordered_json figures = nlohmann::ordered_json::object();
-  /// Boxes to draw over the model (a spatial structure's nodes): 8 numbers each, the corners
-  /// lo and hi, the depth in the tree and 1 for a leaf (else 0), shallowest first.
+  /// Boxes to draw over the model (a spatial structure's nodes), shallowest first: 14 numbers
+  /// each, the centre, the three half axes (each a direction times the half extent), the
+  /// depth in the tree and 1 for a leaf (else 0).
   std::vector<float> boxes;
 
   /// Declares a scalar field the operation wrote into the double property v:NAME or f:NAME.

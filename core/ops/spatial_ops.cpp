@@ -3,10 +3,12 @@
 // points.knn gives the k-th neighbour distance and the density, through the k-d tree a user
 // can see (core/spatial/point_tree.h).
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/ops/op_support.h"
 #include "core/ops/registry.h"
+#include "core/spatial/obb_tree.h"
 #include "core/spatial/point_tree.h"
 #include "core/spatial/triangle_bvh.h"
 
@@ -14,12 +16,20 @@ namespace polylab {
 
 namespace {
 
-void add_box(std::vector<float>& boxes, const Vec3& lo, const Vec3& hi, uint32_t depth,
-             bool leaf) {
-  for (const Vec3& corner : {lo, hi})
-    for (int k = 0; k < 3; ++k) boxes.push_back(float(corner[k]));
+// A box for the view (OpContext::boxes): its centre and half axes.
+void add_box(std::vector<float>& boxes, const Vec3& centre, const std::array<Vec3, 3>& half_axes,
+             uint32_t depth, bool leaf) {
+  for (int k = 0; k < 3; ++k) boxes.push_back(float(centre[k]));
+  for (const Vec3& a : half_axes)
+    for (int k = 0; k < 3; ++k) boxes.push_back(float(a[k]));
   boxes.push_back(float(depth));
   boxes.push_back(leaf ? 1.0f : 0.0f);
+}
+
+void add_box(std::vector<float>& boxes, const Vec3& lo, const Vec3& hi, uint32_t depth, bool leaf) {
+  const Vec3 half = (hi - lo) / 2;
+  add_box(boxes, (lo + hi) / 2, {Vec3(half.x(), 0, 0), Vec3(0, half.y(), 0), Vec3(0, 0, half.z())},
+          depth, leaf);
 }
 
 std::vector<Vec3> vertex_positions(const HalfedgeMesh& mesh) {
@@ -82,8 +92,44 @@ void register_spatial_operations(Registry& r) {
              depth = std::max<size_t>(depth, b.depth);
            }
            ctx.figures["triangles"] = bvh.size();
-           ctx.figures["nodes"] = ctx.boxes.size() / 8;
+           ctx.figures["nodes"] = ctx.boxes.size() / 14;
            ctx.figures["depth"] = depth;
+         }});
+  r.add({"spatial.obb_tree",
+         "Tree of oriented bounding boxes over the faces (each along its triangles' principal "
+         "axes), drawn box by box",
+         "Gottschalk, Lin and Manocha 1996, \"OBBTree: a hierarchical structure for rapid "
+         "interference detection\"",
+         Effect::Measures,
+         InputKind::Mesh,
+         {ParamSpec::integer("leaf_size", 8, 1, 100000, "A node with more triangles is split"),
+          ParamSpec::integer("max_depth", 40, 0, 64, "Nodes this deep are not split")},
+         [](Model& m, const ParamValues& p, OpContext& ctx) {
+           ObbTreeParams params;
+           params.leaf_size = size_t(p.integer("leaf_size"));
+           params.max_depth = size_t(p.integer("max_depth"));
+           const ObbTree tree(m.mesh, params);
+           size_t depth = 0, leaves = 0;
+           // How much tighter than axis-aligned boxes: the leaves' volumes summed, both ways.
+           double obb_volume = 0, aabb_volume = 0;
+           for (const ObbTree::Node& n : tree.nodes()) {
+             const bool leaf = n.left == ObbTree::kNone;
+             add_box(ctx.boxes, n.centre,
+                     {n.axis[0] * n.half.x(), n.axis[1] * n.half.y(), n.axis[2] * n.half.z()},
+                     n.depth, leaf);
+             depth = std::max<size_t>(depth, n.depth);
+             if (!leaf) continue;
+             ++leaves;
+             obb_volume += 8 * n.half.x() * n.half.y() * n.half.z();
+             Vec3 extent = Vec3::Zero();  // the axis-aligned box around the oriented one
+             for (int k = 0; k < 3; ++k) extent += (n.axis[size_t(k)] * n.half[k]).cwiseAbs();
+             aabb_volume += 8 * extent.x() * extent.y() * extent.z();
+           }
+           ctx.figures["triangles"] = tree.size();
+           ctx.figures["nodes"] = tree.nodes().size();
+           ctx.figures["leaves"] = leaves;
+           ctx.figures["depth"] = depth;
+           ctx.figures["leaf_volume_vs_aabb"] = aabb_volume > 0 ? obb_volume / aabb_volume : 1.0;
          }});
   r.add({"points.knn",
          "Distance to the k-th nearest neighbour of every vertex, and the density it gives",

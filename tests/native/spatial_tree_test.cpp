@@ -7,9 +7,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/geometry/closest_point.h"
 #include "core/geometry/random.h"
 #include "core/ops/registry.h"
 #include "core/samples/samples.h"
+#include "core/spatial/obb_tree.h"
 #include "core/spatial/point_tree.h"
 #include "core/spatial/triangle_bvh.h"
 #include "test_util.h"
@@ -266,16 +268,17 @@ TEST(TriangleBvh, PicksTheFirstTriangleOnARayAsBruteForceDoes) {
 TEST(SpatialOperations, EachLevelsBoxesCoverTheModel) {
   // The view draws, at depth d, the boxes at d and the leaves above it: together they must
   // hold every point (k-d tree, octree) or every face (the BVH), at every depth.
-  for (const char* op : {"spatial.kdtree", "spatial.octree", "spatial.aabb_tree"}) {
+  for (const char* op :
+       {"spatial.kdtree", "spatial.octree", "spatial.aabb_tree", "spatial.obb_tree"}) {
     SCOPED_TRACE(op);
     Model m{make_sample("scan-torus"), {}};
-    if (std::string(op) == "spatial.aabb_tree") m = Model{make_sample("bunny"), {}};
+    if (std::string(op).find("_tree") != std::string::npos) m = Model{make_sample("bunny"), {}};
     const Operation& o = registry().get(op);
     const OpResult r =
         run_operation(m, o, o.parse(std::vector<std::pair<std::string, std::string>>{}), quiet);
     const std::vector<float>& boxes = r.boxes;
-    ASSERT_EQ(boxes.size() % 8, 0u);
-    ASSERT_GT(boxes.size(), 8u);
+    ASSERT_EQ(boxes.size() % 14, 0u);
+    ASSERT_GT(boxes.size(), 14u);
     std::vector<Vec3> targets;
     if (m.mesh.n_faces() == 0) {
       for (VertexId v : m.mesh.vertices()) targets.push_back(m.mesh.position(v));
@@ -291,14 +294,57 @@ TEST(SpatialOperations, EachLevelsBoxesCoverTheModel) {
     for (int depth = 0; depth <= deepest; ++depth)
       for (const Vec3& p : targets) {
         bool inside = false;
-        for (size_t b = 0; b < boxes.size() && !inside; b += 8) {
-          const int level = int(boxes[b + 6]);
-          if (!(level == depth || (boxes[b + 7] == 1 && level < depth))) continue;
+        for (size_t b = 0; b < boxes.size() && !inside; b += 14) {
+          const int level = int(boxes[b + 12]);
+          if (!(level == depth || (boxes[b + 13] == 1 && level < depth))) continue;
+          // Inside when the offset from the centre projects within each half axis (the boxes
+          // are single precision: a little slack).
+          const Vec3 d = p - Vec3(boxes[b], boxes[b + 1], boxes[b + 2]);
           inside = true;
-          for (int k = 0; k < 3; ++k)  // the boxes are single precision: a little slack
-            inside = inside && p[k] >= boxes[b + k] - 1e-5 && p[k] <= boxes[b + 3 + k] + 1e-5;
+          for (int k = 0; k < 3; ++k) {
+            const Vec3 a(boxes[b + 3 + 3 * k], boxes[b + 4 + 3 * k], boxes[b + 5 + 3 * k]);
+            inside = inside && std::abs(d.dot(a)) <= a.squaredNorm() + 1e-5 * (1 + a.norm());
+          }
         }
         ASSERT_TRUE(inside) << "depth " << depth;
       }
   }
+}
+
+TEST(ObbTree, ClosestPointsAsBruteForceAndTighterBoxesThanAxisAligned) {
+  // A torus turned 30 degrees about two axes, so no part of it lines up with the axes.
+  HalfedgeMesh mesh = make_torus(1.0, 0.3, 64, 32);
+  const Eigen::Matrix3d turn =
+      (Eigen::AngleAxisd(0.5236, Vec3::UnitX()) * Eigen::AngleAxisd(0.5236, Vec3::UnitY()))
+          .toRotationMatrix();
+  for (VertexId v : mesh.vertices()) mesh.position(v) = turn * mesh.position(v);
+  const ObbTree tree(mesh, {});
+  std::vector<std::array<Vec3, 3>> triangles;
+  for (FaceId f : mesh.faces()) {
+    std::vector<Vec3> c;
+    for (VertexId v : mesh.vertices(f)) c.push_back(mesh.position(v));
+    for (size_t k = 1; k + 1 < c.size(); ++k) triangles.push_back({c[0], c[k], c[k + 1]});
+  }
+  Random random(37);
+  for (int q = 0; q < 300; ++q) {
+    const double x = random.uniform(-2, 2), y = random.uniform(-2, 2), z = random.uniform(-1, 1);
+    const Vec3 p(x, y, z);
+    double best = INFINITY;
+    for (const auto& t : triangles)
+      best = std::min(best, (closest_point_on_triangle(p, t[0], t[1], t[2]) - p).norm());
+    double got = 0;
+    tree.closest(p, &got);
+    ASSERT_NEAR(got, best, 1e-12);
+  }
+  // Leaves hold few triangles (the boxes holding them: SpatialOperations above).
+  for (const auto& n : tree.nodes()) {
+    if (n.left == ObbTree::kNone) {
+      EXPECT_LE(n.count, 8u);
+    }
+  }
+  Model m{mesh, {}};
+  const Operation& o = registry().get("spatial.obb_tree");
+  const OpResult r =
+      run_operation(m, o, o.parse(std::vector<std::pair<std::string, std::string>>{}), quiet);
+  EXPECT_LT(r.figures.at("leaf_volume_vs_aabb").get<double>(), 0.6);
 }

@@ -125,7 +125,7 @@ export class CoreMesh {
     return new CoreMesh(call(() => this.live.clone()));
   }
 
-  /** The boxes the last run drew (a spatial structure's nodes): lo xyz, hi xyz, depth, leaf. */
+  /** The boxes the last run drew (a spatial structure's nodes): centre, half axes, depth, leaf. */
   boxes(): Float32Array {
     return call(() => this.live.boxes());
   }

@@ -32,7 +32,7 @@ export interface LoadedModel {
  * values of the fields it produced. */
 export interface RunResult extends LoadedModel, RunInfo {
   fieldValues: Record<string, Float32Array>;
-  /** Boxes to draw over the model (spatial.* operations): lo xyz, hi xyz, depth, leaf each. */
+  /** Boxes to draw over the model (spatial.* operations): centre, half axes, depth, leaf (view/box_lines.ts). */
   boxes: Float32Array;
 }
 
