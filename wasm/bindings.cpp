@@ -147,6 +147,8 @@ class Mesh {
 
   /// The boxes the last operation drew (a spatial structure's nodes): OpResult::boxes.
   val boxes() const { return to_typed_array(boxes_, "Float32Array"); }
+  /// The segments the last operation drew: two points, 6 numbers each.
+  val segments() const { return to_typed_array(segments_, "Float32Array"); }
 
   /// The first point of the surface on the ray origin + t direction (t > 0), through the
   /// mesh's bounding-volume hierarchy (built at the first pick): [x, y, z, t, face], or an
@@ -172,6 +174,7 @@ class Mesh {
     return guarded([&] {
       bvh_.reset();  // the geometry may change
       boxes_.clear();
+      segments_.clear();
       const Operation& op = registry().get(name);
       nlohmann::json json_params;
       try {
@@ -206,6 +209,7 @@ class Mesh {
       };
       OpResult result = run_operation(model_, op, values, progress, &resolver);
       boxes_ = std::move(result.boxes);
+      segments_ = std::move(result.segments);
       return run_result_json(result).dump();
     });
   }
@@ -386,6 +390,7 @@ class Mesh {
   Model model_;
   mutable std::unique_ptr<TriangleBvh> bvh_;  // for picking, built when first asked
   std::vector<float> boxes_;                  // the last run's overlay (OpResult::boxes)
+  std::vector<float> segments_;               // and OpResult::segments
 };
 
 // The registry's parser on the web's behalf (forms, links, scripts), so parameters are checked
@@ -430,6 +435,7 @@ EMSCRIPTEN_BINDINGS(polylab) {
       .function("clone", &Mesh::clone, allow_raw_pointers())
       .function("pick", &Mesh::pick)
       .function("boxes", &Mesh::boxes)
+      .function("segments", &Mesh::segments)
       .function("statsJson", &Mesh::stats_json)
       .function("vertexCount", &Mesh::vertex_count)
       .function("faceCount", &Mesh::face_count)

@@ -18,6 +18,8 @@ export interface WasmMesh {
   pick(ox: number, oy: number, oz: number, dx: number, dy: number, dz: number): Float64Array;
   /** The boxes the last run drew: centre xyz, three half axes xyz, depth, leaf (1 or 0) each; empty if none. */
   boxes(): Float32Array;
+  /** The segments the last run drew: two points (6 numbers) each; empty if none. */
+  segments(): Float32Array;
   /** Runs an operation; params is a JSON object; progress returns true to cancel. Returns JSON. */
   run(
     name: string,

@@ -60,6 +60,8 @@ class OpContext {
   /// each, the centre, the three half axes (each a direction times the half extent), the
   /// depth in the tree and 1 for a leaf (else 0).
   std::vector<float> boxes;
+  /// Segments to draw over the model (from a point to what it found): 6 numbers each.
+  std::vector<float> segments;
 
   /// Declares a scalar field the operation wrote into the double property v:NAME or f:NAME.
   void add_field(const std::string& name, FieldLocation location) {
@@ -117,7 +119,8 @@ struct OpResult {
   std::vector<FieldInfo> fields;
   /// Fields (scalar and direction) the model had before and lost because its geometry changed.
   std::vector<std::string> dropped_fields;
-  std::vector<float> boxes;  // OpContext::boxes
+  std::vector<float> boxes;     // OpContext::boxes
+  std::vector<float> segments;  // OpContext::segments
   double seconds = 0;
 };
 

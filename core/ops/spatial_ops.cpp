@@ -75,6 +75,50 @@ Operation point_tree_operation(const char* name, PointTreeKind kind) {
 }  // namespace
 
 void register_spatial_operations(Registry& r) {
+  r.add({"spatial.closest_point",
+         "For every point of another model, the closest point on this mesh (drawn as segments); "
+         "and each vertex's distance to the other model",
+         "Baerentzen et al. 2012, Guide to Computational Geometry Processing, ch. 12 (closest "
+         "points by a bounding-volume hierarchy)",
+         Effect::Measures,
+         InputKind::Mesh,
+         {ParamSpec::model("other", "The model whose points look for this mesh")},
+         [](Model& m, const ParamValues& p, OpContext& ctx) {
+           const Model& other = ctx.model_parameter(p.text("other"));
+           const std::vector<Vec3> queries = vertex_positions(other.mesh);
+           if (queries.empty())
+             throw InputError("spatial.closest_point: the other model has no points");
+           for (size_t i = 0; i < queries.size(); ++i)
+             if (!queries[i].allFinite())
+               throw InputError("spatial.closest_point: point " + std::to_string(i) +
+                                " of the other model is not finite");
+           const TriangleBvh bvh(m.mesh);
+           // Segments for at most this many points, evenly spread: more would hide the mesh.
+           const size_t drawn = 20000, stride = (queries.size() + drawn - 1) / drawn;
+           double sum2 = 0, farthest = 0;
+           for (size_t i = 0; i < queries.size(); ++i) {
+             if (i % 4096 == 0) ctx.progress.step(double(i) / double(queries.size()), "searching");
+             const TriangleBvh::Hit hit = bvh.closest(queries[i]);
+             sum2 += hit.distance * hit.distance;
+             farthest = std::max(farthest, hit.distance);
+             if (i % stride == 0)
+               for (const Vec3& end : {queries[i], hit.point})
+                 for (int k = 0; k < 3; ++k) ctx.segments.push_back(float(end[k]));
+           }
+           // The other way round: each vertex's distance to the nearest point of the other.
+           const PointTree tree(queries, {});
+           std::vector<double> distance(m.mesh.vertices_size(), NAN);
+           for (VertexId v : m.mesh.vertices()) {
+             const Vec3& q = m.mesh.position(v);
+             const Vec3 e = queries[tree.knn(q, 1)[0]] - q;
+             distance[v.idx()] = std::sqrt(e.x() * e.x() + e.y() * e.y() + e.z() * e.z());
+           }
+           store_vertex_field(m, ctx, "distance_to_other", distance);
+           ctx.figures["points"] = queries.size();
+           ctx.figures["rms_distance"] = std::sqrt(sum2 / double(queries.size()));
+           ctx.figures["max_distance"] = farthest;
+           ctx.figures["segments_drawn"] = ctx.segments.size() / 6;
+         }});
   r.add(point_tree_operation("spatial.kdtree", PointTreeKind::KdTree));
   r.add(point_tree_operation("spatial.octree", PointTreeKind::Octree));
   r.add({"spatial.aabb_tree",

@@ -841,3 +841,27 @@ describe('spatial structures', () => {
     await page.close();
   });
 });
+
+describe('closest points', () => {
+  it('draws segments from a scene model’s points to the mesh and colours the distance back', async () => {
+    const page = await openPage(`${inject('baseUrl')}#model=sample:bunny`);
+    await page.selectOption('[data-testid="scene-add"]', 'noisy-torus');
+    await expect.poll(() => page.locator('[data-testid="scene-list"] li').count()).toBe(1);
+    const viewport = page.locator('[data-testid="viewport"]');
+    const picture = () => viewport.evaluate((c: HTMLCanvasElement) => c.toDataURL());
+    await page.selectOption('[data-testid="op-select"]', 'spatial.closest_point');
+    expect(await page.locator('[data-testid="param-other"]').inputValue()).toBe('scene:noisy-torus');
+    const before = await picture();
+    const n = await runs(page);
+    await page.click('[data-testid="op-run"]');
+    await page.waitForFunction((k) => window.polylabApp.runs > k, n, { timeout: 60_000 });
+    const drawn = Number(
+      (await page.locator('[data-testid="figures"] [data-figure="segments_drawn"]').textContent())!.replace(/,/g, ''),
+    );
+    expect(drawn).toBeGreaterThan(1000);
+    await expect.poll(picture).not.toBe(before);
+    expect(await page.locator('[data-testid="field-select"]').inputValue()).toBe('distance_to_other');
+    expect(browser.errors).toEqual([]);
+    await page.close();
+  });
+});

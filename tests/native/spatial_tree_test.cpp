@@ -348,3 +348,60 @@ TEST(ObbTree, ClosestPointsAsBruteForceAndTighterBoxesThanAxisAligned) {
       run_operation(m, o, o.parse(std::vector<std::pair<std::string, std::string>>{}), quiet);
   EXPECT_LT(r.figures.at("leaf_volume_vs_aabb").get<double>(), 0.6);
 }
+
+TEST(ClosestPointOperation, SegmentsEndOnTheMeshAndDistancesMatchBruteForce) {
+  // A bumpy sphere mesh, and a noisy scan of it offset a little: the segments run from each
+  // scan point to its closest point on the mesh.
+  Model mesh{make_icosphere(1.0, 3), {}};
+  Model scan;
+  Random random(38);
+  for (int i = 0; i < 3000; ++i) {
+    const double x = random.uniform(-1, 1), y = random.uniform(-1, 1), z = random.uniform(-1, 1);
+    const double r = std::sqrt(x * x + y * y + z * z);
+    if (r > 1 || r < 1e-3) continue;
+    scan.mesh.new_vertex(Vec3(x, y, z) * ((1.02 + 0.01 * random.uniform()) / r));
+  }
+  const ModelResolver resolver = [&](const std::string&) -> const Model& { return scan; };
+  const Operation& o = registry().get("spatial.closest_point");
+  const OpResult r = run_operation(
+      mesh, o, o.parse(std::vector<std::pair<std::string, std::string>>{{"other", "scan"}}), quiet,
+      &resolver);
+  std::vector<std::array<Vec3, 3>> triangles;
+  for (FaceId f : mesh.mesh.faces()) {
+    std::vector<Vec3> c;
+    for (VertexId v : mesh.mesh.vertices(f)) c.push_back(mesh.mesh.position(v));
+    triangles.push_back({c[0], c[1], c[2]});
+  }
+  ASSERT_EQ(r.segments.size(), 6 * scan.mesh.n_vertices());
+  double sum2 = 0;
+  for (size_t s = 0; s < r.segments.size(); s += 6) {
+    const Vec3 from(r.segments[s], r.segments[s + 1], r.segments[s + 2]),
+        to(r.segments[s + 3], r.segments[s + 4], r.segments[s + 5]);
+    double best = INFINITY;
+    for (const auto& t : triangles)
+      best = std::min(best, (closest_point_on_triangle(from, t[0], t[1], t[2]) - from).norm());
+    EXPECT_NEAR((to - from).norm(), best, 1e-6);  // single-precision segments
+    sum2 += best * best;
+  }
+  EXPECT_NEAR(r.figures.at("rms_distance").get<double>(),
+              std::sqrt(sum2 / double(scan.mesh.n_vertices())), 1e-6);
+  // Each vertex's distance to the scan, by brute force.
+  const auto& field = mesh.mesh.vertex_property<double>("v:distance_to_other").vector();
+  for (VertexId v : mesh.mesh.vertices()) {
+    double best = INFINITY;
+    for (VertexId w : scan.mesh.vertices())
+      best = std::min(best, (scan.mesh.position(w) - mesh.mesh.position(v)).norm());
+    ASSERT_NEAR(field[v.idx()], best, 1e-12);
+  }
+  // An other model without points: a message, the mesh unchanged.
+  Model empty;
+  const ModelResolver none = [&](const std::string&) -> const Model& { return empty; };
+  Model before = mesh;
+  EXPECT_NE(error_of([&] {
+              run_operation(
+                  before, o,
+                  o.parse(std::vector<std::pair<std::string, std::string>>{{"other", "x"}}), quiet,
+                  &none);
+            }).find("no points"),
+            std::string::npos);
+}

@@ -435,6 +435,7 @@ export class App {
       sites: this.view.value.sites,
       result: this.result.result,
       boxes: this.result.boxes,
+      segments: this.result.segments,
     };
     this.views.update(display);
   }

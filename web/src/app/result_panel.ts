@@ -55,14 +55,23 @@ export class ResultPanel {
     this.section.hidden = true;
     this.result = null;
     this.boxes = null;
+    this.segments = null;
   }
+
+  /** Segments from the last result (a point to what it found), or null. */
+  segments: Float32Array | null = null;
 
   /** A spatial structure's boxes from the last result, at the depth the slider shows. */
   boxes: { data: Float32Array; depth: number } | null = null;
   private depth = element<HTMLInputElement>('overlay-depth');
 
-  show(operation: string, info: RunInfo & { boxes?: Float32Array }, options: { offerDiscard: boolean }): void {
+  show(
+    operation: string,
+    info: RunInfo & { boxes?: Float32Array; segments?: Float32Array },
+    options: { offerDiscard: boolean },
+  ): void {
     this.result = { operation, info };
+    this.segments = info.segments && info.segments.length > 0 ? info.segments : null;
     // A tree's boxes: the slider walks its levels, starting a few down.
     const boxes = info.boxes && info.boxes.length > 0 ? info.boxes : null;
     const deepest = boxes ? deepestLevel(boxes) : 0;

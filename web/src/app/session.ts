@@ -119,12 +119,13 @@ export class Session {
         stats: result.stats,
         figures: result.figures,
       });
-      const info: RunInfo & { boxes: Float32Array } = {
+      const info: RunInfo & { boxes: Float32Array; segments: Float32Array } = {
         figures: result.figures,
         fields: result.fields,
         dropped_fields: result.dropped_fields,
         seconds: result.seconds,
         boxes: result.boxes,
+        segments: result.segments,
       };
       this.adopt(current.name, result, new Map(Object.entries(result.fieldValues)));
       return info;

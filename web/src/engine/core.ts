@@ -130,6 +130,11 @@ export class CoreMesh {
     return call(() => this.live.boxes());
   }
 
+  /** The segments the last run drew (from a point to what it found): 6 numbers each. */
+  segments(): Float32Array {
+    return call(() => this.live.segments());
+  }
+
   /** The first point where the ray origin + t direction (t > 0) meets the surface, or null. */
   pick(origin: readonly number[], direction: readonly number[]): PickHit | null {
     if (origin.length !== 3 || direction.length !== 3 || ![...origin, ...direction].every(Number.isFinite))

@@ -34,6 +34,8 @@ export interface RunResult extends LoadedModel, RunInfo {
   fieldValues: Record<string, Float32Array>;
   /** Boxes to draw over the model (spatial.* operations): centre, half axes, depth, leaf (view/box_lines.ts). */
   boxes: Float32Array;
+  /** Segments to draw over the model (spatial.closest_point): two points, 6 numbers each. */
+  segments: Float32Array;
 }
 
 export interface RunOptions {
@@ -155,7 +157,13 @@ export class LocalEngine implements Engine {
     }
     const fieldValues: Record<string, Float32Array> = {};
     for (const f of info.fields) fieldValues[f.name] = mesh.field(f.name);
-    return { ...this.describe(model, mesh, options), ...info, fieldValues, boxes: mesh.boxes() };
+    return {
+      ...this.describe(model, mesh, options),
+      ...info,
+      fieldValues,
+      boxes: mesh.boxes(),
+      segments: mesh.segments(),
+    };
   }
 
   async field(model: number, name: string): Promise<Float32Array> {

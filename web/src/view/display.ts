@@ -85,6 +85,8 @@ export interface Display {
   sites: string;
   /** A spatial structure's boxes (view/box_lines.ts) and the depth of the tree shown, or null. */
   boxes: { data: Float32Array; depth: number } | null;
+  /** Segments from points to what they found (two points, 6 numbers each), or null. */
+  segments: Float32Array | null;
   /** The control net being edited, or null. */
   net: NetOverlay | null;
   /** The last operation's result, for its plots. */
@@ -106,6 +108,7 @@ export const EMPTY_DISPLAY: Display = {
   delaunay: false,
   sites: '',
   boxes: null,
+  segments: null,
   net: null,
   result: null,
 };

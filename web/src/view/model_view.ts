@@ -44,9 +44,14 @@ export class ModelView implements ViewInstance {
     if (display.pairs !== this.shown.pairs || display.pairSize !== this.shown.pairSize)
       v.setPairMarkers(display.pairs, display.pairSize);
     this.shown.pairs = display.pairs;
-    if (display.boxes?.data !== this.shown.boxes?.data || display.boxes?.depth !== this.shown.boxes?.depth)
-      v.setBoxes(display.boxes ? boxEdges(display.boxes.data, display.boxes.depth) : null);
+    if (
+      display.boxes?.data !== this.shown.boxes?.data ||
+      display.boxes?.depth !== this.shown.boxes?.depth ||
+      display.segments !== this.shown.segments
+    )
+      v.setLines(display.boxes ? boxEdges(display.boxes.data, display.boxes.depth) : display.segments);
     this.shown.boxes = display.boxes;
+    this.shown.segments = display.segments;
     if (display.net !== this.shown.net) v.setNet(display.net);
     this.shown.net = display.net;
     this.shown.pairSize = display.pairSize;

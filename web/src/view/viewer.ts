@@ -71,7 +71,7 @@ export class Viewer {
   private sceneGroup = new THREE.Group(); // the other models of the scene
   private markers = new THREE.Group(); // picked point pairs
   private netGroup = new THREE.Group(); // the control net being edited
-  private boxes: THREE.LineSegments | null = null; // a spatial structure's boxes
+  private lines: THREE.LineSegments | null = null; // a structure's boxes, or found segments
   private raycaster = new THREE.Raycaster();
   private surfaceMaterial = createSurfaceMaterial();
   private wireMaterial = new THREE.LineBasicMaterial({ color: WIRE_COLOR, transparent: true, opacity: 0.55 });
@@ -245,23 +245,23 @@ export class Viewer {
     return hit ? [hit.point.x, hit.point.y, hit.point.z] : null;
   }
 
-  /** Draws a spatial structure's boxes (two points per segment), or removes them. */
-  setBoxes(segments: Float32Array | null): void {
-    if (this.boxes) {
-      this.scene.remove(this.boxes);
-      this.boxes.geometry.dispose();
-      (this.boxes.material as THREE.Material).dispose();
-      this.boxes = null;
+  /** Draws line segments over the model (two points each: boxes' edges, found points), or none. */
+  setLines(segments: Float32Array | null): void {
+    if (this.lines) {
+      this.scene.remove(this.lines);
+      this.lines.geometry.dispose();
+      (this.lines.material as THREE.Material).dispose();
+      this.lines = null;
     }
     if (segments && segments.length > 0) {
       const geometry = new THREE.BufferGeometry();
       geometry.setAttribute('position', new THREE.BufferAttribute(segments, 3));
-      this.boxes = new THREE.LineSegments(
+      this.lines = new THREE.LineSegments(
         geometry,
         new THREE.LineBasicMaterial({ color: BOX_COLOR, transparent: true, opacity: 0.55, depthWrite: false }),
       );
-      this.boxes.renderOrder = 2;
-      this.scene.add(this.boxes);
+      this.lines.renderOrder = 2;
+      this.scene.add(this.lines);
     }
     this.requestRender();
   }
