@@ -4,6 +4,7 @@
 #include <tuple>
 #include <unordered_map>
 
+#include "core/geometry/ordered_sums.h"
 #include "core/geometry/predicates.h"
 
 namespace polylab {
@@ -21,11 +22,6 @@ struct Face {
   bool alive = true;
 };
 
-// The sum of the products, in one order everywhere (native and wasm must round alike).
-double dot(const Vec3& a, const Vec3& b) {
-  return a.x() * b.x() + a.y() * b.y() + a.z() * b.z();
-}
-
 class Quickhull {
  public:
   explicit Quickhull(const std::vector<Vec3>& p) : p_(p) {}
@@ -38,8 +34,8 @@ class Quickhull {
   // small that rounding is not relative, goes to the exact orient3d.
   bool sees(const Face& f, uint32_t i) const {
     const Vec3 w = p_[i] - p_[f.v[0]];
-    const double d = dot(f.normal, w);
-    const double scale = dot(f.magnitude, w.cwiseAbs());
+    const double d = ordered_dot(f.normal, w);
+    const double scale = ordered_dot(f.magnitude, w.cwiseAbs());
     if (scale > 1e-280) {
       const double bound = 1.7763568394002505e-15 * scale;  // 16 * 2^-53
       if (d > bound) return true;
@@ -47,7 +43,9 @@ class Quickhull {
     }
     return orient3d(p_[f.v[0]], p_[f.v[1]], p_[f.v[2]], p_[i]) < 0;
   }
-  double distance(const Face& f, uint32_t i) const { return dot(f.normal, p_[i] - p_[f.v[0]]); }
+  double distance(const Face& f, uint32_t i) const {
+    return ordered_dot(f.normal, p_[i] - p_[f.v[0]]);
+  }
 
   uint32_t add_face(uint32_t a, uint32_t b, uint32_t c) {
     Face f;

@@ -6,6 +6,8 @@
 #include <array>
 #include <cmath>
 
+#include "core/geometry/ordered_sums.h"
+
 #include "core/ops/op_support.h"
 #include "core/ops/registry.h"
 #include "core/spatial/obb_tree.h"
@@ -110,8 +112,7 @@ void register_spatial_operations(Registry& r) {
            std::vector<double> distance(m.mesh.vertices_size(), NAN);
            for (VertexId v : m.mesh.vertices()) {
              const Vec3& q = m.mesh.position(v);
-             const Vec3 e = queries[tree.knn(q, 1)[0]] - q;
-             distance[v.idx()] = std::sqrt(e.x() * e.x() + e.y() * e.y() + e.z() * e.z());
+             distance[v.idx()] = std::sqrt(ordered_distance2(queries[tree.knn(q, 1)[0]], q));
            }
            store_vertex_field(m, ctx, "distance_to_other", distance);
            ctx.figures["points"] = queries.size();
@@ -215,10 +216,7 @@ void register_spatial_operations(Registry& r) {
              double d = 0;
              for (uint32_t j : near) {
                if (j == i) continue;
-               if (++seen == k) {
-                 const Vec3 e = points[j] - points[i];  // in one order: the same bits in wasm
-                 d = std::sqrt(e.x() * e.x() + e.y() * e.y() + e.z() * e.z());
-               }
+               if (++seen == k) d = std::sqrt(ordered_distance2(points[j], points[i]));
              }
              distance[vertex[i]] = d;
              // Points per unit area of a sampled surface: k in the disc of radius d.

@@ -4,6 +4,8 @@
 #include <numeric>
 #include <string>
 
+#include "core/geometry/ordered_sums.h"
+
 namespace polylab {
 
 double box_squared_distance(const Vec3& lo, const Vec3& hi, const Vec3& q) {
@@ -15,15 +17,6 @@ double box_squared_distance(const Vec3& lo, const Vec3& hi, const Vec3& q) {
   }
   return d2;
 }
-
-namespace {
-
-double squared_distance(const Vec3& p, const Vec3& q) {
-  const double x = p.x() - q.x(), y = p.y() - q.y(), z = p.z() - q.z();
-  return x * x + y * y + z * z;
-}
-
-}  // namespace
 
 PointTree::PointTree(std::vector<Vec3> points, const PointTreeParams& params)
     : points_(std::move(points)) {
@@ -162,7 +155,7 @@ std::vector<uint32_t> PointTree::knn(const Vec3& q, size_t k,
     const Node& n = nodes_[node];
     if (n.first_child == kNone) {
       for (uint32_t j = n.first; j < n.first + n.count; ++j) {
-        const std::pair<double, uint32_t> candidate{squared_distance(in_order_[j], q), order_[j]};
+        const std::pair<double, uint32_t> candidate{ordered_distance2(in_order_[j], q), order_[j]};
         if (best.size() == k && !(candidate < best.back())) continue;
         best.insert(std::upper_bound(best.begin(), best.end(), candidate), candidate);
         if (best.size() > k) best.pop_back();
@@ -204,7 +197,7 @@ std::vector<uint32_t> PointTree::within(const Vec3& q, double radius,
     if (visited) visited->push_back(node);
     if (n.first_child == kNone) {
       for (uint32_t j = n.first; j < n.first + n.count; ++j)
-        if (squared_distance(in_order_[j], q) <= r2) out.push_back(order_[j]);
+        if (ordered_distance2(in_order_[j], q) <= r2) out.push_back(order_[j]);
     } else {
       for (uint32_t c = n.children; c-- > 0;) stack.push_back(n.first_child + c);
     }
