@@ -859,8 +859,10 @@ describe('closest points', () => {
       (await page.locator('[data-testid="figures"] [data-figure="segments_drawn"]').textContent())!.replace(/,/g, ''),
     );
     expect(drawn).toBeGreaterThan(1000);
-    await expect.poll(picture).not.toBe(before);
     expect(await page.locator('[data-testid="field-select"]').inputValue()).toBe('distance_to_other');
+    // Without the colours, what differs from before the run is the segments.
+    await page.selectOption('[data-testid="field-select"]', '');
+    await expect.poll(picture).not.toBe(before);
     expect(browser.errors).toEqual([]);
     await page.close();
   });
