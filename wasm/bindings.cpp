@@ -145,10 +145,15 @@ class Mesh {
   Mesh* clone() const { return new Mesh(model_.mesh, model_.repairs); }
   const Model& model() const { return model_; }
 
-  /// The boxes the last operation drew (a spatial structure's nodes): OpResult::boxes.
-  val boxes() const { return to_typed_array(boxes_, "Float32Array"); }
-  /// The segments the last operation drew: two points, 6 numbers each.
-  val segments() const { return to_typed_array(segments_, "Float32Array"); }
+  /// What the last operation drew over the model (OpResult::overlay, core/ops/overlay.h):
+  /// {boxes, segments, planes}, each a Float32Array.
+  val overlay() const {
+    val out = val::object();
+    out.set("boxes", to_typed_array(overlay_.boxes, "Float32Array"));
+    out.set("segments", to_typed_array(overlay_.segments, "Float32Array"));
+    out.set("planes", to_typed_array(overlay_.planes, "Float32Array"));
+    return out;
+  }
 
   /// The first point of the surface on the ray origin + t direction (t > 0), through the
   /// mesh's bounding-volume hierarchy (built at the first pick): [x, y, z, t, face], or an
@@ -173,8 +178,7 @@ class Mesh {
                   val references) {
     return guarded([&] {
       bvh_.reset();  // the geometry may change
-      boxes_.clear();
-      segments_.clear();
+      overlay_ = {};
       const Operation& op = registry().get(name);
       nlohmann::json json_params;
       try {
@@ -208,8 +212,7 @@ class Mesh {
                          "' to use here; use original, previous or sample:NAME");
       };
       OpResult result = run_operation(model_, op, values, progress, &resolver);
-      boxes_ = std::move(result.boxes);
-      segments_ = std::move(result.segments);
+      overlay_ = std::move(result.overlay);
       return run_result_json(result).dump();
     });
   }
@@ -389,8 +392,7 @@ class Mesh {
 
   Model model_;
   mutable std::unique_ptr<TriangleBvh> bvh_;  // for picking, built when first asked
-  std::vector<float> boxes_;                  // the last run's overlay (OpResult::boxes)
-  std::vector<float> segments_;               // and OpResult::segments
+  Overlay overlay_;                           // the last run's (OpResult::overlay)
 };
 
 // The registry's parser on the web's behalf (forms, links, scripts), so parameters are checked
@@ -434,8 +436,7 @@ EMSCRIPTEN_BINDINGS(polylab) {
       .function("snapshot", &Mesh::snapshot)
       .function("clone", &Mesh::clone, allow_raw_pointers())
       .function("pick", &Mesh::pick)
-      .function("boxes", &Mesh::boxes)
-      .function("segments", &Mesh::segments)
+      .function("overlay", &Mesh::overlay)
       .function("statsJson", &Mesh::stats_json)
       .function("vertexCount", &Mesh::vertex_count)
       .function("faceCount", &Mesh::face_count)

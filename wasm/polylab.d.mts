@@ -1,6 +1,14 @@
 // Hand-written types of the Emscripten module built from wasm/bindings.cpp. Copied next to the
 // generated polylab.mjs by the build. Only web/src/engine/core.ts imports the module.
 
+/** core/ops/overlay.h: boxes (centre, three half axes, depth, flags: 14 numbers each),
+ * segments (two points, flags: 7 each), planes (depth, flags, n, n corners). Flags: 1 leaf, 2 marked. */
+export interface WasmOverlay {
+  boxes: Float32Array;
+  segments: Float32Array;
+  planes: Float32Array;
+}
+
 export interface WasmMesh {
   clone(): WasmMesh;
   statsJson(): string;
@@ -16,10 +24,8 @@ export interface WasmMesh {
   exportBytes(format: string, binary: boolean): Uint8Array;
   /** The first hit of a ray, through the mesh's BVH: [x, y, z, t, face], or empty. */
   pick(ox: number, oy: number, oz: number, dx: number, dy: number, dz: number): Float64Array;
-  /** The boxes the last run drew: centre xyz, three half axes xyz, depth, leaf (1 or 0) each; empty if none. */
-  boxes(): Float32Array;
-  /** The segments the last run drew: two points (6 numbers) each; empty if none. */
-  segments(): Float32Array;
+  /** What the last run drew over the model (core/ops/overlay.h); empty arrays if nothing. */
+  overlay(): WasmOverlay;
   /** Runs an operation; params is a JSON object; progress returns true to cancel. Returns JSON. */
   run(
     name: string,

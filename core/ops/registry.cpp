@@ -210,8 +210,7 @@ OpResult run_operation(Model& model, const Operation& operation, const ParamValu
   OpResult result;
   result.dropped_fields = drop_stale_fields(work.mesh, operation, params, context.fields());
   result.figures = std::move(context.figures);
-  result.boxes = std::move(context.boxes);
-  result.segments = std::move(context.segments);
+  result.overlay = std::move(context.overlay);
   result.fields = context.fields();
   for (const FieldInfo& f : result.fields) {
     // A field's summary is reported under the field's name; a scalar figure of that name

@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/mesh/build.h"
 #include "core/mesh/halfedge_mesh.h"
+#include "core/ops/overlay.h"
 #include "core/ops/params.h"
 
 namespace polylab {
@@ -56,12 +57,8 @@ class OpContext {
   Progress& progress;
   /// Figures the operation reports (counts, errors, times); printed by `--json`, shown in the UI.
   nlohmann::ordered_json figures = nlohmann::ordered_json::object();
-  /// Boxes to draw over the model (a spatial structure's nodes), shallowest first: 14 numbers
-  /// each, the centre, the three half axes (each a direction times the half extent), the
-  /// depth in the tree and 1 for a leaf (else 0).
-  std::vector<float> boxes;
-  /// Segments to draw over the model (from a point to what it found): 6 numbers each.
-  std::vector<float> segments;
+  /// What the operation draws over the model (a structure's boxes, found segments).
+  Overlay overlay;
 
   /// Declares a scalar field the operation wrote into the double property v:NAME or f:NAME.
   void add_field(const std::string& name, FieldLocation location) {
@@ -119,8 +116,7 @@ struct OpResult {
   std::vector<FieldInfo> fields;
   /// Fields (scalar and direction) the model had before and lost because its geometry changed.
   std::vector<std::string> dropped_fields;
-  std::vector<float> boxes;     // OpContext::boxes
-  std::vector<float> segments;  // OpContext::segments
+  Overlay overlay;  // OpContext::overlay
   double seconds = 0;
 };
 

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/geometry/closest_point.h"
+#include "core/geometry/ray_triangle.h"
 
 namespace polylab {
 
@@ -104,7 +105,7 @@ std::vector<TriangleBvh::NodeBox> TriangleBvh::node_boxes() const {
     next.clear();
     for (const auto& [node, depth] : level) {
       const Node& n = nodes_[node];
-      out.push_back({n.min, n.max, depth, n.count > 0});
+      out.push_back({n.min, n.max, node, depth, n.count > 0});
       if (n.count == 0)
         for (uint32_t c = 0; c < 2; ++c) next.emplace_back(n.left_or_first + c, depth + 1);
     }
@@ -113,20 +114,23 @@ std::vector<TriangleBvh::NodeBox> TriangleBvh::node_boxes() const {
   return out;
 }
 
-TriangleBvh::Hit TriangleBvh::closest(const Vec3& p) const {
-  return closest_within(p, std::numeric_limits<double>::infinity());
+TriangleBvh::Hit TriangleBvh::closest(const Vec3& p, std::vector<uint32_t>* visited) const {
+  return closest_within(p, std::numeric_limits<double>::infinity(), visited);
 }
 
 // Visits the triangles in leaves nearer to p than sqrt(bound2), nearer children first;
 // `visit(i)` may lower bound2 (a closest-point search) or return true to stop (a test).
 template <class Visit>
-void TriangleBvh::visit_near(const Vec3& p, const double& bound2, Visit&& visit) const {
+void TriangleBvh::visit_near(const Vec3& p, const double& bound2, Visit&& visit,
+                             std::vector<uint32_t>* visited) const {
   uint32_t stack[128];
   int top = 0;
   if (!triangles_.empty()) stack[top++] = 0;
   while (top > 0) {
-    const Node& n = nodes_[stack[--top]];
+    const uint32_t node = stack[--top];
+    const Node& n = nodes_[node];
     if (box_distance2(p, n.min, n.max) >= bound2) continue;
+    if (visited) visited->push_back(node);
     if (n.count > 0) {
       for (uint32_t i = n.left_or_first; i < n.left_or_first + n.count; ++i)
         if (visit(i)) return;
@@ -149,18 +153,22 @@ double TriangleBvh::distance2(uint32_t triangle, const Vec3& p, Vec3* closest,
   return (q - p).squaredNorm();
 }
 
-TriangleBvh::Hit TriangleBvh::closest_within(const Vec3& p, double max_distance) const {
+TriangleBvh::Hit TriangleBvh::closest_within(const Vec3& p, double max_distance,
+                                             std::vector<uint32_t>* visited) const {
   if (triangles_.empty()) throw InputError("there is no surface to find a closest point on");
   Hit best;
   best.distance = std::numeric_limits<double>::infinity();
   double best2 = max_distance * max_distance;
-  visit_near(p, best2, [&](uint32_t i) {
-    Vec3 q;
-    TriangleFeature feature;
-    const double d2 = distance2(i, p, &q, &feature);
-    if (d2 < best2) best2 = d2, best.point = q, best.triangle = i, best.feature = feature;
-    return false;
-  });
+  visit_near(
+      p, best2,
+      [&](uint32_t i) {
+        Vec3 q;
+        TriangleFeature feature;
+        const double d2 = distance2(i, p, &q, &feature);
+        if (d2 < best2) best2 = d2, best.point = q, best.triangle = i, best.feature = feature;
+        return false;
+      },
+      visited);
   if (best.triangle != UINT32_MAX) best.distance = std::sqrt(best2);
   return best;
 }
@@ -217,19 +225,8 @@ TriangleBvh::Hit TriangleBvh::raycast(const Vec3& origin, const Vec3& direction,
     if (n.count > 0) {
       for (uint32_t i = n.left_or_first; i < n.left_or_first + n.count; ++i) {
         const Triangle& tri = triangles_[i];
-        const Vec3 e1 = tri.b - tri.a, e2 = tri.c - tri.a;
-        const Vec3 p = direction.cross(e2);
-        const double det = e1.dot(p);
-        if (std::abs(det) < 1e-300) continue;  // parallel to the triangle
-        const double inv = 1 / det;
-        const Vec3 s = origin - tri.a;
-        const double u = s.dot(p) * inv;
-        if (u < 0 || u > 1) continue;
-        const Vec3 q = s.cross(e1);
-        const double v = direction.dot(q) * inv;
-        if (v < 0 || u + v > 1) continue;
-        const double t = e2.dot(q) * inv;
-        if (t > 0 && t < best_t) best_t = t, best.triangle = i;
+        const double t = ray_triangle(origin, direction, tri.a, tri.b, tri.c);
+        if (t < best_t) best_t = t, best.triangle = i;
       }
       continue;
     }

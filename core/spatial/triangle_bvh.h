@@ -30,11 +30,13 @@ class TriangleBvh {
   };
 
   /// The closest point of the surface to p. O(log n) expected. Throws on an empty BVH.
-  Hit closest(const Vec3& p) const;
+  /// `visited` (if given) receives the nodes the search opened, as node_boxes() numbers them.
+  Hit closest(const Vec3& p, std::vector<uint32_t>* visited = nullptr) const;
 
   /// The closest point, searching only within `max_distance` (faster when the answer is near);
   /// distance = infinity when nothing is that close.
-  Hit closest_within(const Vec3& p, double max_distance) const;
+  Hit closest_within(const Vec3& p, double max_distance,
+                     std::vector<uint32_t>* visited = nullptr) const;
   /// Whether any triangle is within `distance` of p (strictly): stops at the first one.
   /// `hint` is a triangle tried first, and becomes the one found (nearby queries in a row
   /// then often settle with one test).
@@ -52,6 +54,7 @@ class TriangleBvh {
   /// The nodes' boxes, shallowest first.
   struct NodeBox {
     Vec3 min, max;
+    uint32_t node;  // the number closest() reports it by
     uint32_t depth;
     bool leaf;
   };
@@ -72,7 +75,8 @@ class TriangleBvh {
   void build_nodes();
   void build(uint32_t node, uint32_t first, uint32_t count, int depth);
   template <class Visit>
-  void visit_near(const Vec3& p, const double& bound2, Visit&& visit) const;
+  void visit_near(const Vec3& p, const double& bound2, Visit&& visit,
+                  std::vector<uint32_t>* visited = nullptr) const;
   // Squared distance from p to a triangle, and optionally the closest point on it.
   double distance2(uint32_t triangle, const Vec3& p, Vec3* closest = nullptr,
                    TriangleFeature* feature = nullptr) const;

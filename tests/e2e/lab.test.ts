@@ -840,6 +840,43 @@ describe('spatial structures', () => {
     expect(browser.errors).toEqual([]);
     await page.close();
   });
+  it('draws a BSP tree’s planes cell by cell, and a k-nearest search’s opened nodes in the second colour', async () => {
+    const page = await openPage(`${inject('baseUrl')}#model=sample:bunny`);
+    const viewport = page.locator('[data-testid="viewport"]');
+    const picture = () => viewport.evaluate((c: HTMLCanvasElement) => c.toDataURL());
+    // Pixels of the marked colour (orange: red high, blue low), read back from the canvas.
+    const orange = () =>
+      viewport.evaluate(async (c: HTMLCanvasElement) => {
+        const image = new Image();
+        image.src = c.toDataURL();
+        await image.decode();
+        const copy = document.createElement('canvas');
+        copy.width = image.width;
+        copy.height = image.height;
+        const g = copy.getContext('2d')!;
+        g.drawImage(image, 0, 0);
+        const d = g.getImageData(0, 0, copy.width, copy.height).data;
+        let n = 0;
+        for (let i = 0; i < d.length; i += 4) if (d[i] > 170 && d[i] - d[i + 2] > 90 && d[i + 1] > 80) ++n;
+        return n;
+      });
+    const plain = await picture();
+    await runFromPanel(page, 'spatial.bsp');
+    const depth = page.locator('[data-testid="overlay-depth"]');
+    expect(Number(await depth.getAttribute('max'))).toBeGreaterThan(8);
+    await expect.poll(picture).not.toBe(plain);
+    const level3 = await picture();
+    await depth.fill('1'); // the root's plane only
+    await expect.poll(picture).not.toBe(level3);
+    expect(await orange()).toBe(0);
+    await runFromPanel(page, 'points.knn', { k: '12' });
+    expect(Number(await page.locator('[data-figure="query_nodes_visited"]').textContent())).toBeGreaterThan(2);
+    await page.selectOption('[data-testid="field-select"]', ''); // the density's colours off
+    await depth.fill((await depth.getAttribute('max')) as string);
+    await expect.poll(orange).toBeGreaterThan(20);
+    expect(browser.errors).toEqual([]);
+    await page.close();
+  });
 });
 
 describe('closest points', () => {

@@ -11,6 +11,7 @@
 #include "core/geometry/random.h"
 #include "core/ops/registry.h"
 #include "core/samples/samples.h"
+#include "core/spatial/bsp_tree.h"
 #include "core/spatial/obb_tree.h"
 #include "core/spatial/point_tree.h"
 #include "core/spatial/triangle_bvh.h"
@@ -152,9 +153,14 @@ namespace {
 
 Progress quiet;
 
-OpResult run_knn(Model& m, std::vector<std::pair<std::string, std::string>> params) {
-  const Operation& o = registry().get("points.knn");
+OpResult run(Model& m, const std::string& name,
+             std::vector<std::pair<std::string, std::string>> params) {
+  const Operation& o = registry().get(name);
   return run_operation(m, o, o.parse(params), quiet);
+}
+
+OpResult run_knn(Model& m, std::vector<std::pair<std::string, std::string>> params) {
+  return run(m, "points.knn", std::move(params));
 }
 
 }  // namespace
@@ -276,7 +282,7 @@ TEST(SpatialOperations, EachLevelsBoxesCoverTheModel) {
     const Operation& o = registry().get(op);
     const OpResult r =
         run_operation(m, o, o.parse(std::vector<std::pair<std::string, std::string>>{}), quiet);
-    const std::vector<float>& boxes = r.boxes;
+    const std::vector<float>& boxes = r.overlay.boxes;
     ASSERT_EQ(boxes.size() % 14, 0u);
     ASSERT_GT(boxes.size(), 14u);
     std::vector<Vec3> targets;
@@ -296,7 +302,8 @@ TEST(SpatialOperations, EachLevelsBoxesCoverTheModel) {
         bool inside = false;
         for (size_t b = 0; b < boxes.size() && !inside; b += 14) {
           const int level = int(boxes[b + 12]);
-          if (!(level == depth || (boxes[b + 13] == 1 && level < depth))) continue;
+          const bool leaf = (uint32_t(boxes[b + 13]) & Overlay::kLeaf) != 0;
+          if (!(level == depth || (leaf && level < depth))) continue;
           // Inside when the offset from the centre projects within each half axis (the boxes
           // are single precision: a little slack).
           const Vec3 d = p - Vec3(boxes[b], boxes[b + 1], boxes[b + 2]);
@@ -372,11 +379,31 @@ TEST(ClosestPointOperation, SegmentsEndOnTheMeshAndDistancesMatchBruteForce) {
     for (VertexId v : mesh.mesh.vertices(f)) c.push_back(mesh.mesh.position(v));
     triangles.push_back({c[0], c[1], c[2]});
   }
-  ASSERT_EQ(r.segments.size(), 6 * scan.mesh.n_vertices());
+  const std::vector<float>& segments = r.overlay.segments;
+  // One segment per point, and the drawn search's again, marked, last.
+  ASSERT_EQ(segments.size(), Overlay::kSegmentStride * (scan.mesh.n_vertices() + 1));
+  const size_t query = r.figures.at("query_point").get<size_t>();
+  const float* marked = &segments[segments.size() - Overlay::kSegmentStride];
+  EXPECT_EQ(marked[6], float(Overlay::kMarked));
+  for (int k = 0; k < 6; ++k) EXPECT_EQ(marked[k], segments[Overlay::kSegmentStride * query + k]);
+  // The boxes the search opened are marked; the leaf holding the closest point is one of them.
+  const std::vector<float>& boxes = r.overlay.boxes;
+  ASSERT_EQ(boxes.size() / Overlay::kBoxStride, r.figures.at("query_nodes_visited").get<size_t>());
+  EXPECT_LT(boxes.size() / Overlay::kBoxStride, mesh.mesh.n_faces() / 4);
+  const Vec3 found(marked[3], marked[4], marked[5]);
+  bool held = false;
+  for (size_t b = 0; b < boxes.size(); b += Overlay::kBoxStride) {
+    EXPECT_TRUE(uint32_t(boxes[b + 13]) & Overlay::kMarked);
+    const Vec3 centre(boxes[b], boxes[b + 1], boxes[b + 2]),
+        half(boxes[b + 3], boxes[b + 7], boxes[b + 11]);
+    held = held || ((uint32_t(boxes[b + 13]) & Overlay::kLeaf) &&
+                    ((found - centre).cwiseAbs() - half).maxCoeff() <= 1e-5);
+  }
+  EXPECT_TRUE(held);
   double sum2 = 0;
-  for (size_t s = 0; s < r.segments.size(); s += 6) {
-    const Vec3 from(r.segments[s], r.segments[s + 1], r.segments[s + 2]),
-        to(r.segments[s + 3], r.segments[s + 4], r.segments[s + 5]);
+  for (size_t s = 0; s + Overlay::kSegmentStride < segments.size(); s += Overlay::kSegmentStride) {
+    const Vec3 from(segments[s], segments[s + 1], segments[s + 2]),
+        to(segments[s + 3], segments[s + 4], segments[s + 5]);
     double best = INFINITY;
     for (const auto& t : triangles)
       best = std::min(best, (closest_point_on_triangle(from, t[0], t[1], t[2]) - from).norm());
@@ -403,5 +430,126 @@ TEST(ClosestPointOperation, SegmentsEndOnTheMeshAndDistancesMatchBruteForce) {
                   o.parse(std::vector<std::pair<std::string, std::string>>{{"other", "x"}}), quiet,
                   &none);
             }).find("no points"),
+            std::string::npos);
+}
+
+TEST(BspTree, CastsRaysAsBruteForceDoesAndClipsEachPlaneToItsCell) {
+  // A noisy open scan-like mesh (the bunny, jittered) and a bumpy torus: rays from all around.
+  for (const char* sample : {"bunny", "torus"}) {
+    SCOPED_TRACE(sample);
+    HalfedgeMesh mesh = make_sample(sample);
+    Random random(39);
+    double size = 0;
+    for (VertexId v : mesh.vertices()) size = std::max(size, mesh.position(v).norm());
+    for (VertexId v : mesh.vertices())
+      mesh.position(v) +=
+          0.002 * size * Vec3(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
+    const BspTree tree(mesh, {});
+    const auto& triangles = tree.triangles();
+    const BspTree::Stats stats = tree.stats();
+    EXPECT_GT(stats.leaves, triangles.size() / 64);
+    EXPECT_LE(stats.max_leaf_size, 64u);
+    size_t hits = 0, visited_total = 0;
+    for (int r = 0; r < 600; ++r) {
+      const Vec3 origin =
+          2 * size * Vec3(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
+      const Vec3 aim =
+          0.5 * size * Vec3(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
+      const Vec3 direction = (aim - origin).normalized();
+      double nearest = INFINITY;
+      uint32_t first = BspTree::kNone;
+      for (uint32_t t = 0; t < triangles.size(); ++t) {
+        const double hit =
+            ray_triangle(origin, direction, triangles[t][0], triangles[t][1], triangles[t][2]);
+        if (hit < nearest) nearest = hit, first = t;
+      }
+      std::vector<uint32_t> visited;
+      const BspTree::Hit hit = tree.raycast(origin, direction, &visited);
+      visited_total += visited.size();
+      if (std::isinf(nearest)) {
+        EXPECT_TRUE(std::isinf(hit.t));
+        continue;
+      }
+      ++hits;
+      ASSERT_NEAR(hit.t, nearest, 1e-12 * size);
+      ASSERT_EQ(hit.triangle, first);
+    }
+    EXPECT_GT(hits, 100u);
+    // The search opens few of the cells.
+    EXPECT_LT(double(visited_total) / 600, 0.2 * double(stats.nodes));
+    // Each plane's polygon lies in its plane and on its side of every plane above it.
+    const auto polygons = tree.plane_polygons();
+    const auto& nodes = tree.nodes();
+    std::vector<std::vector<std::pair<uint32_t, bool>>> above(nodes.size());  // node, front?
+    size_t missed = 0;  // planes of a triangle held whole by a cell it only nearly meets
+    for (uint32_t i = 0; i < nodes.size(); ++i) {
+      if (nodes[i].leaf()) {
+        EXPECT_TRUE(polygons[i].empty());
+        continue;
+      }
+      missed += polygons[i].size() < 3;
+      for (const Vec3& c : polygons[i]) {
+        EXPECT_NEAR(nodes[i].normal.dot(c), nodes[i].offset, 1e-9 * size);
+        for (const auto& [a, front] : above[i]) {
+          const double s = nodes[a].normal.dot(c) - nodes[a].offset;
+          EXPECT_GE(front ? s : -s, -1e-9 * size);
+        }
+      }
+      for (const auto& [child, front] : {std::pair{nodes[i].front, true}, {nodes[i].back, false}}) {
+        above[child] = above[i];
+        above[child].emplace_back(i, front);
+      }
+    }
+    EXPECT_LT(missed, (stats.nodes - stats.leaves) / 100 + 1);
+    // A point lands in a leaf on its side of every plane above.
+    for (int q = 0; q < 200; ++q) {
+      const Vec3 p =
+          size * Vec3(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
+      const uint32_t leaf = tree.locate(p);
+      ASSERT_TRUE(nodes[leaf].leaf());
+      for (const auto& [a, front] : above[leaf])
+        EXPECT_EQ(nodes[a].normal.dot(p) - nodes[a].offset >= 0, front);
+    }
+  }
+}
+
+TEST(SpatialOperations, BspDrawsOnePolygonPerPlaneAndKnnMarksTheNodesItsSearchOpened) {
+  Model bunny{make_sample("bunny"), {}};
+  const OpResult bsp = run(bunny, "spatial.bsp", {});
+  size_t polygons = 0;
+  for (size_t at = 0; at < bsp.overlay.planes.size(); ++polygons)
+    at += 3 + 3 * size_t(bsp.overlay.planes[at + 2]);
+  const size_t planes =
+      bsp.figures.at("nodes").get<size_t>() - bsp.figures.at("leaves").get<size_t>();
+  EXPECT_LE(polygons, planes);
+  EXPECT_GT(polygons, planes * 99 / 100);
+
+  // The marked boxes are the nodes the drawn search opened: every one holds a neighbour or is
+  // nearer the query than the k-th neighbour, and the segments reach the k neighbours.
+  Model scan{make_sample("scan-torus"), {}};
+  const OpResult knn = run(scan, "points.knn", {{"k", "6"}, {"query", "17"}});
+  const Vec3 q = scan.mesh.position(VertexId(17));
+  const double kth = scan.mesh.vertex_property<double>("v:knn_distance")[VertexId(17)];
+  const auto& segments = knn.overlay.segments;
+  ASSERT_EQ(segments.size(), 6 * Overlay::kSegmentStride);
+  for (size_t s = 0; s < segments.size(); s += Overlay::kSegmentStride) {
+    EXPECT_NEAR((Vec3(segments[s], segments[s + 1], segments[s + 2]) - q).norm(), 0, 1e-6);
+    EXPECT_LE((Vec3(segments[s + 3], segments[s + 4], segments[s + 5]) - q).norm(), kth + 1e-6);
+  }
+  size_t marked = 0, boxes = knn.overlay.box_count();
+  for (size_t b = 0; b < knn.overlay.boxes.size(); b += Overlay::kBoxStride) {
+    const auto& x = knn.overlay.boxes;
+    if (!(uint32_t(x[b + 13]) & Overlay::kMarked)) continue;
+    ++marked;
+    const Vec3 centre(x[b], x[b + 1], x[b + 2]), half(x[b + 3], x[b + 7], x[b + 11]);
+    const Vec3 outside = ((q - centre).cwiseAbs() - half).cwiseMax(0.0);
+    EXPECT_LE(outside.norm(), kth * (1 + 1e-5) + 1e-6);
+  }
+  EXPECT_EQ(knn.figures.at("query_nodes_visited").get<size_t>(), marked);
+  EXPECT_GT(marked, 3u);
+  EXPECT_LT(marked, boxes / 4);
+  EXPECT_NE(error_of([&] {
+              run(scan, "points.knn", {{"query", "99999999"}});
+            }).find("no vertex"),
             std::string::npos);
 }

@@ -434,8 +434,7 @@ export class App {
       delaunay: this.view.value.delaunay,
       sites: this.view.value.sites,
       result: this.result.result,
-      boxes: this.result.boxes,
-      segments: this.result.segments,
+      overlay: this.result.overlay,
     };
     this.views.update(display);
   }

@@ -1,9 +1,9 @@
 // The last operation's result: its figures (counts, errors, per-field summaries), the fields it
 // dropped, the plots registered for results (view slot 'result'), and for alignments the
 // choice to keep the result or to discard it (an undo).
-import type { JsonValue, RunInfo } from '../engine/types';
+import type { JsonValue, Overlay, RunInfo } from '../engine/types';
 import { formatNumber } from '../shared/format';
-import { deepestLevel } from '../view/box_lines';
+import { deepestLevel, isEmptyOverlay } from '../view/overlay_lines';
 import { element, make } from './dom';
 
 function figureText(key: string, value: JsonValue): string {
@@ -34,8 +34,8 @@ export class ResultPanel {
 
   constructor(discard: () => void, changed: () => void) {
     this.depth.addEventListener('input', () => {
-      if (!this.boxes) return;
-      this.boxes = { data: this.boxes.data, depth: Number(this.depth.value) };
+      if (!this.overlay) return;
+      this.overlay = { data: this.overlay.data, depth: Number(this.depth.value) };
       element('overlay-depth-value').textContent = this.depth.value;
       changed();
     });
@@ -54,30 +54,21 @@ export class ResultPanel {
   hide(): void {
     this.section.hidden = true;
     this.result = null;
-    this.boxes = null;
-    this.segments = null;
+    this.overlay = null;
   }
 
-  /** Segments from the last result (a point to what it found), or null. */
-  segments: Float32Array | null = null;
-
-  /** A spatial structure's boxes from the last result, at the depth the slider shows. */
-  boxes: { data: Float32Array; depth: number } | null = null;
+  /** What the last result drew over the model, at the depth of its tree the slider shows. */
+  overlay: { data: Overlay; depth: number } | null = null;
   private depth = element<HTMLInputElement>('overlay-depth');
 
-  show(
-    operation: string,
-    info: RunInfo & { boxes?: Float32Array; segments?: Float32Array },
-    options: { offerDiscard: boolean },
-  ): void {
+  show(operation: string, info: RunInfo & { overlay?: Overlay }, options: { offerDiscard: boolean }): void {
     this.result = { operation, info };
-    this.segments = info.segments && info.segments.length > 0 ? info.segments : null;
-    // A tree's boxes: the slider walks its levels, starting a few down.
-    const boxes = info.boxes && info.boxes.length > 0 ? info.boxes : null;
-    const deepest = boxes ? deepestLevel(boxes) : 0;
+    // A tree's boxes or planes: the slider walks its levels, starting a few down.
+    const overlay = info.overlay && !isEmptyOverlay(info.overlay) ? info.overlay : null;
+    const deepest = overlay ? deepestLevel(overlay) : 0;
     const start = Math.min(deepest, 3);
-    this.boxes = boxes ? { data: boxes, depth: start } : null;
-    element('overlay-depth-label').hidden = !boxes;
+    this.overlay = overlay ? { data: overlay, depth: start } : null;
+    element('overlay-depth-label').hidden = deepest === 0;
     this.depth.max = String(deepest);
     this.depth.value = String(start);
     element('overlay-depth-value').textContent = String(start);

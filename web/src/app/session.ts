@@ -3,7 +3,14 @@
 // task (progress, cancel) and reports its outcome as a value; the app shows the result.
 import { fetchReader } from '../api/polylab';
 import type { Engine, LoadedModel, RunResult } from '../engine/engine';
-import { PolylabError, type MeshArrays, type MeshStats, type ParamValues, type RunInfo } from '../engine/types';
+import {
+  PolylabError,
+  type MeshArrays,
+  type MeshStats,
+  type Overlay,
+  type ParamValues,
+  type RunInfo,
+} from '../engine/types';
 import { formatNumber } from '../shared/format';
 import { History, newId, type HistoryEntry } from './history';
 import { describeSource, type LabState, type ModelSource, type ViewState } from './state';
@@ -119,13 +126,12 @@ export class Session {
         stats: result.stats,
         figures: result.figures,
       });
-      const info: RunInfo & { boxes: Float32Array; segments: Float32Array } = {
+      const info: RunInfo & { overlay: Overlay } = {
         figures: result.figures,
         fields: result.fields,
         dropped_fields: result.dropped_fields,
         seconds: result.seconds,
-        boxes: result.boxes,
-        segments: result.segments,
+        overlay: result.overlay,
       };
       this.adopt(current.name, result, new Map(Object.entries(result.fieldValues)));
       return info;

@@ -14,6 +14,7 @@ import {
   type MeshArrays,
   type MeshStats,
   type OperationInfo,
+  type Overlay,
   type ParamValue,
   type ParamValues,
   type RunInfo,
@@ -125,14 +126,9 @@ export class CoreMesh {
     return new CoreMesh(call(() => this.live.clone()));
   }
 
-  /** The boxes the last run drew (a spatial structure's nodes): centre, half axes, depth, leaf. */
-  boxes(): Float32Array {
-    return call(() => this.live.boxes());
-  }
-
-  /** The segments the last run drew (from a point to what it found): 6 numbers each. */
-  segments(): Float32Array {
-    return call(() => this.live.segments());
+  /** What the last run drew over the model: a structure's boxes or planes, found segments. */
+  overlay(): Overlay {
+    return call(() => this.live.overlay());
   }
 
   /** The first point where the ray origin + t direction (t > 0) meets the surface, or null. */

@@ -13,6 +13,7 @@ import {
   type MeshArrays,
   type MeshStats,
   type OperationInfo,
+  type Overlay,
   type ParamValue,
   type ParamValues,
   type RunInfo,
@@ -32,10 +33,8 @@ export interface LoadedModel {
  * values of the fields it produced. */
 export interface RunResult extends LoadedModel, RunInfo {
   fieldValues: Record<string, Float32Array>;
-  /** Boxes to draw over the model (spatial.* operations): centre, half axes, depth, leaf (view/box_lines.ts). */
-  boxes: Float32Array;
-  /** Segments to draw over the model (spatial.closest_point): two points, 6 numbers each. */
-  segments: Float32Array;
+  /** What to draw over the model: a structure's boxes or planes, found segments. */
+  overlay: Overlay;
 }
 
 export interface RunOptions {
@@ -161,8 +160,7 @@ export class LocalEngine implements Engine {
       ...this.describe(model, mesh, options),
       ...info,
       fieldValues,
-      boxes: mesh.boxes(),
-      segments: mesh.segments(),
+      overlay: mesh.overlay(),
     };
   }
 

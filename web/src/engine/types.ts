@@ -25,6 +25,16 @@ export type {
   SampleInfo,
 } from './generated/boundary';
 
+/** What a run drew over the model (core/ops/overlay.h; view/overlay_lines.ts reads it). */
+export interface Overlay {
+  /** Centre, three half axes, depth, flags: 14 numbers per box. */
+  boxes: Float32Array;
+  /** Two points, flags: 7 numbers per segment. */
+  segments: Float32Array;
+  /** Depth, flags, corner count n, n corners: per convex polygon. */
+  planes: Float32Array;
+}
+
 /** Parameter values by name, as an operation runs with them. */
 export type ParamValues = Record<string, ParamValue>;
 

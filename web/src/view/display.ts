@@ -2,7 +2,7 @@
 // arrays, the view settings, the field in colour, overlays, the scene, the last result. Views
 // are functions of it (they redraw what changed), so a new view needs nothing but this and its
 // registration (builtin_views.ts).
-import type { FieldLocation, MeshArrays, MeshStats, RunInfo } from '../engine/types';
+import type { FieldLocation, MeshArrays, MeshStats, Overlay, RunInfo } from '../engine/types';
 import type { Colormap } from './colormap';
 
 export type Shading = 'smooth' | 'flat';
@@ -83,10 +83,9 @@ export interface Display {
   /** The 2D Delaunay view is asked for, with its points (shared/planar_spec.ts; '' to start). */
   delaunay: boolean;
   sites: string;
-  /** A spatial structure's boxes (view/box_lines.ts) and the depth of the tree shown, or null. */
-  boxes: { data: Float32Array; depth: number } | null;
-  /** Segments from points to what they found (two points, 6 numbers each), or null. */
-  segments: Float32Array | null;
+  /** What the last run drew over the model (view/overlay_lines.ts) and the depth of its tree
+   * shown, or null. */
+  overlay: { data: Overlay; depth: number } | null;
   /** The control net being edited, or null. */
   net: NetOverlay | null;
   /** The last operation's result, for its plots. */
@@ -107,8 +106,7 @@ export const EMPTY_DISPLAY: Display = {
   curve: '',
   delaunay: false,
   sites: '',
-  boxes: null,
-  segments: null,
+  overlay: null,
   net: null,
   result: null,
 };

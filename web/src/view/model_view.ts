@@ -1,6 +1,6 @@
 // The 3D view as a registered view: the Three.js viewer and the field legend over it, redrawn
 // from the display piece by piece (only what changed is rebuilt).
-import { boxEdges } from './box_lines';
+import { overlayLines } from './overlay_lines';
 import { fieldColors, fieldRange } from './colormap';
 import type { Display, DisplayedField } from './display';
 import { FieldLegend } from './field_legend';
@@ -44,14 +44,9 @@ export class ModelView implements ViewInstance {
     if (display.pairs !== this.shown.pairs || display.pairSize !== this.shown.pairSize)
       v.setPairMarkers(display.pairs, display.pairSize);
     this.shown.pairs = display.pairs;
-    if (
-      display.boxes?.data !== this.shown.boxes?.data ||
-      display.boxes?.depth !== this.shown.boxes?.depth ||
-      display.segments !== this.shown.segments
-    )
-      v.setLines(display.boxes ? boxEdges(display.boxes.data, display.boxes.depth) : display.segments);
-    this.shown.boxes = display.boxes;
-    this.shown.segments = display.segments;
+    if (display.overlay?.data !== this.shown.overlay?.data || display.overlay?.depth !== this.shown.overlay?.depth)
+      v.setLines(display.overlay ? overlayLines(display.overlay.data, display.overlay.depth) : null);
+    this.shown.overlay = display.overlay;
     if (display.net !== this.shown.net) v.setNet(display.net);
     this.shown.net = display.net;
     this.shown.pairSize = display.pairSize;

@@ -5,6 +5,7 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { FieldLocation, MeshArrays } from '../engine/types';
 import type { DirectionOverlay, NetOverlay, PointPair, SceneModelDisplay, ViewSettings } from './display';
+import type { OverlayLines } from './overlay_lines';
 
 const DEFAULT_SETTINGS: ViewSettings = { shading: 'smooth', wireframe: false, pointSize: 2, checker: false };
 
@@ -14,7 +15,8 @@ const WIRE_COLOR = 0x1c2430;
 const POINT_COLOR = 0x8fb8ff;
 const SEAM_COLOR = 0xff5a36;
 const NET_COLOR = 0xffb347;
-const BOX_COLOR = 0x7ee0a0;
+const LINE_COLOR = 0x7ee0a0; // a structure's boxes and planes, found segments
+const MARKED_COLOR = 0xffb040; // what a query opened, rejected matches
 const NET_SELECTED_COLOR = 0xffffff;
 const CHECKER_SQUARES = 16; // squares along each side of the unit UV square
 
@@ -71,7 +73,7 @@ export class Viewer {
   private sceneGroup = new THREE.Group(); // the other models of the scene
   private markers = new THREE.Group(); // picked point pairs
   private netGroup = new THREE.Group(); // the control net being edited
-  private lines: THREE.LineSegments | null = null; // a structure's boxes, or found segments
+  private lines = new THREE.Group(); // what an operation drew: boxes, planes, segments
   private raycaster = new THREE.Raycaster();
   private surfaceMaterial = createSurfaceMaterial();
   private wireMaterial = new THREE.LineBasicMaterial({ color: WIRE_COLOR, transparent: true, opacity: 0.55 });
@@ -116,7 +118,7 @@ export class Viewer {
     rim.position.set(0.2, 0.4, -1);
     // A directional light shines from its position toward its target; keep both in camera space.
     for (const light of [key, fill, rim]) this.camera.add(light, light.target);
-    this.scene.add(this.camera, this.model, this.sceneGroup, this.markers, this.netGroup);
+    this.scene.add(this.camera, this.model, this.sceneGroup, this.markers, this.netGroup, this.lines);
 
     this.controls = new OrbitControls(this.camera, this.canvas);
     this.controls.enableDamping = false;
@@ -245,23 +247,36 @@ export class Viewer {
     return hit ? [hit.point.x, hit.point.y, hit.point.z] : null;
   }
 
-  /** Draws line segments over the model (two points each: boxes' edges, found points), or none. */
-  setLines(segments: Float32Array | null): void {
-    if (this.lines) {
-      this.scene.remove(this.lines);
-      this.lines.geometry.dispose();
-      (this.lines.material as THREE.Material).dispose();
-      this.lines = null;
+  /** Draws what an operation drew over the model (view/overlay_lines.ts), or nothing. */
+  setLines(lines: OverlayLines | null): void {
+    for (const child of [...this.lines.children]) {
+      this.lines.remove(child);
+      const object = child as THREE.LineSegments | THREE.Mesh;
+      object.geometry.dispose();
+      (object.material as THREE.Material).dispose();
     }
-    if (segments && segments.length > 0) {
+    const add = (positions: Float32Array, make: (g: THREE.BufferGeometry) => THREE.Object3D) => {
+      if (positions.length === 0) return;
       const geometry = new THREE.BufferGeometry();
-      geometry.setAttribute('position', new THREE.BufferAttribute(segments, 3));
-      this.lines = new THREE.LineSegments(
-        geometry,
-        new THREE.LineBasicMaterial({ color: BOX_COLOR, transparent: true, opacity: 0.55, depthWrite: false }),
-      );
-      this.lines.renderOrder = 2;
-      this.scene.add(this.lines);
+      geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
+      const object = make(geometry);
+      object.renderOrder = 2;
+      this.lines.add(object);
+    };
+    if (lines) {
+      const material = (color: number, opacity: number, over = false) =>
+        new THREE.LineBasicMaterial({ color, opacity, transparent: true, depthWrite: false, depthTest: !over });
+      const fill = new THREE.MeshBasicMaterial({
+        color: LINE_COLOR,
+        opacity: 0.12,
+        transparent: true,
+        depthWrite: false,
+      });
+      fill.side = THREE.DoubleSide;
+      add(lines.fill, (g) => new THREE.Mesh(g, fill));
+      // Beside marked lines (what a query opened) the rest steps back; marked ones show through.
+      add(lines.plain, (g) => new THREE.LineSegments(g, material(LINE_COLOR, lines.marked.length > 0 ? 0.25 : 0.55)));
+      add(lines.marked, (g) => new THREE.LineSegments(g, material(MARKED_COLOR, 0.95, true)));
     }
     this.requestRender();
   }
