@@ -226,6 +226,7 @@ int command_run(const std::vector<std::string>& args) {
     for (int n = 2; report.contains(key); ++n) key = name + "#" + std::to_string(n);
     nlohmann::ordered_json figures = r.figures;
     figures["seconds"] = r.seconds;
+    if (r.trace.enabled) figures["trace"] = trace_json(r.trace);  // with trace=true
     report[key] = std::move(figures);
   }
   if (files.size() == 2) write_file_bytes(files[1], write_mesh(model.mesh, out_format, options));

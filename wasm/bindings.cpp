@@ -85,6 +85,15 @@ FileFormat format_from_name(const std::string& name) {
 // Meshes alive in this module, so JavaScript tests can prove every object was deleted.
 int live_meshes = 0;
 
+// An Overlay (core/ops/overlay.h) as {boxes, segments, planes} of Float32Arrays.
+val overlay_value(const Overlay& o) {
+  val out = val::object();
+  out.set("boxes", to_typed_array(o.boxes, "Float32Array"));
+  out.set("segments", to_typed_array(o.segments, "Float32Array"));
+  out.set("planes", to_typed_array(o.planes, "Float32Array"));
+  return out;
+}
+
 class Mesh {
  public:
   Mesh(HalfedgeMesh mesh, BuildReport repairs) : model_{std::move(mesh), repairs} {
@@ -147,12 +156,23 @@ class Mesh {
 
   /// What the last operation drew over the model (OpResult::overlay, core/ops/overlay.h):
   /// {boxes, segments, planes}, each a Float32Array.
-  val overlay() const {
-    val out = val::object();
-    out.set("boxes", to_typed_array(overlay_.boxes, "Float32Array"));
-    out.set("segments", to_typed_array(overlay_.segments, "Float32Array"));
-    out.set("planes", to_typed_array(overlay_.planes, "Float32Array"));
-    return out;
+  val overlay() const { return overlay_value(overlay_); }
+
+  /// What the last traced run drew at the kept step at or before decision `index`.
+  val trace_overlay(double index) const {
+    return guarded([&] { return overlay_value(trace_.step_at(size_t(index)).overlay); });
+  }
+
+  /// The model after decision `index` of the last traced run (a kept step's, unless the trace
+  /// replays any step), as a new Mesh; null when the model does not change along the trace.
+  Mesh* trace_model(double index) const {
+    return guarded([&]() -> Mesh* {
+      if (!trace_.model_at) return nullptr;
+      const TraceStep& step = trace_.step_at(size_t(index));
+      const size_t at =
+          trace_.replays_any_step ? std::min(size_t(index), trace_.offered() - 1) : step.index;
+      return new Mesh(trace_.model_at(at), {});
+    });
   }
 
   /// The first point of the surface on the ray origin + t direction (t > 0), through the
@@ -179,6 +199,7 @@ class Mesh {
     return guarded([&] {
       bvh_.reset();  // the geometry may change
       overlay_ = {};
+      trace_ = {};
       const Operation& op = registry().get(name);
       nlohmann::json json_params;
       try {
@@ -212,8 +233,10 @@ class Mesh {
                          "' to use here; use original, previous or sample:NAME");
       };
       OpResult result = run_operation(model_, op, values, progress, &resolver);
+      std::string json = run_result_json(result).dump();  // before the trace moves out
       overlay_ = std::move(result.overlay);
-      return run_result_json(result).dump();
+      trace_ = std::move(result.trace);
+      return json;
     });
   }
 
@@ -393,6 +416,7 @@ class Mesh {
   Model model_;
   mutable std::unique_ptr<TriangleBvh> bvh_;  // for picking, built when first asked
   Overlay overlay_;                           // the last run's (OpResult::overlay)
+  Trace trace_;                               // and its trace, when traced
 };
 
 // The registry's parser on the web's behalf (forms, links, scripts), so parameters are checked
@@ -437,6 +461,8 @@ EMSCRIPTEN_BINDINGS(polylab) {
       .function("clone", &Mesh::clone, allow_raw_pointers())
       .function("pick", &Mesh::pick)
       .function("overlay", &Mesh::overlay)
+      .function("traceOverlay", &Mesh::trace_overlay)
+      .function("traceModel", &Mesh::trace_model, allow_raw_pointers())
       .function("statsJson", &Mesh::stats_json)
       .function("vertexCount", &Mesh::vertex_count)
       .function("faceCount", &Mesh::face_count)

@@ -26,6 +26,10 @@ export interface WasmMesh {
   pick(ox: number, oy: number, oz: number, dx: number, dy: number, dz: number): Float64Array;
   /** What the last run drew over the model (core/ops/overlay.h); empty arrays if nothing. */
   overlay(): WasmOverlay;
+  /** What the last traced run drew at the kept step at or before decision `index`. */
+  traceOverlay(index: number): WasmOverlay;
+  /** The model after decision `index` of the last traced run, or null if it does not change. */
+  traceModel(index: number): WasmMesh | null;
   /** Runs an operation; params is a JSON object; progress returns true to cancel. Returns JSON. */
   run(
     name: string,

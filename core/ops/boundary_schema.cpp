@@ -122,13 +122,23 @@ Json boundary_schema() {
               {"keeps", array("string"),
                "text parameters whose value names a field the operation keeps"}}));
   add("RunInfo", "What an operation reports besides the changed model.",
-      object({{"figures",
-               {{"record", "json"}},
-               "counts, errors and times; per produced field its min, max, mean and median"},
-              {"fields", array(ref("FieldInfo")), "fields the operation wrote"},
-              {"dropped_fields", array("string"),
-               "fields the model had and lost because its geometry changed"},
-              {"seconds", "number", ""}}));
+      object(
+          {{"figures",
+            {{"record", "json"}},
+            "counts, errors and times; per produced field its min, max, mean and median"},
+           {"fields", array(ref("FieldInfo")), "fields the operation wrote"},
+           {"dropped_fields", array("string"),
+            "fields the model had and lost because its geometry changed"},
+           {"seconds", "number", ""},
+           {"trace", ref("TraceInfo"), "the decisions in order, when run with trace=true", true}}));
+  add("TraceStepInfo", "One decision of a traced run (core/ops/trace.h).",
+      object({{"index", "int", "its number among the decisions offered"},
+              {"note", "string", "the decision in words"},
+              {"values", {{"record", "json"}}, "its numbers"}}));
+  add("TraceInfo", "A traced run's decisions: the kept steps, evenly spread over the offered.",
+      object({{"offered", "int", "decisions made; steps keeps at most 1024 of them"},
+              {"replays_any_step", "bool", "the model can be shown after any offered decision"},
+              {"steps", array(ref("TraceStepInfo")), ""}}));
   add("SampleInfo", "A built-in sample model.",
       object({{"name", "string", ""}, {"description", "string", ""}, {"pointCloud", "bool", ""}}));
   const Json point = array("number");  // [x, y]

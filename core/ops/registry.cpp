@@ -203,6 +203,9 @@ OpResult run_operation(Model& model, const Operation& operation, const ParamValu
   const auto started = std::chrono::steady_clock::now();
   Model work = model;  // the caller's model stays untouched until the operation succeeded
   OpContext context(progress, resolver);
+  const auto traced = std::find_if(operation.params.begin(), operation.params.end(),
+                                   [](const ParamSpec& p) { return p.name == "trace"; });
+  context.trace.enabled = traced != operation.params.end() && params.boolean("trace");
   operation.run(work, params, context);
   work.mesh.garbage_collection();
   progress.step(1.0, "done");
@@ -211,6 +214,7 @@ OpResult run_operation(Model& model, const Operation& operation, const ParamValu
   result.dropped_fields = drop_stale_fields(work.mesh, operation, params, context.fields());
   result.figures = std::move(context.figures);
   result.overlay = std::move(context.overlay);
+  result.trace = std::move(context.trace);
   result.fields = context.fields();
   for (const FieldInfo& f : result.fields) {
     // A field's summary is reported under the field's name; a scalar figure of that name
@@ -252,6 +256,7 @@ nlohmann::ordered_json run_result_json(const OpResult& r) {
         {{"name", f.name}, {"location", f.location == FieldLocation::Vertex ? "vertex" : "face"}});
   out["dropped_fields"] = r.dropped_fields;
   out["seconds"] = r.seconds;
+  if (r.trace.enabled) out["trace"] = trace_json(r.trace);
   return out;
 }
 

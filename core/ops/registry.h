@@ -13,6 +13,7 @@
 #include "core/mesh/halfedge_mesh.h"
 #include "core/ops/overlay.h"
 #include "core/ops/params.h"
+#include "core/ops/trace.h"
 
 namespace polylab {
 
@@ -59,6 +60,8 @@ class OpContext {
   nlohmann::ordered_json figures = nlohmann::ordered_json::object();
   /// What the operation draws over the model (a structure's boxes, found segments).
   Overlay overlay;
+  /// Its decisions in order; enabled when the operation has a `trace` parameter set true.
+  Trace trace;
 
   /// Declares a scalar field the operation wrote into the double property v:NAME or f:NAME.
   void add_field(const std::string& name, FieldLocation location) {
@@ -117,6 +120,7 @@ struct OpResult {
   /// Fields (scalar and direction) the model had before and lost because its geometry changed.
   std::vector<std::string> dropped_fields;
   Overlay overlay;  // OpContext::overlay
+  Trace trace;      // OpContext::trace
   double seconds = 0;
 };
 
@@ -132,7 +136,7 @@ nlohmann::ordered_json field_summary(const HalfedgeMesh& mesh, const FieldInfo& 
 nlohmann::ordered_json operations_json();
 
 /// A run's result as the bindings pass it on: {figures, fields: [{name, location}],
-/// dropped_fields, seconds}.
+/// dropped_fields, seconds, and trace (trace_json) when it was traced}.
 nlohmann::ordered_json run_result_json(const OpResult& result);
 
 /// The names of the model's fields: scalar fields (double properties v:NAME, f:NAME) and

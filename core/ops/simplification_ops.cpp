@@ -1,5 +1,7 @@
 // Registration of simplify.*, optimize.*, remesh.* and measure.* (OPERATIONS.md).
+#include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "core/measures/distance.h"
 #include "core/measures/quality.h"
@@ -19,6 +21,49 @@ ParamSpec reference_param() {
       "The mesh to compare with: original (as opened), previous (before the last step), "
       "sample:NAME, or a file");
 }
+}  // namespace
+
+namespace {
+
+// simplify.qem's trace: every collapse is logged (the edge, the new position), a thousand of
+// them kept as steps with the edge drawn, and the mesh at any step is the input with the
+// logged collapses replayed (from the last one shown when the slider moves on).
+void trace_collapses(HalfedgeMesh& mesh, QemParams& params, Trace& trace) {
+  mesh.garbage_collection();  // as simplify_qem does first: the log's halfedges number these
+  struct Replay {
+    HalfedgeMesh base, current;
+    std::vector<QemCollapse> log;
+    size_t done = 0;  // collapses made on current
+  };
+  auto replay = std::make_shared<Replay>();
+  replay->base = replay->current = mesh;
+  params.on_collapse = [&mesh, &trace, replay](const QemCollapse& c, size_t faces) {
+    replay->log.push_back(c);
+    trace.offer([&] {
+      const HalfedgeId h(c.halfedge);
+      const VertexId from = mesh.from_vertex(h), to = mesh.to_vertex(h);
+      TraceStep step;
+      step.note = "collapse vertex " + std::to_string(from.idx()) + " into " +
+                  std::to_string(to.idx()) + ": " + std::to_string(faces) + " faces left";
+      step.values = {
+          {"faces", faces}, {"quadric_error", c.quadric_error}, {"error_bound", c.error_bound}};
+      step.overlay.add_segment(mesh.position(from), mesh.position(to), Overlay::kMarked);
+      step.overlay.add_segment((mesh.position(from) + mesh.position(to)) / 2, c.position);
+      return step;
+    });
+  };
+  trace.replays_any_step = true;
+  trace.model_at = [replay](size_t index) {
+    const size_t want = std::min(index + 1, replay->log.size());
+    if (want < replay->done) replay->current = replay->base, replay->done = 0;
+    replay_collapses(replay->current, replay->log, replay->done, want);
+    replay->done = want;
+    HalfedgeMesh out = replay->current;
+    out.garbage_collection();
+    return out;
+  };
+}
+
 }  // namespace
 
 void register_simplification_operations(Registry& r) {
@@ -44,7 +89,9 @@ void register_simplification_operations(Registry& r) {
           ParamSpec::choice("track_distance", {"auto", "on", "off"}, "auto",
                             "Order collapses by the measured distance to the input, not only the "
                             "quadric: closer results, 40 to 60 times slower (auto: on up to "
-                            "25,000 faces)")},
+                            "25,000 faces)"),
+          ParamSpec::boolean("trace", false,
+                             "Record the collapses, to replay the mesh at any face count")},
          [](Model& m, const ParamValues& p, OpContext& ctx) {
            if (!m.mesh.is_triangle_mesh())
              throw InputError("simplify.qem needs triangles; run mesh.triangulate first");
@@ -64,6 +111,7 @@ void register_simplification_operations(Registry& r) {
            params.track_distance = track == "on"    ? DistanceTracking::On
                                    : track == "off" ? DistanceTracking::Off
                                                     : DistanceTracking::Auto;
+           if (ctx.trace.enabled) trace_collapses(m.mesh, params, ctx.trace);
            const QemReport report = simplify_qem(m.mesh, params, ctx.progress);
            ctx.figures["faces_before"] = report.faces_before;
            ctx.figures["faces_after"] = report.faces_after;

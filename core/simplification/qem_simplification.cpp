@@ -299,6 +299,9 @@ class Simplifier {
         continue;
       }
       const size_t removed = (m_.is_boundary(h) || m_.is_boundary(m_.opposite(h))) ? 1 : 2;
+      if (p_.on_collapse)
+        p_.on_collapse({uint32_t(h.idx()), options[chosen], chosen_error, error_bound},
+                       faces - removed);
       collapse_to(h, options[chosen], q);
       if (tracker_) tracker_->commit();
       faces -= removed;
@@ -521,6 +524,16 @@ class Simplifier {
 };
 
 }  // namespace
+
+void replay_collapses(HalfedgeMesh& mesh, const std::vector<QemCollapse>& log, size_t begin,
+                      size_t end) {
+  for (size_t i = begin; i < end && i < log.size(); ++i) {
+    const HalfedgeId h(log[i].halfedge);
+    const VertexId kept = mesh.to_vertex(h);
+    collapse(mesh, h);
+    mesh.position(kept) = log[i].position;
+  }
+}
 
 QemReport simplify_qem(HalfedgeMesh& mesh, const QemParams& params, Progress& progress) {
   if (!(params.max_error >= 0)) throw InputError("the maximum error must not be negative");

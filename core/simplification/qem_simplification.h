@@ -2,7 +2,9 @@
 // squared distance of their optimal vertex to the planes of the faces merged into it.
 #pragma once
 
+#include <functional>
 #include <limits>
+#include <vector>
 
 #include "core/error.h"
 #include "core/mesh/halfedge_mesh.h"
@@ -15,6 +17,14 @@ enum class DistanceTracking {
   Auto  // on for inputs of at most kAutoTrackingFaces faces
 };
 constexpr size_t kAutoTrackingFaces = 25000;
+
+/// One collapse as simplify_qem made it: the halfedge whose from vertex merges into its to
+/// vertex, the merged vertex's position, its quadric error and the error bound reported.
+struct QemCollapse {
+  uint32_t halfedge = 0;
+  Vec3 position = Vec3::Zero();
+  double quadric_error = 0, error_bound = 0;
+};
 
 struct QemParams {
   size_t target_faces = 0;  // stop at this many faces (0: only the error bound stops)
@@ -41,7 +51,15 @@ struct QemParams {
   /// tracked distance, not the quadric's far larger sum, except along boundaries and
   /// features, whose constraint quadrics keep their bound.
   DistanceTracking track_distance = DistanceTracking::Auto;
+  /// Told of every collapse just before it is made, with the faces left after it (a trace).
+  std::function<void(const QemCollapse&, size_t faces_after)> on_collapse;
 };
+
+/// Makes collapses [begin, end) of a log on the mesh simplify_qem started from (after its
+/// garbage collection), so the first `end` collapses give its positions and connectivity as
+/// they were then (normals, colours and UVs are not blended as simplify_qem does).
+void replay_collapses(HalfedgeMesh& mesh, const std::vector<QemCollapse>& log, size_t begin,
+                      size_t end);
 
 struct QemReport {
   size_t faces_before = 0, faces_after = 0;

@@ -377,3 +377,32 @@ describe('picking', () => {
     using(core.meshFromSample('points-bunny'), (m) => expect(m.pick([0, 0, 10], [0, 0, -1])).toBeNull());
   });
 });
+
+describe('traces', () => {
+  it('replay simplify.qem to its result at any face count, with the native core’s decisions', async () => {
+    const engine = new LocalEngine(core);
+    const plain = await engine.loadSample('bunny');
+    const untraced = await engine.run(plain.model, 'simplify.qem', {});
+    expect(untraced.trace).toBeUndefined();
+    const { model } = await engine.loadSample('bunny');
+    const r = await engine.run(model, 'simplify.qem', { trace: true });
+    const trace = r.trace!;
+    // What the native CLI prints for the same run (polylab run simplify.qem sample:bunny
+    // --param trace=true --json): 1654 collapses, every other one kept.
+    expect(trace.offered).toBe(1654);
+    expect(trace.steps.length).toBe(827);
+    expect(trace.steps[1]).toMatchObject({ index: 2, note: 'collapse vertex 1085 into 1718: 3668 faces left' });
+    expect(trace.replays_any_step).toBe(true);
+    // The last decision replayed is the result, to the bit; any count in between has its faces.
+    const last = await engine.traceFrame(model, trace.offered - 1);
+    expect(last.stats!.faces).toBe(untraced.stats.faces);
+    expect(last.arrays!.positions).toEqual(untraced.arrays.positions);
+    expect(last.arrays!.triangles).toEqual(untraced.arrays.triangles);
+    const middle = await engine.traceFrame(model, 1000);
+    expect(middle.stats!.faces).toBe(3674 - 2 * 1001);
+    // The collapsed edge drawn, marked, and where its vertex went.
+    expect(middle.overlay.segments.length).toBe(14);
+    expect(middle.overlay.segments[6]).toBe(2);
+    engine.dispose();
+  });
+});

@@ -3,7 +3,22 @@ import { deepestLevel, LEAF, MARKED, overlayLines } from '../../web/src/view/ove
 
 // A unit box at depth 0 split into two leaves at depth 1 (the right one marked), a plain and a
 // marked segment, and two planes: a square at depth 0 and a triangle at depth 2.
-const box = (cx: number, hx: number, depth: number, flags: number) => [cx, 0, 0, hx, 0, 0, 0, 1, 0, 0, 0, 1, depth, flags];
+const box = (cx: number, hx: number, depth: number, flags: number) => [
+  cx,
+  0,
+  0,
+  hx,
+  0,
+  0,
+  0,
+  1,
+  0,
+  0,
+  0,
+  1,
+  depth,
+  flags,
+];
 const overlay = {
   boxes: new Float32Array([...box(0, 1, 0, 0), ...box(-0.5, 0.5, 1, LEAF), ...box(0.5, 0.5, 1, LEAF | MARKED)]),
   segments: new Float32Array([0, 0, 0, 1, 1, 1, 0, 0, 0, 0, 2, 2, 2, MARKED]),

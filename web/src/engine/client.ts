@@ -7,7 +7,7 @@
 // The engine keeps the latest snapshot of every model it holds, so after a restart each model
 // is restored under the same handle: callers never notice, and nothing is lost.
 import type { PickHit } from './core';
-import type { Engine, LoadedModel, LoadOptions, RunOptions, RunResult } from './engine';
+import type { Engine, LoadedModel, LoadOptions, RunOptions, RunResult, TraceFrame } from './engine';
 import { transferablesOf, type Request, type ResponseMessage } from './protocol';
 import {
   PolylabError,
@@ -205,6 +205,10 @@ export class WorkerEngine implements Engine {
 
   async pick(model: number, origin: number[], direction: number[]): Promise<PickHit | null> {
     return this.send({ kind: 'pick', model: await this.local(model), origin, direction }, false);
+  }
+
+  async traceFrame(model: number, index: number): Promise<TraceFrame> {
+    return this.send({ kind: 'traceFrame', model: await this.local(model), index }, false);
   }
 
   async vectorField(model: number, name: string): Promise<Float32Array> {

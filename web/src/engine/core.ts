@@ -131,6 +131,18 @@ export class CoreMesh {
     return call(() => this.live.overlay());
   }
 
+  /** What the last traced run drew at the kept step at or before decision `index`. */
+  traceOverlay(index: number): Overlay {
+    return call(() => this.live.traceOverlay(index));
+  }
+
+  /** The model after decision `index` of the last traced run, or null if the run does not
+   * change it along the way. */
+  traceModel(index: number): CoreMesh | null {
+    const handle = call(() => this.live.traceModel(index));
+    return handle ? new CoreMesh(handle) : null;
+  }
+
   /** The first point where the ray origin + t direction (t > 0) meets the surface, or null. */
   pick(origin: readonly number[], direction: readonly number[]): PickHit | null {
     if (origin.length !== 3 || direction.length !== 3 || ![...origin, ...direction].every(Number.isFinite))

@@ -37,6 +37,14 @@ export interface RunResult extends LoadedModel, RunInfo {
   overlay: Overlay;
 }
 
+/** A traced run at one decision (Engine.traceFrame). */
+export interface TraceFrame {
+  overlay: Overlay;
+  /** The model after that decision; null when the run does not change it along the way. */
+  arrays: MeshArrays | null;
+  stats: MeshStats | null;
+}
+
 export interface RunOptions {
   /** Called with the fraction done (0..1, rising) and a stage text, at most every 50 ms. */
   onProgress?: (fraction: number, stage: string) => void;
@@ -74,6 +82,8 @@ export interface Engine {
   field(model: number, name: string): Promise<Float32Array>;
   /** Where a ray first meets the model's surface, through its BVH (see CoreMesh.pick). */
   pick(model: number, origin: number[], direction: number[]): Promise<PickHit | null>;
+  /** The model's last traced run at decision `index`: what it drew, and the model then. */
+  traceFrame(model: number, index: number): Promise<TraceFrame>;
   vectorField(model: number, name: string): Promise<Float32Array>;
   /** Sets a scalar field; returns the model's updated statistics. */
   setField(
@@ -170,6 +180,18 @@ export class LocalEngine implements Engine {
 
   async pick(model: number, origin: number[], direction: number[]): Promise<PickHit | null> {
     return this.get(model).pick(origin, direction);
+  }
+
+  async traceFrame(model: number, index: number): Promise<TraceFrame> {
+    const mesh = this.get(model);
+    const overlay = mesh.traceOverlay(index);
+    const then = mesh.traceModel(index);
+    if (!then) return { overlay, arrays: null, stats: null };
+    try {
+      return { overlay, arrays: then.arrays(), stats: then.stats() };
+    } finally {
+      then.delete();
+    }
   }
 
   async vectorField(model: number, name: string): Promise<Float32Array> {

@@ -23,6 +23,7 @@ export type Request =
     }
   | { kind: 'field'; model: number; name: string }
   | { kind: 'pick'; model: number; origin: number[]; direction: number[] }
+  | { kind: 'traceFrame'; model: number; index: number }
   | { kind: 'vectorField'; model: number; name: string }
   | { kind: 'setField'; model: number; name: string; values: Float32Array | Float64Array; location: FieldLocation }
   | { kind: 'exportModel'; model: number; format: FileFormat; binary: boolean }

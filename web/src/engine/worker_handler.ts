@@ -39,6 +39,8 @@ function perform(engine: LocalEngine, id: number, request: Request, post: Post):
       return engine.field(request.model, request.name);
     case 'pick':
       return engine.pick(request.model, request.origin, request.direction);
+    case 'traceFrame':
+      return engine.traceFrame(request.model, request.index);
     case 'vectorField':
       return engine.vectorField(request.model, request.name);
     case 'setField':
