@@ -879,6 +879,51 @@ describe('spatial structures', () => {
   });
 });
 
+describe('traces', () => {
+  it('steps, plays and scrubs through a simplification’s collapses, showing the mesh at each', async () => {
+    const page = await openPage(`${inject('baseUrl')}#model=sample:bunny`);
+    const viewport = page.locator('[data-testid="viewport"]');
+    const picture = () => viewport.evaluate((c: HTMLCanvasElement) => c.toDataURL());
+    await page.selectOption('[data-testid="op-select"]', 'simplify.qem');
+    await page.check('[data-testid="param-trace"]');
+    const n = await runs(page);
+    await page.click('[data-testid="op-run"]');
+    await page.waitForFunction((k) => window.polylabApp.runs > k, n, { timeout: 60_000 });
+    const trace = page.locator('[data-testid="trace"]');
+    await expect.poll(() => trace.isVisible()).toBe(true);
+    const slider = page.locator('[data-testid="trace-slider"]');
+    const note = page.locator('[data-testid="trace-note"]');
+    expect(await slider.getAttribute('max')).toBe('1653'); // every collapse, as the CLI counts them
+    const result = await picture();
+    // The first collapse: the mesh after it shows, with the edge drawn.
+    await slider.fill('0');
+    await expect.poll(() => note.textContent()).toBe('collapse vertex 417 into 1531: 3672 faces left');
+    await expect.poll(picture).not.toBe(result);
+    await expect
+      .poll(() => page.locator('[data-testid="trace-model"]').textContent())
+      .toBe('The view shows the model then: 3,672 faces.'); // after the first collapse
+    expect(await viewport.getAttribute('data-triangles')).toBe('3672');
+    const first = await picture();
+    expect(await page.locator('[data-testid="trace-values"] [data-value="faces"]').textContent()).toBe('3,672');
+    await page.click('[data-testid="trace-next"]');
+    await expect.poll(() => note.textContent()).toBe('collapse vertex 1085 into 1718: 3668 faces left');
+    await page.click('[data-testid="trace-prev"]');
+    await expect.poll(() => slider.inputValue()).toBe('0');
+    await page.click('[data-testid="trace-play"]');
+    await expect.poll(async () => Number(await slider.inputValue())).toBeGreaterThan(4);
+    await page.click('[data-testid="trace-play"]'); // pause
+    await expect.poll(picture).not.toBe(first);
+    // The end is the result again; undo takes the trace away.
+    await slider.fill('1653');
+    await expect.poll(picture).toBe(result);
+    expect(await viewport.getAttribute('data-triangles')).toBe('366');
+    await page.click('[data-testid="undo"]');
+    await expect.poll(() => trace.isHidden()).toBe(true);
+    expect(browser.errors).toEqual([]);
+    await page.close();
+  });
+});
+
 describe('closest points', () => {
   it('draws segments from a scene model’s points to the mesh and colours the distance back', async () => {
     const page = await openPage(`${inject('baseUrl')}#model=sample:bunny`);

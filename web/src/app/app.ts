@@ -18,6 +18,7 @@ import {
 import { builtinViews } from '../view/builtin_views';
 import type { DirectionOverlay, Display, PointPair } from '../view/display';
 import type { ModelView } from '../view/model_view';
+import { deepestLevel } from '../view/overlay_lines';
 import { ViewHost } from '../view/view_host';
 import { element } from './dom';
 import { ExportPanel } from './export_panel';
@@ -27,6 +28,7 @@ import { HistoryPanel } from './history_panel';
 import { bindKeys, shortcuts } from './keys';
 import { Layout } from './layout';
 import { LevelsPanel } from './levels_panel';
+import { TracePanel } from './trace_panel';
 import { movesText, NetEditor, parseMoves, type Moves } from './net_editor';
 import { Links } from './links';
 import { Notices } from './notices';
@@ -76,6 +78,7 @@ export class App {
   private historyPanel: HistoryPanel;
   private result: ResultPanel;
   private levels: LevelsPanel;
+  private trace: TracePanel;
   /** Public for scripts and tests that drag control points. */
   readonly netEditor: NetEditor;
   private scene: ScenePanel;
@@ -123,6 +126,8 @@ export class App {
     );
     this.levels = new LevelsPanel(engine, this.tasks);
     this.levels.changed.subscribe(() => this.refresh());
+    this.trace = new TracePanel(engine);
+    this.trace.changed.subscribe(() => this.refresh());
     this.netEditor = new NetEditor(engine, this.model.viewer, (moves) => this.editNet(moves));
     this.netEditor.changed.subscribe(() => this.refresh());
     this.scene = new ScenePanel(engine, this.session, this.tasks, {
@@ -243,6 +248,7 @@ export class App {
     const engineDone = performance.now();
     this.result.hide();
     this.levels.clear();
+    this.trace.clear();
     this.netEditor.clear();
     this.view.set({ camera: [] });
     await this.showCurrent();
@@ -281,6 +287,7 @@ export class App {
     const step = this.session.history.current?.state.steps.at(-1);
     const input = this.session.history.previous()?.snapshot;
     this.levels.offer(operation, step?.params ?? {}, input, this.session.current?.stats.faces ?? 0);
+    if (this.session.current) this.trace.offer(this.session.current.model, info.trace);
     await this.netEditor.offer(operation, step?.params ?? {}, input);
     this.runs++;
     return outcome;
@@ -294,6 +301,7 @@ export class App {
     if (outcome.ok) {
       this.result.hide();
       this.levels.clear();
+      this.trace.clear();
       this.netEditor.clear();
       await this.showCurrent();
     }
@@ -415,15 +423,16 @@ export class App {
   /** Derives the display from the parts and hands it to the views. */
   private refresh(): void {
     const current = this.session.current;
+    const previewed = this.levels.preview?.arrays ?? this.netEditor.preview ?? this.trace.preview;
     const display: Display = {
       model: current
         ? { arrays: current.arrays, stats: current.stats, name: current.name, opening: this.session.opening }
         : null,
       // A preview's geometry is not the model's: its fields and overlays do not fit it.
-      preview: this.levels.preview?.arrays ?? this.netEditor.preview,
+      preview: previewed,
       settings: this.viewControls.settings,
-      field: this.levels.preview || this.netEditor.preview ? null : this.fields.displayed,
-      overlays: this.levels.preview || this.netEditor.preview ? NO_OVERLAYS : this.fields.overlays,
+      field: previewed ? null : this.fields.displayed,
+      overlays: previewed ? NO_OVERLAYS : this.fields.overlays,
       net: this.netEditor.overlay,
       scene: this.scene.display,
       pairs: this.picking.active ? this.picking.pairs : NO_PAIRS,
@@ -434,7 +443,10 @@ export class App {
       delaunay: this.view.value.delaunay,
       sites: this.view.value.sites,
       result: this.result.result,
-      overlay: this.result.overlay,
+      // A traced step's drawing replaces the result's.
+      overlay: this.trace.overlay
+        ? { data: this.trace.overlay, depth: deepestLevel(this.trace.overlay) }
+        : this.result.overlay,
     };
     this.views.update(display);
   }

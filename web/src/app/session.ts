@@ -131,6 +131,7 @@ export class Session {
         fields: result.fields,
         dropped_fields: result.dropped_fields,
         seconds: result.seconds,
+        trace: result.trace,
         overlay: result.overlay,
       };
       this.adopt(current.name, result, new Map(Object.entries(result.fieldValues)));

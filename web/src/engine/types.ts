@@ -23,6 +23,8 @@ export type {
   ParamValue,
   RunInfo,
   SampleInfo,
+  TraceInfo,
+  TraceStepInfo,
 } from './generated/boundary';
 
 /** What a run drew over the model (core/ops/overlay.h; view/overlay_lines.ts reads it). */

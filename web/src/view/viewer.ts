@@ -134,6 +134,8 @@ export class Viewer {
   setModel(arrays: MeshArrays, keepCamera = false): void {
     this.clearModel();
     this.arrays = arrays;
+    // What is drawn, for tests and tools outside: a preview's counts differ from the model's.
+    this.canvas.dataset.triangles = String(arrays.triangles.length / 3);
     const geometry = new THREE.BufferGeometry();
     geometry.setAttribute('position', new THREE.BufferAttribute(arrays.positions, 3));
     if (arrays.normals.length === arrays.positions.length) {
