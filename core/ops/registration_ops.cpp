@@ -46,6 +46,42 @@ void apply_and_report(Model& m, const RigidTransform& t, const IcpTarget& target
   store_vertex_field(m, ctx, "residual", residual);
 }
 
+// register.icp's trace: every iteration a step with its RMS and pairs, drawn as segments from
+// the moved point to its match (rejected ones marked, at most kDrawn of each, evenly spread),
+// and the model at the iteration's pose.
+void trace_iterations(const HalfedgeMesh& moving, const IcpTarget& target, double diagonal,
+                      IcpParams& params, Trace& trace) {
+  constexpr size_t kDrawn = 4000;
+  auto poses = std::make_shared<std::vector<RigidTransform>>();
+  params.on_iteration = [&trace, &target, poses, diagonal](const IcpIteration& it) {
+    poses->push_back(*it.pose);
+    trace.offer([&] {
+      TraceStep step;
+      step.note = "iteration " + std::to_string(it.iteration + 1) + ": " +
+                  std::to_string(it.kept->size()) + " pairs, " +
+                  std::to_string(it.rejected->size()) + " rejected";
+      step.values = {{"iteration", it.iteration + 1},
+                     {"rms_ratio", it.rms / diagonal},
+                     {"pairs", it.kept->size()},
+                     {"rejected", it.rejected->size()}};
+      for (const auto* list : {it.kept, it.rejected}) {
+        const size_t stride = list->size() / kDrawn + 1;
+        for (size_t k = 0; k < list->size(); k += stride) {
+          const auto [i, j] = (*list)[k];
+          step.overlay.add_segment((*it.moved)[i], target.tree.points()[j],
+                                   list == it.rejected ? Overlay::kMarked : 0);
+        }
+      }
+      return step;
+    });
+  };
+  trace.model_at = [input = std::make_shared<const HalfedgeMesh>(moving), poses](size_t index) {
+    HalfedgeMesh mesh = *input;
+    if (!poses->empty()) transform_mesh(mesh, (*poses)[std::min(index, poses->size() - 1)]);
+    return mesh;
+  };
+}
+
 void report_icp(const IcpReport& r, double diagonal, OpContext& ctx) {
   std::vector<double> rms;
   for (double x : r.rms) rms.push_back(x / diagonal);
@@ -137,11 +173,13 @@ void register_registration_operations(Registry& r) {
                           "fraction of the bbox diagonal"),
         ParamSpec::boolean("scale", false, "Also fit a uniform scale (point-to-point)"),
         ParamSpec::choice("init", {"none", "coarse"}, "none",
-                          "coarse: first match centroids and principal axes")},
+                          "coarse: first match centroids and principal axes"),
+        ParamSpec::boolean("trace", false,
+                           "Record every iteration: its pairs, the rejected ones and the RMS")},
        [](Model& m, const ParamValues& p, OpContext& ctx) {
          const Model& target_model = ctx.model_parameter(p.text("target"));
          const double diagonal = bounding_box(target_model.mesh).diagonal();
-         const IcpParams params = icp_params(p, diagonal);
+         IcpParams params = icp_params(p, diagonal);
          ctx.progress.set_range(0, 0.1);
          const Alignment a =
              prepare_alignment(m.mesh, target_model.mesh, params.metric == IcpMetric::PointToPlane,
@@ -154,6 +192,7 @@ void register_registration_operations(Registry& r) {
                                     &coarse);
          }
          ctx.progress.set_range(0.5, 1);
+         if (ctx.trace.enabled) trace_iterations(m.mesh, *a.target, diagonal, params, ctx.trace);
          IcpReport report;
          const RigidTransform t =
              icp(a.source, a.source_normals, *a.target, start, params, ctx.progress, &report);

@@ -31,7 +31,8 @@ std::vector<ParamSpec> scheme_params() {
                             "Edges sharper than this stay sharp creases (0: none)", "degrees"),
           ParamSpec::text("selection", "",
                           "Refine only the faces whose corners this vertex or face field selects "
-                          "(above 0.5; empty: everywhere)")};
+                          "(above 0.5; empty: everywhere)"),
+          ParamSpec::boolean("trace", false, "Record every level, to step through them")};
 }
 
 SubdivisionParams params_of(const HalfedgeMesh& mesh, const ParamValues& p) {
@@ -79,18 +80,54 @@ double corners_per_face(const HalfedgeMesh& mesh) {
 
 }  // namespace
 
+using Scheme = HalfedgeMesh (*)(const HalfedgeMesh&, const SubdivisionParams&, Progress&);
+
+/// A traced subdivision: the input and every level as steps, each with its model.
+class LevelTrace {
+ public:
+  explicit LevelTrace(Trace& trace) : trace_(trace) {}
+  /// The input and the levels below the last (the last is the run's own result).
+  void levels_before(const HalfedgeMesh& input, const SubdivisionParams& s, Scheme subdivide) {
+    offer(0, input);
+    for (int level = 1; level < s.levels; ++level) {
+      SubdivisionParams partial = s;
+      partial.levels = level;
+      Progress quiet;
+      offer(level, subdivide(input, partial, quiet));
+    }
+  }
+  void offer(int level, const HalfedgeMesh& mesh) {
+    frames_.keep(size_t(level), mesh);
+    trace_.offer([&] {
+      TraceStep step;
+      step.note = level == 0 ? "the input" : "level " + std::to_string(level);
+      step.note += ": " + std::to_string(mesh.n_faces()) + " faces, " +
+                   std::to_string(mesh.n_vertices()) + " vertices";
+      step.values = {{"level", level}, {"faces", mesh.n_faces()}, {"vertices", mesh.n_vertices()}};
+      return step;
+    });
+    trace_.model_at = frames_.model_at();
+  }
+
+ private:
+  Trace& trace_;
+  TraceFrames frames_;
+};
+
 /// A face-splitting scheme as an operation: `first` is the face growth of the first level (an
 /// n-gon into n quads), `then` of every further level.
 void add_scheme(Registry& r, std::string name, std::string description, std::string reference,
-                HalfedgeMesh (*subdivide)(const HalfedgeMesh&, const SubdivisionParams&, Progress&),
-                double (*first)(const HalfedgeMesh&), double then = 4) {
+                Scheme subdivide, double (*first)(const HalfedgeMesh&), double then = 4) {
   const std::string op = name;
   r.add({std::move(name), std::move(description), std::move(reference), Effect::Rebuilds,
          InputKind::Mesh, scheme_params(),
          [op, subdivide, first, then](Model& m, const ParamValues& p, OpContext& ctx) {
            const SubdivisionParams s = params_of(m.mesh, p);
            check_growth(m.mesh, s, op.c_str(), first(m.mesh), then);
+           LevelTrace trace(ctx.trace);
+           if (ctx.trace.enabled) trace.levels_before(m.mesh, s, subdivide);
            adopt(m, ctx, subdivide(m.mesh, s, ctx.progress), s.levels);
+           if (ctx.trace.enabled) trace.offer(s.levels, m.mesh);
          }});
 }
 

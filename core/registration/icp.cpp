@@ -64,18 +64,23 @@ RigidTransform icp(const std::vector<Vec3>& source, const std::vector<Vec3>& sou
   IcpReport r;
   std::vector<Pair> pairs;
   std::vector<Vec3> moved(source.size());
+  const bool told = bool(params.on_iteration);
+  std::vector<std::pair<uint32_t, uint32_t>> kept, rejected;  // for on_iteration
   double previous = INFINITY;
   for (int it = 0;; ++it) {
     progress.step(double(it) / std::max(1, params.max_iterations), "closest points");
     // Correspondences from the current pose.
     pairs.clear();
+    rejected.clear();
     for (size_t i = 0; i < source.size(); ++i) {
       moved[i] = t.apply(source[i]);
       double d2;
       const uint32_t j = target.tree.nearest(moved[i], &d2);
-      if (d2 > reject2) continue;
-      if (check_normals && (t.rotation * source_normals[i]).dot(target.normals[j]) < min_cos)
+      if (d2 > reject2 ||
+          (check_normals && (t.rotation * source_normals[i]).dot(target.normals[j]) < min_cos)) {
+        if (told) rejected.emplace_back(uint32_t(i), j);
         continue;
+      }
       pairs.push_back({uint32_t(i), j, d2});
     }
     if (params.trim_fraction > 0 && !pairs.empty()) {
@@ -84,6 +89,9 @@ RigidTransform icp(const std::vector<Vec3>& source, const std::vector<Vec3>& sou
       if (keep < pairs.size()) {
         std::nth_element(pairs.begin(), pairs.begin() + long(keep), pairs.end(),
                          [](const Pair& a, const Pair& b) { return a.distance2 < b.distance2; });
+        if (told)
+          for (size_t k = keep; k < pairs.size(); ++k)
+            rejected.emplace_back(pairs[k].source, pairs[k].target);
         pairs.resize(keep);
       }
     }
@@ -101,6 +109,11 @@ RigidTransform icp(const std::vector<Vec3>& source, const std::vector<Vec3>& sou
     r.rms.push_back(rms);
     r.pairs = pairs.size();
     r.final_rms = rms;
+    if (told) {
+      kept.clear();
+      for (const Pair& p : pairs) kept.emplace_back(p.source, p.target);
+      params.on_iteration({it, rms, &t, &moved, &kept, &rejected});
+    }
     const bool small_change =
         std::isfinite(previous) && std::abs(previous - rms) <= params.tolerance * previous;
     if (rms <= exact || small_change || it >= params.max_iterations) {

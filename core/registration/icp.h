@@ -5,6 +5,8 @@
 // or as linearized least squares (point-to-plane, Low 2004).
 #pragma once
 
+#include <functional>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
@@ -14,6 +16,17 @@
 namespace polylab {
 
 enum class IcpMetric { PointToPoint, PointToPlane };
+
+/// One iteration as ICP saw it, before its update (for a trace).
+struct IcpIteration {
+  int iteration = 0;
+  double rms = 0;
+  const RigidTransform* pose = nullptr;
+  const std::vector<Vec3>* moved = nullptr;  // the source points at the pose
+  /// (source, target) index pairs: those used, and those rejected (distance, normals, trim).
+  const std::vector<std::pair<uint32_t, uint32_t>>* kept = nullptr;
+  const std::vector<std::pair<uint32_t, uint32_t>>* rejected = nullptr;
+};
 
 struct IcpParams {
   IcpMetric metric = IcpMetric::PointToPlane;
@@ -25,6 +38,8 @@ struct IcpParams {
   double tolerance = 1e-7;  // stop when the RMS changes by less than this, relatively (or is
                             // below 1e-9 of the target's size: exact)
   bool with_scale = false;  // point-to-point only: a uniform scale too
+  /// Told of every iteration (a trace); the rejected pairs are gathered only when set.
+  std::function<void(const IcpIteration&)> on_iteration;
 };
 
 struct IcpReport {

@@ -117,3 +117,76 @@ TEST(Trace, QemReplaysToTheUntracedResultAtEveryFaceCount) {
     }
   }
 }
+
+TEST(Trace, SubdivisionLevelsEndInTheUntracedResult) {
+  const HalfedgeMesh input = open_noisy_bunny();
+  for (const char* scheme : {"subdivide.loop", "subdivide.catmull_clark", "subdivide.sqrt3"}) {
+    SCOPED_TRACE(scheme);
+    Model plain{input, {}}, traced{input, {}};
+    run(plain, scheme, {{"levels", "3"}});
+    const OpResult r = run(traced, scheme, {{"levels", "3"}, {"trace", "true"}});
+    expect_same_mesh(plain.mesh, traced.mesh);
+    const Trace& trace = r.trace;
+    ASSERT_EQ(trace.offered(), 4u);  // the input and three levels
+    expect_same_mesh(trace.model_at(0), input);
+    expect_same_mesh(trace.model_at(3), plain.mesh);
+    for (const TraceStep& s : trace.steps())
+      EXPECT_EQ(trace.model_at(s.index).n_faces(), s.values.at("faces").get<size_t>());
+    EXPECT_LT(trace.model_at(1).n_faces(), trace.model_at(2).n_faces());
+  }
+}
+
+TEST(Trace, IcpIterationsDrawTheirPairsAndEndAtTheResultPose) {
+  // A noisy simulated scan of the bunny, turned and shifted, pulled back onto the bunny with
+  // the farthest pairs trimmed (it sees only one side).
+  Model target{make_sample("bunny"), {}};
+  HalfedgeMesh scan = make_sample("scan-bunny");
+  const Eigen::Matrix3d turn =
+      Eigen::AngleAxisd(0.12, Vec3(0.3, 1, 0.2).normalized()).toRotationMatrix();
+  for (VertexId v : scan.vertices())
+    scan.position(v) = turn * scan.position(v) + Vec3(0.2, -0.1, 0.15);
+  const ModelResolver resolver = [&](const std::string&) -> const Model& { return target; };
+  const Operation& icp = registry().get("register.icp");
+  const auto params = [&](bool traced) {
+    std::vector<std::pair<std::string, std::string>> p = {{"target", "bunny"},
+                                                          {"trim_fraction", "0.2"}};
+    if (traced) p.emplace_back("trace", "true");
+    return icp.parse(p);
+  };
+  Model plain{scan, {}}, traced{scan, {}};
+  const OpResult a = run_operation(plain, icp, params(false), quiet, &resolver);
+  const OpResult b = run_operation(traced, icp, params(true), quiet, &resolver);
+  expect_same_mesh(plain.mesh, traced.mesh);
+  const Trace& trace = b.trace;
+  const auto rms = a.figures.at("rms_per_iteration").get<std::vector<double>>();
+  ASSERT_EQ(trace.offered(), rms.size());
+  ASSERT_GT(trace.offered(), 3u);
+  expect_same_mesh(trace.model_at(trace.offered() - 1), plain.mesh);
+  for (size_t k = 0; k < trace.steps().size(); ++k) {
+    const TraceStep& s = trace.steps()[k];
+    EXPECT_NEAR(s.values.at("rms_ratio").get<double>(), rms[k], 1e-15);
+    // A fifth of the pairs trimmed each iteration, drawn marked; the rest plain.
+    const size_t pairs = s.values.at("pairs").get<size_t>(),
+                 rejected = s.values.at("rejected").get<size_t>();
+    EXPECT_NEAR(double(rejected) / double(pairs + rejected), 0.2, 0.01);
+    size_t marked = 0, plain_segments = 0;
+    double shortest_marked = INFINITY, longest_plain = 0;  // trimmed: the farthest pairs
+    for (size_t at = 0; at < s.overlay.segments.size(); at += Overlay::kSegmentStride) {
+      const float* g = &s.overlay.segments[at];
+      const double length = (Vec3(g[0], g[1], g[2]) - Vec3(g[3], g[4], g[5])).norm();
+      if (g[6] == Overlay::kMarked) {
+        ++marked;
+        shortest_marked = std::min(shortest_marked, length);
+      } else {
+        ++plain_segments;
+        longest_plain = std::max(longest_plain, length);
+      }
+    }
+    EXPECT_GE(shortest_marked, longest_plain * (1 - 1e-6));
+    EXPECT_GT(marked, 500u);
+    EXPECT_GT(plain_segments, 2000u);
+    EXPECT_LE(plain_segments, 4000u);
+  }
+  // The first iteration's model is the input as it was (the pose starts at the identity).
+  expect_same_mesh(trace.model_at(0), scan);
+}
