@@ -6,6 +6,7 @@
 #include "core/measures/distance.h"
 #include "core/measures/quality.h"
 #include "core/mesh/measures.h"
+#include "core/mesh/operators.h"
 #include "core/ops/op_support.h"
 #include "core/ops/registry.h"
 #include "core/remeshing/edge_flips.h"
@@ -62,6 +63,87 @@ void trace_collapses(HalfedgeMesh& mesh, QemParams& params, Trace& trace) {
     out.garbage_collection();
     return out;
   };
+}
+
+// Vertices by valence, 0 to 12 (12: 12 or more): how regular a triangulation is.
+std::vector<size_t> valence_histogram(const HalfedgeMesh& mesh) {
+  std::vector<size_t> count(13, 0);
+  for (VertexId v : mesh.vertices()) ++count[std::min<size_t>(12, mesh.valence(v))];
+  return count;
+}
+
+// optimize.flips' trace: every flip logged (the edge), a thousand kept as steps with the old
+// diagonal drawn marked and the new one plain, and the valences counted as they change; the
+// mesh at any step is the input with the logged flips replayed.
+void trace_flips(HalfedgeMesh& mesh, FlipParams& params, Trace& trace) {
+  struct Replay {
+    HalfedgeMesh base, current;
+    std::vector<EdgeId> log;
+    size_t done = 0;
+    std::vector<size_t> valences;  // histogram, as the flips go
+  };
+  auto replay = std::make_shared<Replay>();
+  replay->base = replay->current = mesh;
+  replay->valences = valence_histogram(mesh);
+  params.on_flip = [&mesh, &trace, replay](EdgeId e) {
+    replay->log.push_back(e);
+    const HalfedgeId h = mesh.halfedge(e, 0), o = mesh.opposite(h);
+    const VertexId a = mesh.from_vertex(h), b = mesh.to_vertex(h);
+    const VertexId c = mesh.to_vertex(mesh.next(h)), d = mesh.to_vertex(mesh.next(o));
+    std::vector<size_t>& count = replay->valences;
+    for (VertexId v : {a, b})
+      --count[std::min<size_t>(12, mesh.valence(v))],
+          ++count[std::min<size_t>(12, mesh.valence(v) - 1)];
+    for (VertexId v : {c, d})
+      --count[std::min<size_t>(12, mesh.valence(v))],
+          ++count[std::min<size_t>(12, mesh.valence(v) + 1)];
+    trace.offer([&] {
+      TraceStep step;
+      step.note = "flip edge " + std::to_string(a.idx()) + "-" + std::to_string(b.idx()) + " to " +
+                  std::to_string(c.idx()) + "-" + std::to_string(d.idx());
+      step.values = {{"flips", replay->log.size()}, {"valence_histogram", count}};
+      step.overlay.add_segment(mesh.position(a), mesh.position(b), Overlay::kMarked);
+      step.overlay.add_segment(mesh.position(c), mesh.position(d));
+      return step;
+    });
+  };
+  trace.replays_any_step = true;
+  trace.model_at = [replay](size_t index) {
+    const size_t want = std::min(index + 1, replay->log.size());
+    if (want < replay->done) replay->current = replay->base, replay->done = 0;
+    for (; replay->done < want; ++replay->done) flip(replay->current, replay->log[replay->done]);
+    return replay->current;
+  };
+}
+
+// remesh.isotropic's trace: every iteration a step with its splits, collapses and flips and
+// the valences after it, and its mesh; then the regularization rounds as one more.
+void trace_passes(IsotropicRemeshParams& params, Trace& trace) {
+  auto frames = std::make_shared<TraceFrames>();
+  auto before = std::make_shared<IsotropicRemeshReport>();
+  params.on_pass = [&trace, frames, before](int iteration, const HalfedgeMesh& mesh,
+                                            const IsotropicRemeshReport& so_far) {
+    const size_t index = trace.offered();
+    frames->keep(index, mesh);
+    trace.offer([&] {
+      TraceStep step;
+      const size_t splits = so_far.splits - before->splits,
+                   collapses = so_far.collapses - before->collapses,
+                   flips = so_far.flips - before->flips;
+      step.note = (iteration > 0 ? "iteration " + std::to_string(iteration)
+                                 : std::string("regularization and thin triangles")) +
+                  ": " + std::to_string(splits) + " splits, " + std::to_string(collapses) +
+                  " collapses, " + std::to_string(flips) + " flips";
+      step.values = {{"splits", splits},
+                     {"collapses", collapses},
+                     {"flips", flips},
+                     {"faces", mesh.n_faces()},
+                     {"valence_histogram", valence_histogram(mesh)}};
+      return step;
+    });
+    *before = so_far;
+  };
+  trace.model_at = [frames](size_t index) { return frames->model_at()(index); };
 }
 
 }  // namespace
@@ -133,7 +215,8 @@ void register_simplification_operations(Registry& r) {
               "smallest squared dihedral angles"),
           ParamSpec::number("max_deviation_ratio", 0.001, 0.0, 1.0,
                             "A flip may move the surface at most this far from where it was",
-                            "fraction of the bbox diagonal")},
+                            "fraction of the bbox diagonal"),
+          ParamSpec::boolean("trace", false, "Record the flips, to replay the mesh at any one")},
          [](Model& m, const ParamValues& p, OpContext& ctx) {
            if (!m.mesh.is_triangle_mesh())
              throw InputError("optimize.flips needs triangles; run mesh.triangulate first");
@@ -143,6 +226,7 @@ void register_simplification_operations(Registry& r) {
                            : energy == "dihedral" ? FlipEnergy::Dihedral
                                                   : FlipEnergy::MinAngle;
            params.max_deviation = p.number("max_deviation_ratio") * bounding_box(m.mesh).diagonal();
+           if (ctx.trace.enabled) trace_flips(m.mesh, params, ctx.trace);
            const FlipReport report = optimize_flips(m.mesh, params, ctx.progress);
            ctx.figures["flips"] = report.flips;
            ctx.figures["energy_before"] = report.energy_before;
@@ -158,7 +242,10 @@ void register_simplification_operations(Registry& r) {
                             "fraction of the bbox diagonal"),
           ParamSpec::integer("iterations", 10, 1, 100, "Split, collapse, flip and relax rounds"),
           ParamSpec::number("feature_angle", 60.0, 0.0, 180.0,
-                            "Keep edges sharper than this as features (0: none)", "degrees")},
+                            "Keep edges sharper than this as features (0: none)", "degrees"),
+          ParamSpec::boolean("trace", false,
+                             "Record every iteration: its splits, collapses, flips, valences "
+                             "and mesh")},
          [](Model& m, const ParamValues& p, OpContext& ctx) {
            if (!m.mesh.is_triangle_mesh())
              throw InputError("remesh.isotropic needs triangles; run mesh.triangulate first");
@@ -167,6 +254,7 @@ void register_simplification_operations(Registry& r) {
                p.number("edge_length_ratio") * bounding_box(m.mesh).diagonal();
            params.iterations = int(p.integer("iterations"));
            params.feature_angle = p.number("feature_angle");
+           if (ctx.trace.enabled) trace_passes(params, ctx.trace);
            const IsotropicRemeshReport report = remesh_isotropic(m.mesh, params, ctx.progress);
            ctx.figures["target_edge_length"] = params.target_edge_length;
            ctx.figures["mean_edge_length"] = edge_length_stats(m.mesh).mean;

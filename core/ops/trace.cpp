@@ -31,10 +31,11 @@ nlohmann::ordered_json trace_json(const Trace& trace) {
           {"steps", std::move(steps)}};
 }
 
-bool TraceFrames::keep(size_t index, const HalfedgeMesh& mesh) {
+bool TraceFrames::keep(size_t index, HalfedgeMesh mesh) {
   const size_t bytes = mesh.n_vertices() * 3 * sizeof(double) + mesh.n_halfedges() * 16;
   if (bytes_ + bytes > max_bytes_) return false;
-  frames_->push_back({index, std::make_shared<const HalfedgeMesh>(mesh)});
+  mesh.garbage_collection();
+  frames_->push_back({index, std::make_shared<const HalfedgeMesh>(std::move(mesh))});
   bytes_ += bytes;
   if (frames_->size() > max_frames_) {
     // Every other frame goes (the first and the last stay).

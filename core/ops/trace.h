@@ -69,8 +69,9 @@ class TraceFrames {
  public:
   explicit TraceFrames(size_t max_frames = 64, size_t max_bytes = size_t(512) << 20)
       : max_frames_(max_frames), max_bytes_(max_bytes) {}
-  /// Keeps a copy of `mesh` as the model after step `index`; false when the budget is spent.
-  bool keep(size_t index, const HalfedgeMesh& mesh);
+  /// Keeps `mesh` (garbage collected) as the model after step `index`; false when the budget
+  /// is spent.
+  bool keep(size_t index, HalfedgeMesh mesh);
   /// A model_at for a Trace: the kept frame at or before `index`.
   std::function<HalfedgeMesh(size_t)> model_at() const;
 

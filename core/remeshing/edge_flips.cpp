@@ -60,6 +60,7 @@ class FlipOptimizer {
       queued[e.idx()] = 0;
       if (!improves(e)) continue;
       const Quad q = quad_of(m_, e);
+      if (p_.on_flip) p_.on_flip(e);
       if (valences_) valences_->flip(m_, e);
       flip(m_, e);
       ++flips;

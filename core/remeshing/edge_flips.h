@@ -2,6 +2,7 @@
 // other one, changing connectivity and, off the plane, a little of the shape.
 #pragma once
 
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -31,6 +32,8 @@ struct FlipParams {
   /// Edges never to flip (indexed by EdgeId; empty: none), e.g. sharp features.
   const std::vector<uint8_t>* locked_edges = nullptr;
   size_t max_flips = 0;  // 0: up to 50 flips per edge, a guard that is never reached in practice
+  /// Told of every flip just before it is made (a trace).
+  std::function<void(EdgeId)> on_flip;
 };
 
 struct FlipReport {

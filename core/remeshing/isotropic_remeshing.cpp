@@ -64,9 +64,11 @@ class Remesher {
       stage(3, "relaxing and projecting");
       tangential_relaxation(progress);
       adapt_length_bounds();
+      if (p_.on_pass) p_.on_pass(it + 1, m_, r_);
     }
     regularize(progress);
     if (p_.iterations > 0) remove_thin_triangles(progress);
+    if (p_.on_pass) p_.on_pass(0, m_, r_);
     progress.set_range(0, 1);
     m_.garbage_collection();
   }

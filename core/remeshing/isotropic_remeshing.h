@@ -2,10 +2,14 @@
 // modeling"): equal edge lengths, valence 6, near-equilateral triangles, on the input surface.
 #pragma once
 
+#include <functional>
+
 #include "core/error.h"
 #include "core/mesh/halfedge_mesh.h"
 
 namespace polylab {
+
+struct IsotropicRemeshReport;
 
 struct IsotropicRemeshParams {
   double target_edge_length = 0;  // model units; must be positive
@@ -18,6 +22,9 @@ struct IsotropicRemeshParams {
   /// Project the vertices back onto the input surface (and feature lines) after each
   /// relaxation; without it the surface slowly shrinks where it is curved.
   bool project = true;
+  /// Told after every iteration (1, 2, ...) and after the regularization rounds that follow
+  /// (0), with the counts so far (a trace).
+  std::function<void(int iteration, const HalfedgeMesh&, const IsotropicRemeshReport&)> on_pass;
 };
 
 struct IsotropicRemeshReport {

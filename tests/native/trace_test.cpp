@@ -2,6 +2,8 @@
 // gives the model its untraced run gives.
 #include <gtest/gtest.h>
 
+#include <numeric>
+
 #include "core/geometry/random.h"
 #include "core/ops/registry.h"
 #include "core/samples/samples.h"
@@ -189,4 +191,70 @@ TEST(Trace, IcpIterationsDrawTheirPairsAndEndAtTheResultPose) {
   }
   // The first iteration's model is the input as it was (the pose starts at the identity).
   expect_same_mesh(trace.model_at(0), scan);
+}
+
+TEST(Trace, FlipsReplayAndCountTheirValencesAsTheyGo) {
+  // The open noisy bunny flipped toward valence 6: many flips, a histogram to keep up.
+  const HalfedgeMesh input = open_noisy_bunny();
+  Model plain{input, {}}, traced{input, {}};
+  run(plain, "optimize.flips", {{"energy", "valence"}});
+  const OpResult r = run(traced, "optimize.flips", {{"energy", "valence"}, {"trace", "true"}});
+  expect_same_mesh(plain.mesh, traced.mesh);
+  const Trace& trace = r.trace;
+  ASSERT_EQ(trace.offered(), r.figures.at("flips").get<size_t>());
+  ASSERT_GT(trace.offered(), 100u);
+  expect_same_mesh(trace.model_at(trace.offered() - 1), plain.mesh);
+  for (size_t k : {size_t(0), trace.steps().size() / 2, trace.steps().size() - 1}) {
+    const TraceStep& s = trace.steps()[k];
+    const HalfedgeMesh then = trace.model_at(s.index);
+    std::vector<size_t> count(13, 0);
+    for (VertexId v : then.vertices()) ++count[std::min<size_t>(12, then.valence(v))];
+    EXPECT_EQ(s.values.at("valence_histogram").get<std::vector<size_t>>(), count) << k;
+    // The new diagonal is an edge of the mesh after the flip; the old one is not.
+    const float* g = s.overlay.segments.data();
+    auto is_edge = [&](const float* p, const float* q) {
+      for (EdgeId e : then.edges()) {
+        const Vec3 a = then.position(then.vertex(e, 0)), b = then.position(then.vertex(e, 1));
+        const Vec3 x(p[0], p[1], p[2]), y(q[0], q[1], q[2]);
+        if (((a - x).norm() < 1e-5 && (b - y).norm() < 1e-5) ||
+            ((a - y).norm() < 1e-5 && (b - x).norm() < 1e-5))
+          return true;
+      }
+      return false;
+    };
+    EXPECT_FALSE(is_edge(g, g + 3));
+    EXPECT_TRUE(is_edge(g + 7, g + 10));
+  }
+}
+
+TEST(Trace, RemeshingPassesEndInTheUntracedResult) {
+  const HalfedgeMesh input = open_noisy_bunny();
+  Model plain{input, {}}, traced{input, {}};
+  const std::vector<std::pair<std::string, std::string>> params = {{"iterations", "4"},
+                                                                   {"edge_length_ratio", "0.02"}};
+  const OpResult a = run(plain, "remesh.isotropic", params);
+  auto with = params;
+  with.emplace_back("trace", "true");
+  const OpResult b = run(traced, "remesh.isotropic", with);
+  expect_same_mesh(plain.mesh, traced.mesh);
+  const Trace& trace = b.trace;
+  ASSERT_EQ(trace.offered(), 5u);  // four iterations and the regularization
+  expect_same_mesh(trace.model_at(4), plain.mesh);
+  size_t splits = 0, collapses = 0, flips = 0;
+  for (const TraceStep& s : trace.steps()) {
+    splits += s.values.at("splits").get<size_t>();
+    collapses += s.values.at("collapses").get<size_t>();
+    flips += s.values.at("flips").get<size_t>();
+    EXPECT_EQ(trace.model_at(s.index).n_faces(), s.values.at("faces").get<size_t>());
+  }
+  EXPECT_EQ(splits, a.figures.at("splits").get<size_t>());
+  EXPECT_EQ(collapses, a.figures.at("collapses").get<size_t>());
+  EXPECT_EQ(flips, a.figures.at("flips").get<size_t>());
+  // The valences gather at 6 as the passes go.
+  const auto six = [&](size_t k) {
+    const auto h = trace.steps()[k].values.at("valence_histogram").get<std::vector<size_t>>();
+    return double(h[6]) / double(std::accumulate(h.begin(), h.end(), size_t(0)));
+  };
+  EXPECT_GT(six(4), six(0));
+  EXPECT_GT(six(4), 0.7);  // an open mesh: its boundary aims at valence 4
 }
