@@ -28,7 +28,9 @@ HalfedgeMesh marching_cubes(const ScalarGrid& grid, const MarchingCubesParams& p
     return uint32_t(soup.positions.size() - 1);
   };
   std::fill(xy_low.begin(), xy_low.end(), kUnset);
+  std::vector<std::array<int, 3>> crossed;  // for on_slab
   for (int k = 0; k + 1 < nz; ++k) {
+    crossed.clear();
     progress.step(double(k) / (nz - 1), "marching cubes");
     std::fill(xy_high.begin(), xy_high.end(), kUnset);
     std::fill(z_edges.begin(), z_edges.end(), kUnset);
@@ -38,6 +40,7 @@ HalfedgeMesh marching_cubes(const ScalarGrid& grid, const MarchingCubesParams& p
         int inside;
         if (!cell_corners(grid, i, j, k, iso, v, inside) || inside == 0 || inside == 255) continue;
         for (float& c : v) c -= iso;
+        if (params.on_slab) crossed.push_back({i, j, inside});
         const CubeContour& contour = cube_contour(v, inside);
         uint32_t id[12];
         for (int n = 0; n < contour.count; ++n) {
@@ -58,6 +61,7 @@ HalfedgeMesh marching_cubes(const ScalarGrid& grid, const MarchingCubesParams& p
         add_contour_triangles(contour, id, soup);
       }
     std::swap(xy_low, xy_high);
+    if (params.on_slab) params.on_slab(k, crossed, soup.face_offsets.size() - 1);
   }
   progress.step(1.0, "marching cubes");
   return build_mesh(soup).mesh;

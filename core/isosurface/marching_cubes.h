@@ -4,6 +4,10 @@
 // is a closed 2-manifold wherever the zero set is closed and the grid known.
 #pragma once
 
+#include <array>
+#include <functional>
+#include <vector>
+
 #include "core/error.h"
 #include "core/isosurface/scalar_grid.h"
 #include "core/mesh/halfedge_mesh.h"
@@ -12,6 +16,10 @@ namespace polylab {
 
 struct MarchingCubesParams {
   double iso = 0;  // the level extracted; inside is below it, and triangles face outward
+  /// Told after every slab of cells (k from 0) of the cells it crossed, (i, j, case) each, the
+  /// case being the bits of the corners inside, and of the triangles made so far (a trace).
+  std::function<void(int k, const std::vector<std::array<int, 3>>& cells, size_t triangles)>
+      on_slab;
 };
 
 /// The welded, consistently oriented isosurface (normals toward increasing values). Cells with

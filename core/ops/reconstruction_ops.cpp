@@ -1,6 +1,8 @@
 // Registration of recon.* and iso.* (OPERATIONS.md): meshes from point clouds and fields.
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <memory>
 
 #include <Eigen/Eigenvalues>
 
@@ -202,6 +204,84 @@ ScalarGrid field_grid(Model& m, const ParamValues& p, OpContext& ctx, OrientedPo
   return grid;
 }
 
+// iso.marching_cubes' trace: every slab of cells a step, with the cells the surface crosses
+// drawn as boxes (at most kDrawn, evenly spread), their commonest cases, and the surface made
+// up to it, which is marching cubes on the grid cut after the slab.
+void trace_slabs(const ScalarGrid& grid, MarchingCubesParams& params, Trace& trace) {
+  constexpr size_t kDrawn = 3000;
+  params.on_slab = [&trace, &grid](int k, const std::vector<std::array<int, 3>>& cells,
+                                   size_t triangles) {
+    trace.offer([&] {
+      TraceStep step;
+      std::map<int, size_t> cases;
+      for (const auto& c : cells) ++cases[c[2]];
+      std::vector<std::pair<size_t, int>> commonest;
+      for (const auto& [c, n] : cases) commonest.emplace_back(n, c);
+      std::stable_sort(commonest.begin(), commonest.end(),
+                       [](const auto& a, const auto& b) { return a.first > b.first; });
+      nlohmann::ordered_json top = nlohmann::ordered_json::object();
+      std::string words;
+      for (size_t n = 0; n < commonest.size() && n < 6; ++n) {
+        top[std::to_string(commonest[n].second)] = commonest[n].first;
+        words += (n ? ", " : "") + std::to_string(commonest[n].second) + " (" +
+                 std::to_string(commonest[n].first) + ")";
+      }
+      step.note = "slab " + std::to_string(k + 1) + " of " + std::to_string(grid.nz - 1) + ": " +
+                  std::to_string(cells.size()) + " cells crossed" +
+                  (words.empty() ? "" : "; commonest cases " + words);
+      step.values = {{"slab", k + 1},
+                     {"cells_crossed", cells.size()},
+                     {"triangles", triangles},
+                     {"cases", top}};
+      const size_t stride = cells.size() / kDrawn + 1;
+      const Vec3 half = Vec3::Constant(grid.cell / 2);
+      for (size_t n = 0; n < cells.size(); n += stride) {
+        const Vec3 lo = grid.node(cells[n][0], cells[n][1], k);
+        step.overlay.add_box(lo, lo + 2 * half, 0, Overlay::kLeaf);
+      }
+      return step;
+    });
+  };
+  trace.model_at = [grid = std::make_shared<const ScalarGrid>(grid)](size_t index) {
+    ScalarGrid cut = *grid;
+    cut.nz = int(std::min<size_t>(index + 2, size_t(grid->nz)));
+    cut.values.resize(cut.size());
+    Progress quiet;
+    return marching_cubes(cut, {}, quiet);
+  };
+}
+
+// recon.level_set's trace: every evolution step a step, with the front (marching cubes of
+// phi) kept at about kFronts of them evenly spread, and at the start and the end.
+void trace_front(LevelSetParams& params, Trace& trace) {
+  constexpr int kFronts = 12;
+  auto frames = std::make_shared<TraceFrames>();
+  const int every = std::max(1, params.iterations / kFronts), last = params.iterations;
+  params.on_step = [&trace, frames, every, last](int iteration, const ScalarGrid& phi) {
+    size_t inside = 0;
+    for (float x : phi.values) inside += x < 0;
+    size_t faces = 0;
+    const bool kept = iteration % every == 0 || iteration == last;
+    if (kept) {
+      Progress quiet;
+      HalfedgeMesh front = marching_cubes(phi, MarchingCubesParams{}, quiet);
+      faces = front.n_faces();
+      frames->keep(trace.offered(), std::move(front));
+    }
+    trace.offer([&] {
+      TraceStep step;
+      step.note =
+          (iteration == 0 ? std::string("the start") : "step " + std::to_string(iteration)) + ": " +
+          std::to_string(inside) + " grid nodes inside" +
+          (kept ? ", the front has " + std::to_string(faces) + " faces" : "");
+      step.values = {{"iteration", iteration}, {"inside_nodes", inside}};
+      if (kept) step.values["front_faces"] = faces;
+      return step;
+    });
+  };
+  trace.model_at = [frames](size_t index) { return frames->model_at()(index); };
+}
+
 }  // namespace
 
 void register_reconstruction_operations(Registry& r) {
@@ -296,13 +376,17 @@ void register_reconstruction_operations(Registry& r) {
               ParamSpec::integer("iterations", LevelSetParams{}.iterations, 0, 1000,
                                  "Evolution steps"),
               ParamSpec::number("smoothness", LevelSetParams{}.smoothness, 0.0, 10.0,
-                                "Curvature weight in cells: more fills gaps and smooths", "cells")},
+                                "Curvature weight in cells: more fills gaps and smooths", "cells"),
+              ParamSpec::boolean("trace", false,
+                                 "Record the evolving front: every step, with the surface at "
+                                 "a dozen of them")},
              true),
          [](Model& m, const ParamValues& p, OpContext& ctx) {
            LevelSetParams params;
            params.resolution = int(p.integer("resolution"));
            params.iterations = int(p.integer("iterations"));
            params.smoothness = p.number("smoothness");
+           if (ctx.trace.enabled) trace_front(params, ctx.trace);
            LevelSetReport report;
            reconstruct_from_points(m, p, ctx, "level-set reconstruction", false, kCropAdvice,
                                    "the level set has no zero set: no surface is left",
@@ -320,11 +404,17 @@ void register_reconstruction_operations(Registry& r) {
          "Lorensen and Cline 1987, \"Marching cubes\"; Nielson and Hamann 1991, \"The asymptotic "
          "decider\"",
          Effect::Rebuilds, InputKind::Any,
-         with_point_options({resolution_param(96), field_param()}, true),
+         with_point_options({resolution_param(96), field_param(),
+                             ParamSpec::boolean("trace", false,
+                                                "Record every slab of cells: the cells crossed, "
+                                                "their cases and the surface so far")},
+                            true),
          [](Model& m, const ParamValues& p, OpContext& ctx) {
            OrientedPoints pts;
            const ScalarGrid grid = field_grid(m, p, ctx, &pts);
-           finish_surface(m, marching_cubes(grid, {0.0}, ctx.progress), p, ctx, pts.points,
+           MarchingCubesParams params;
+           if (ctx.trace.enabled) trace_slabs(grid, params, ctx.trace);
+           finish_surface(m, marching_cubes(grid, params, ctx.progress), p, ctx, pts.points,
                           "the field has no zero set in the grid");
            ctx.figures["grid"] = std::to_string(grid.nx) + "x" + std::to_string(grid.ny) + "x" +
                                  std::to_string(grid.nz);

@@ -100,6 +100,7 @@ HalfedgeMesh reconstruct_level_set(const std::vector<Vec3>& points,
   find_band();
   // Stable explicit steps: h^2/6 over the diffusion coefficient, 1/2 over the data weight.
   const double dt = std::min(0.5 / std::max(weight, 1e-30), h * h / (6 * std::max(lambda, 1e-30)));
+  if (params.on_step) params.on_step(0, phi);
   for (int it = 0; it < params.iterations; ++it) {
     stage(0.5 + 0.45 * it / params.iterations, 0.5 + 0.45 * (it + 1) / params.iterations);
     progress.step(0, "level-set evolution");
@@ -137,9 +138,10 @@ HalfedgeMesh reconstruct_level_set(const std::vector<Vec3>& points,
       next = phi.values;
       find_band();
     }
+    if (params.on_step) params.on_step(it + 1, phi);
   }
   stage(0.95, 1.0);
-  HalfedgeMesh mesh = marching_cubes(phi, {0.0}, progress);
+  HalfedgeMesh mesh = marching_cubes(phi, MarchingCubesParams{}, progress);
   if (report) *report = r;
   return mesh;
 }

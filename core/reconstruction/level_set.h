@@ -12,6 +12,7 @@
 // Marching cubes gives the mesh.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "core/error.h"
@@ -26,6 +27,9 @@ struct LevelSetParams {
   double smoothness = 0.25;  // curvature weight, in cells: larger fills gaps and smooths more
   double data_weight = 1;    // pull toward the points' signed distance (relative to the tension)
   int reinitialize_every = 10;
+  /// Told of phi at the start (iteration 0) and after every evolution step (1, 2, ...): a
+  /// trace of the front.
+  std::function<void(int iteration, const ScalarGrid& phi)> on_step;
 };
 
 struct LevelSetReport {

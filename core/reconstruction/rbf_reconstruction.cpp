@@ -198,7 +198,7 @@ HalfedgeMesh reconstruct_rbf(const std::vector<Vec3>& points, const std::vector<
       if (!std::isnan(f)) r.max_residual = std::max(r.max_residual, std::abs(f - value[i]));
     }
     fill_grid([&](const Vec3& q) { return partition(q, scratch); });
-    HalfedgeMesh mesh = marching_cubes(grid, {0.0}, progress);
+    HalfedgeMesh mesh = marching_cubes(grid, MarchingCubesParams{}, progress);
     if (report) *report = r;
     return mesh;
   }
@@ -243,7 +243,7 @@ HalfedgeMesh reconstruct_rbf(const std::vector<Vec3>& points, const std::vector<
 
   // Evaluate near the points only, then extract.
   fill_grid([&](const Vec3& q) { return fit(q); });
-  HalfedgeMesh mesh = marching_cubes(grid, {0.0}, progress);
+  HalfedgeMesh mesh = marching_cubes(grid, MarchingCubesParams{}, progress);
   if (report) *report = r;
   return mesh;
 }

@@ -258,3 +258,55 @@ TEST(Trace, RemeshingPassesEndInTheUntracedResult) {
   EXPECT_GT(six(4), six(0));
   EXPECT_GT(six(4), 0.7);  // an open mesh: its boundary aims at valence 4
 }
+
+TEST(Trace, MarchingCubesSlabsBuildTheSurfaceSlabBySlab) {
+  // The signed distance of a noisy, uneven range scan (normals estimated), slab by slab.
+  const HalfedgeMesh scan = make_sample("scan-torus");
+  Model plain{scan, {}}, traced{scan, {}};
+  run(plain, "iso.marching_cubes", {{"resolution", "40"}});
+  const OpResult r = run(traced, "iso.marching_cubes", {{"resolution", "40"}, {"trace", "true"}});
+  expect_same_mesh(plain.mesh, traced.mesh);
+  const Trace& trace = r.trace;
+  ASSERT_GT(trace.offered(), 12u);  // the torus is flat: fewer slabs across z
+  size_t crossed = 0;
+  for (const TraceStep& s : trace.steps()) {
+    // The surface so far has the triangles made so far; every crossed cell is drawn.
+    EXPECT_EQ(trace.model_at(s.index).n_faces(), s.values.at("triangles").get<size_t>());
+    EXPECT_EQ(s.overlay.box_count(), s.values.at("cells_crossed").get<size_t>());
+    crossed += s.overlay.box_count();
+    size_t counted = 0;
+    for (const auto& [c, n] : s.values.at("cases").items()) {
+      const int bits = std::stoi(c);
+      EXPECT_TRUE(bits > 0 && bits < 255);  // a crossed cell has corners on both sides
+      counted += n.get<size_t>();
+    }
+    EXPECT_LE(counted, s.values.at("cells_crossed").get<size_t>());
+  }
+  EXPECT_GT(crossed, 1000u);
+  EXPECT_EQ(trace.model_at(trace.offered() - 1).n_faces(), plain.mesh.n_faces());
+}
+
+TEST(Trace, LevelSetFrontsEndInTheResult) {
+  const HalfedgeMesh scan = make_sample("scan-bunny");
+  const std::vector<std::pair<std::string, std::string>> params = {{"resolution", "40"},
+                                                                   {"iterations", "25"}};
+  Model plain{scan, {}}, traced{scan, {}};
+  run(plain, "recon.level_set", params);
+  auto with = params;
+  with.emplace_back("trace", "true");
+  const OpResult r = run(traced, "recon.level_set", with);
+  expect_same_mesh(plain.mesh, traced.mesh);
+  const Trace& trace = r.trace;
+  ASSERT_EQ(trace.offered(), 26u);  // the start and 25 steps (the last not on the stride)
+  size_t fronts = 0;
+  for (const TraceStep& s : trace.steps()) {
+    if (!s.values.contains("front_faces")) continue;
+    ++fronts;
+    EXPECT_EQ(trace.model_at(s.index).n_faces(), s.values.at("front_faces").get<size_t>());
+  }
+  EXPECT_GE(fronts, 12u);
+  EXPECT_EQ(trace.model_at(25).n_faces(), plain.mesh.n_faces());
+  // The front moves: the start and the end differ.
+  EXPECT_NE(trace.steps().front().values.at("inside_nodes"),
+            trace.steps().back().values.at("inside_nodes"));
+}
