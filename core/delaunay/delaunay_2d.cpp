@@ -27,8 +27,9 @@ uint64_t hilbert_index(uint32_t x, uint32_t y) {
   return d;
 }
 
-// Biased randomized insertion order, rounds sorted along the Hilbert curve.
-std::vector<uint32_t> insertion_order(const std::vector<Vec2>& p) {
+}  // namespace
+
+std::vector<uint32_t> delaunay_2d_order(const std::vector<Vec2>& p) {
   Vec2 lo = p[0], hi = p[0];
   for (const Vec2& q : p) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
   const Vec2 size = (hi - lo).cwiseMax(Vec2(1e-300, 1e-300));
@@ -40,8 +41,6 @@ std::vector<uint32_t> insertion_order(const std::vector<Vec2>& p) {
   return biased_randomized_order(keys, 12345);
 }
 
-}  // namespace
-
 Triangulation2d constrained_delaunay(const std::vector<Vec2>& points,
                                      const Delaunay2dParams& params, Progress& progress,
                                      size_t& duplicates) {
@@ -51,7 +50,7 @@ Triangulation2d constrained_delaunay(const std::vector<Vec2>& points,
   if (points.size() < 3)
     throw InputError("a triangulation needs at least 3 points; there are " +
                      std::to_string(points.size()));
-  const std::vector<uint32_t> order = insertion_order(points);
+  const std::vector<uint32_t> order = delaunay_2d_order(points);
   // A first triangle: the first two distinct points and the first point off their line.
   size_t second = 1;
   while (second < order.size() && points[order[second]] == points[order[0]]) ++second;

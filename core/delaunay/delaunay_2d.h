@@ -34,6 +34,10 @@ struct Delaunay2dParams {
   bool inside_only = false;
 };
 
+/// The order delaunay_2d inserts the points in: biased randomized, rounds sorted along the
+/// Hilbert curve of the points' box. Not empty points.
+std::vector<uint32_t> delaunay_2d_order(const std::vector<Vec2>& points);
+
 /// InputError for fewer than three distinct points, all of them on one line, or constraints
 /// that cross.
 Delaunay2d delaunay_2d(const std::vector<Vec2>& points, const Delaunay2dParams& params,

@@ -2,6 +2,8 @@
 // vertices projected to a plane, their heights kept (a scanned terrain becomes a surface),
 // optionally constrained by the model's boundary loops, which then cut away the outside and
 // the holes.
+#include <algorithm>
+#include <memory>
 #include <string>
 
 #include "core/delaunay/alpha_shape.h"
@@ -81,6 +83,59 @@ ParamSpec plane_param() {
                            "lie closest to");
 }
 
+// delaunay.triangulate's trace: every point's insertion, in the order the triangulation
+// inserts them, a step with the point drawn (a small cross) and the triangulation of the
+// points inserted so far as the model then (the last one, with the constraints, the result).
+void trace_insertions(const Projected& in, const Delaunay2dParams& params,
+                      const HalfedgeMesh& model, Trace& trace) {
+  const std::vector<uint32_t> order = delaunay_2d_order(in.flat);
+  const double arm = 0.005 * BoundingBox::of(in.positions).diagonal();
+  for (size_t k = 0; k < order.size(); ++k)
+    trace.offer([&] {
+      TraceStep step;
+      const uint32_t point = order[k];
+      step.note = "insert point " + std::to_string(point) + " (" + std::to_string(k + 1) + " of " +
+                  std::to_string(order.size()) + ")";
+      step.values = {{"inserted", k + 1}, {"point", point}};
+      const Vec3& at = in.positions[point];
+      for (int axis = 0; axis < 3; ++axis)
+        step.overlay.add_segment(at - arm * Vec3::Unit(axis), at + arm * Vec3::Unit(axis),
+                                 Overlay::kMarked);
+      return step;
+    });
+  struct Input {
+    Projected in;
+    Delaunay2dParams params;
+    std::vector<uint32_t> order;
+    HalfedgeMesh model;
+  };
+  auto input = std::make_shared<const Input>(Input{in, params, order, model});
+  trace.replays_any_step = true;
+  trace.model_at = [input](size_t index) {
+    const size_t count = std::min(index + 1, input->order.size());
+    if (count == input->order.size()) {
+      Progress quiet;
+      const Delaunay2d d = delaunay_2d(input->in.flat, input->params, quiet);
+      return surface(input->in.positions, d.triangles, input->model);
+    }
+    std::vector<Vec2> flat;
+    std::vector<Vec3> positions;
+    for (size_t k = 0; k < count; ++k) {
+      flat.push_back(input->in.flat[input->order[k]]);
+      positions.push_back(input->in.positions[input->order[k]]);
+    }
+    try {
+      Progress quiet;
+      const Delaunay2d d = delaunay_2d(flat, {}, quiet);
+      return surface(positions, d.triangles, input->model);
+    } catch (const InputError&) {  // fewer than three points off a line: only the points
+      HalfedgeMesh points;
+      for (const Vec3& q : positions) points.new_vertex(q);
+      return points;
+    }
+  };
+}
+
 }  // namespace
 
 void register_delaunay_operations(Registry& r) {
@@ -95,7 +150,10 @@ void register_delaunay_operations(Registry& r) {
          {plane_param(),
           ParamSpec::boolean("constrain_boundary", false,
                              "Keep the model's boundary edges and triangulate only inside them "
-                             "(holes stay holes)")},
+                             "(holes stay holes)"),
+          ParamSpec::boolean("trace", false,
+                             "Record the insertions, to show the triangulation after any of "
+                             "them")},
          [](Model& m, const ParamValues& p, OpContext& ctx) {
            const Projected in = project(m.mesh, p.text("plane"));
            Delaunay2dParams params;
@@ -107,6 +165,7 @@ void register_delaunay_operations(Registry& r) {
                    "with constrain_boundary false");
              params.inside_only = true;
            }
+           if (ctx.trace.enabled) trace_insertions(in, params, m.mesh, ctx.trace);
            const Delaunay2d d = delaunay_2d(in.flat, params, ctx.progress);
            m.mesh = surface(in.positions, d.triangles, m.mesh);
            ctx.figures["triangles"] = d.triangles.size();

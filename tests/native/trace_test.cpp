@@ -310,3 +310,49 @@ TEST(Trace, LevelSetFrontsEndInTheResult) {
   EXPECT_NE(trace.steps().front().values.at("inside_nodes"),
             trace.steps().back().values.at("inside_nodes"));
 }
+
+TEST(Trace, DelaunayInsertionsShowTheTriangulationOfThePointsSoFar) {
+  // A scanned terrain: uneven points on a bumpy height field with noise, seen from above.
+  Random random(41);
+  HalfedgeMesh terrain;
+  for (int i = 0; i < 3000; ++i) {
+    const double x = random.uniform(-1, 1), y = random.uniform(-1, 1) * (x > 0 ? 1 : 0.4);
+    terrain.new_vertex(
+        Vec3(x, y, 0.2 * std::sin(3 * x) * std::cos(2 * y) + 0.003 * random.uniform()));
+  }
+  Model plain{terrain, {}}, traced{terrain, {}};
+  run(plain, "delaunay.triangulate", {{"plane", "xy"}});
+  const OpResult r = run(traced, "delaunay.triangulate", {{"plane", "xy"}, {"trace", "true"}});
+  expect_same_mesh(plain.mesh, traced.mesh);
+  const Trace& trace = r.trace;
+  ASSERT_EQ(trace.offered(), 3000u);
+  expect_same_mesh(trace.model_at(2999), plain.mesh);
+  for (size_t count : {size_t(3), size_t(40), size_t(1234)}) {
+    const HalfedgeMesh then = trace.model_at(count - 1);
+    ASSERT_EQ(then.n_vertices(), count);
+    size_t hull = 0;
+    for (VertexId v : then.vertices()) hull += then.is_boundary(v);
+    EXPECT_EQ(then.n_faces(), 2 * count - 2 - hull);  // a triangulation of all of them
+    // The points the steps say were inserted by then are its vertices.
+    for (const TraceStep& s : trace.steps()) {
+      if (s.index >= count) break;
+      const Vec3 p = terrain.position(VertexId(s.values.at("point").get<uint32_t>()));
+      bool found = false;
+      for (VertexId v : then.vertices()) found = found || then.position(v) == p;
+      EXPECT_TRUE(found) << s.index;
+    }
+    // Empty circumcircles, in the plane the points are seen in.
+    for (FaceId f : then.faces()) {
+      std::vector<Vec2> c;
+      for (VertexId v : then.vertices(f)) c.push_back(then.position(v).head<2>());
+      const Vec2 a = c[1] - c[0], b = c[2] - c[0];
+      const double d = 2 * (a.x() * b.y() - a.y() * b.x());
+      const Vec2 centre = c[0] + Vec2(b.y() * a.squaredNorm() - a.y() * b.squaredNorm(),
+                                      a.x() * b.squaredNorm() - b.x() * a.squaredNorm()) /
+                                     d;
+      const double radius = (centre - c[0]).norm();
+      for (VertexId v : then.vertices())
+        ASSERT_GE((then.position(v).head<2>() - centre).norm(), radius * (1 - 1e-9));
+    }
+  }
+}
