@@ -36,13 +36,13 @@ export class TracePanel {
 
   constructor(private engine: Engine) {
     this.root.append(
+      make('div', { className: 'row' }, [make('strong', { text: 'Trace' }), this.position]),
       make('div', { className: 'row' }, [
-        button('|◀', () => this.stepBy(-1), { testid: 'trace-prev', title: 'The decision before' }),
+        button('‹', () => this.stepBy(-1), { testid: 'trace-prev', title: 'The decision before' }),
         this.play,
-        button('▶|', () => this.stepBy(1), { testid: 'trace-next', title: 'The next decision' }),
+        button('›', () => this.stepBy(1), { testid: 'trace-next', title: 'The next decision' }),
         this.slider,
       ]),
-      make('div', { className: 'row' }, [make('strong', { text: 'Trace' }), this.position]),
       this.note,
       this.values,
       this.shown,
@@ -143,7 +143,11 @@ export class TracePanel {
         this.shown.textContent = last
           ? 'The view shows the result.'
           : frame.stats
-            ? `The view shows the model then: ${formatNumber(frame.stats.faces)} faces.`
+            ? `The view shows the model then: ${
+                frame.stats.faces > 0
+                  ? `${formatNumber(frame.stats.faces)} faces`
+                  : `${formatNumber(frame.stats.vertices)} points`
+              }.`
             : '';
         this.set(last ? null : frame.arrays, last ? null : frame.overlay);
       }
