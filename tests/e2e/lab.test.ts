@@ -924,6 +924,36 @@ describe('traces', () => {
   });
 });
 
+describe('pipelines copied', () => {
+  it('copies the steps as a command line and as a script that remakes the model in the page', async () => {
+    const page = await openPage(
+      `${inject('baseUrl')}#model=sample:bunny&step=smooth.taubin;iterations=5&step=simplify.qem;target_ratio=0.3`,
+    );
+    await expect.poll(() => stat(page, 'faces')).toBe('1,102');
+    await page.click('[data-testid="copy-cli"]');
+    const text = page.locator('[data-testid="pipeline-text"]');
+    await expect
+      .poll(() => text.inputValue())
+      .toBe(
+        'polylab run smooth.taubin --param iterations=5 --then simplify.qem --param target_ratio=0.3 sample:bunny result.ply',
+      );
+    await page.click('[data-testid="copy-script"]');
+    await expect.poll(() => text.inputValue()).toContain('await model.run("simplify.qem", { target_ratio: 0.3 });');
+    // The script, run with the page's own API, makes the model the page shows.
+    const script = await text.inputValue();
+    const faces = await page.evaluate(async (body) => {
+      // eslint-disable-next-line @typescript-eslint/no-implied-eval -- running the copied script is the test
+      const run = new Function('polylab', `return (async () => { ${body}\nreturn model.stats().faces; })();`) as (
+        api: unknown,
+      ) => Promise<number>;
+      return run(window.polylab);
+    }, script);
+    expect(faces).toBe(1102);
+    expect(browser.errors).toEqual([]);
+    await page.close();
+  });
+});
+
 describe('closest points', () => {
   it('draws segments from a scene model’s points to the mesh and colours the distance back', async () => {
     const page = await openPage(`${inject('baseUrl')}#model=sample:bunny`);

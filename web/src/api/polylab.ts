@@ -119,7 +119,15 @@ export class Model implements ModelLike {
       fields: result.fields,
       dropped_fields: result.dropped_fields,
       seconds: result.seconds,
+      trace: result.trace,
     };
+  }
+
+  /** An independent copy (its fields too), as the model is now. */
+  async clone(): Promise<Model> {
+    this.check();
+    const copy = await this.engine.loadSnapshot(await this.engine.snapshot(this.loaded.model));
+    return new Model(this.engine, copy, this.name);
   }
 
   toArrays(): MeshArrays {

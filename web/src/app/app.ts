@@ -28,6 +28,7 @@ import { HistoryPanel } from './history_panel';
 import { bindKeys, shortcuts } from './keys';
 import { Layout } from './layout';
 import { LevelsPanel } from './levels_panel';
+import { PipelinePanel } from './pipeline_panel';
 import { TracePanel } from './trace_panel';
 import { movesText, NetEditor, parseMoves, type Moves } from './net_editor';
 import { Links } from './links';
@@ -171,6 +172,10 @@ export class App {
     element('op-run').addEventListener('click', () => void this.runFromPanel());
     element('op-help').addEventListener('click', () => this.help.showOperations(this.operationPanel.selected?.name));
     element('copy-link').addEventListener('click', () => void this.links.copy(this.state));
+    new PipelinePanel(
+      () => this.state,
+      () => this.operations,
+    );
     this.refresh();
   }
 
