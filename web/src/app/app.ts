@@ -28,6 +28,7 @@ import { HistoryPanel } from './history_panel';
 import { bindKeys, shortcuts } from './keys';
 import { Layout } from './layout';
 import { LevelsPanel } from './levels_panel';
+import { CourseMode } from './course/course_mode';
 import { PipelinePanel } from './pipeline_panel';
 import { TracePanel } from './trace_panel';
 import { movesText, NetEditor, parseMoves, type Moves } from './net_editor';
@@ -80,6 +81,7 @@ export class App {
   private result: ResultPanel;
   private levels: LevelsPanel;
   private trace: TracePanel;
+  private course: CourseMode;
   /** Public for scripts and tests that drag control points. */
   readonly netEditor: NetEditor;
   private scene: ScenePanel;
@@ -154,6 +156,15 @@ export class App {
       open: (source, bytes) => this.open(source, bytes),
       restore: (workspace) => this.restoreWorkspace(workspace),
       workspace: () => this.workspace(),
+      openExercise: (name, text) => this.course.openText(name, text),
+    });
+    this.course = new CourseMode(this.notices, {
+      openPipeline: (pipeline) => {
+        this.course.close();
+        location.hash = pipeline.startsWith('#') ? pipeline : `#${pipeline}`;
+      },
+      // Back to the lab: the link says the lab's state again.
+      closed: () => this.changed(),
     });
 
     this.view.changed.subscribe(() => this.changed());
@@ -222,8 +233,18 @@ export class App {
     });
     this.opening.links = this.links;
     window.addEventListener('hashchange', () => {
-      if (!this.links.isCurrent(location.hash)) void this.links.open(location.hash);
+      const exercise = CourseMode.address(location.hash);
+      if (exercise) void this.course.openAddress(exercise);
+      else if (!this.links.isCurrent(location.hash)) void this.links.open(location.hash);
     });
+    // An exercise link opens the exercise over the lab, which starts as it would without it.
+    const exercise = CourseMode.address(location.hash);
+    if (exercise) {
+      history.replaceState(null, '', location.pathname + location.search);
+      void this.course.openAddress(exercise).then((ok) => {
+        if (ok) history.replaceState(null, '', `#exercise=${encodeURIComponent(exercise)}`);
+      });
+    }
 
     const saved = await this.persistence.load();
     const restored = saved ? await this.restoreWorkspace(saved) : false;
@@ -421,7 +442,7 @@ export class App {
   private changed(): void {
     this.refresh();
     if (!this.links) return; // still starting
-    this.links.write(this.state);
+    if (!this.course.open) this.links.write(this.state); // an open exercise keeps its link
     this.persistence.schedule();
   }
 

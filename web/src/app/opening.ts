@@ -24,6 +24,8 @@ export interface OpeningActions {
   restore: (workspace: Workspace) => Promise<boolean>;
   /** The workspace as it is now, or null before anything is open. */
   workspace: () => Workspace | null;
+  /** Shows an exercise (a .md file). */
+  openExercise: (name: string, text: string) => void;
 }
 
 export class Opening {
@@ -73,6 +75,10 @@ export class Opening {
   /** Opens a file the user gave: a workspace file, the file a pending link waits for, or a model. */
   async openFile(file: File): Promise<boolean> {
     const bytes = new Uint8Array(await file.arrayBuffer());
+    if (/\.(md|markdown)$/i.test(file.name)) {
+      this.actions.openExercise(file.name, new TextDecoder().decode(bytes));
+      return true;
+    }
     if (isWorkspaceFile(bytes)) return this.importWorkspace(bytes);
     const { source } = await this.fileSource(file, bytes);
     if (source.kind !== 'file') return false;

@@ -130,6 +130,15 @@ export class Viewer {
     this.resize(container);
   }
 
+  /** Frees the GPU side and takes the canvas out (a view that is no longer wanted). */
+  dispose(): void {
+    this.clearModel();
+    this.controls.dispose();
+    this.renderer.dispose();
+    this.renderer.forceContextLoss();
+    this.canvas.remove();
+  }
+
   /** Replaces the shown model. Point clouds (no triangles) are drawn as points. */
   setModel(arrays: MeshArrays, keepCamera = false): void {
     this.clearModel();
