@@ -79,6 +79,10 @@ export class Layout {
     if (mode === 'medium') this.left.prepend(this.tabs);
     else document.body.insertBefore(this.tabs, this.left.parentElement!.nextSibling);
     if (mode === 'narrow') this.sheetOpen = false;
+    // A phone's first toolbar row has no room for the Course menu: it goes under More.
+    const course = element('course-select');
+    if (mode === 'narrow') element('toolbar-secondary').prepend(course);
+    else element('copy-link').before(course);
     this.apply();
   }
 
