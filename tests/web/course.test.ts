@@ -103,47 +103,10 @@ describe('checks', () => {
 describe("the README's example exercise", () => {
   it('passes every check when run as written', async () => {
     const { readFileSync } = await import('node:fs');
-    const { Polylab, nodeEngine } = await import('../../web/src/api/node');
+    const { runExercise } = await import('./exercise_runner');
     const readme = readFileSync(new URL('../../README.md', import.meta.url), 'utf8');
-    const source = /````markdown\n([\s\S]*?)\n````/.exec(readme)![1];
-    const blocks = parseExercise(source);
-    const engine = await nodeEngine();
-    type Runner = (api: typeof Polylab) => Promise<unknown>;
-    const results: unknown[] = [];
-    let checks = 0;
-    // Models as a check sees them (cell_worker.ts): their positions.
-    const plain = async (v: unknown) => {
-      if (v && typeof v === 'object' && 'toArrays' in v) {
-        const m = v as Awaited<ReturnType<typeof Polylab.load>>;
-        return {
-          kind: 'model',
-          vertices: m.stats().vertices,
-          faces: m.stats().faces,
-          positions: Array.from(m.toArrays().positions),
-        };
-      }
-      return v;
-    };
-    for (const block of blocks) {
-      if (block.kind === 'js') {
-        // eslint-disable-next-line @typescript-eslint/no-implied-eval -- running the example's cell is the test
-        const run = new Function('polylab', `return (async () => { ${block.code}\n})();`) as Runner;
-        results[block.index] = await plain(await run(Polylab));
-      } else if (block.kind === 'check') {
-        ++checks;
-        let expected: unknown;
-        if (block.check.compare === 'expect') expected = block.check.expect;
-        else if (block.check.compare === 'reference') {
-          const pipeline = parsePipeline(block.check.reference);
-          const model = await Polylab.load(pipeline.model);
-          for (const step of pipeline.steps)
-            await model.run(step.op, await engine.parseParams(step.op, step.params, true));
-          expected = await plain(model);
-        } else throw new Error(block.check.error);
-        const verdict = compare(results[block.cell], expected, block.check.tolerance);
-        expect(verdict.pass, verdict.message).toBe(true);
-      }
-    }
-    expect(checks).toBe(2);
+    const verdicts = await runExercise(/````markdown\n([\s\S]*?)\n````/.exec(readme)![1]);
+    expect(verdicts.length).toBe(2);
+    for (const v of verdicts) expect(v.pass, v.message).toBe(true);
   });
 });

@@ -181,6 +181,21 @@ export class PolylabApi {
     private reader: SourceReader,
   ) {}
 
+  /**
+   * A model from arrays: positions (3 numbers per vertex) and triangles (3 vertex indices
+   * each; none for a point cloud), such as a model's toArrays() with positions of one's own.
+   */
+  async fromArrays(positions: ArrayLike<number>, triangles: ArrayLike<number> = [], name = 'arrays'): Promise<Model> {
+    const engine = await this.engineProvider();
+    const p = Float64Array.from(positions);
+    if (p.length % 3 !== 0 || !p.every(Number.isFinite))
+      throw new PolylabError('positions must be finite numbers, 3 per vertex', 'input');
+    const t = Uint32Array.from(triangles);
+    if (t.some((i) => i >= p.length / 3))
+      throw new PolylabError(`a triangle names a vertex beyond the ${p.length / 3} given`, 'input');
+    return new Model(engine, await engine.loadArrays(p, t), name);
+  }
+
   /** Loads a model: a sample, a URL, a file path (Node) or file bytes. */
   async load(source: Source, options: { name?: string } = {}): Promise<Model> {
     const engine = await this.engineProvider();

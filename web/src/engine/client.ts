@@ -150,6 +150,16 @@ export class WorkerEngine implements Engine {
     return this.adopt(loaded, options.snapshot === true);
   }
 
+  async loadArrays(positions: Float64Array, triangles: Uint32Array, options: LoadOptions = {}): Promise<LoadedModel> {
+    const loaded = await this.call<LoadedModel>({
+      kind: 'loadArrays',
+      positions,
+      triangles,
+      options: { snapshot: true },
+    });
+    return this.adopt(loaded, options.snapshot === true);
+  }
+
   async loadSample(name: string, options: LoadOptions = {}): Promise<LoadedModel> {
     const loaded = await this.call<LoadedModel>({ kind: 'loadSample', name, options: { snapshot: true } });
     return this.adopt(loaded, options.snapshot === true);

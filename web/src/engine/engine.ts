@@ -73,6 +73,8 @@ export interface Engine {
   loadBytes(bytes: Uint8Array, name: string, options?: LoadOptions): Promise<LoadedModel>;
   loadSample(name: string, options?: LoadOptions): Promise<LoadedModel>;
   loadSnapshot(bytes: Uint8Array, options?: LoadOptions): Promise<LoadedModel>;
+  /** A model from positions (3 per vertex) and triangles (3 indices each; empty: points). */
+  loadArrays(positions: Float64Array, triangles: Uint32Array, options?: LoadOptions): Promise<LoadedModel>;
   run(
     model: number,
     operation: string,
@@ -133,6 +135,12 @@ export class LocalEngine implements Engine {
 
   async loadSample(name: string, options: LoadOptions = {}): Promise<LoadedModel> {
     return this.adopt(this.core.meshFromSample(name), options);
+  }
+
+  async loadArrays(positions: Float64Array, triangles: Uint32Array, options: LoadOptions = {}): Promise<LoadedModel> {
+    if (triangles.length % 3 !== 0) throw new PolylabError('triangles must hold 3 vertex indices each', 'input');
+    const offsets = Uint32Array.from({ length: triangles.length / 3 + 1 }, (_, f) => 3 * f);
+    return this.adopt(this.core.meshFromArrays(positions, triangles, triangles.length ? offsets : []), options);
   }
 
   async loadSnapshot(bytes: Uint8Array, options: LoadOptions = {}): Promise<LoadedModel> {

@@ -10,6 +10,7 @@ export type Request =
   | { kind: 'planar'; request: PlanarRequest }
   | { kind: 'loadBytes'; bytes: Uint8Array; name: string; options: LoadOptions }
   | { kind: 'loadSample'; name: string; options: LoadOptions }
+  | { kind: 'loadArrays'; positions: Float64Array; triangles: Uint32Array; options: LoadOptions }
   | { kind: 'loadSnapshot'; bytes: Uint8Array; options: LoadOptions }
   | {
       kind: 'run';

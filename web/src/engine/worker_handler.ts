@@ -24,6 +24,8 @@ function perform(engine: LocalEngine, id: number, request: Request, post: Post):
       return engine.loadBytes(request.bytes, request.name, request.options);
     case 'loadSample':
       return engine.loadSample(request.name, request.options);
+    case 'loadArrays':
+      return engine.loadArrays(request.positions, request.triangles, request.options);
     case 'loadSnapshot':
       return engine.loadSnapshot(request.bytes, request.options);
     case 'run': {
