@@ -1,7 +1,8 @@
 // How a check compares what a cell returned with what it expects: numbers, arrays of them
 // (nested, typed), objects by key, text and booleans exactly, and models by their positions.
-// The difference is relative: the largest absolute difference over the expected's largest
-// magnitude (so 1e-9 asks for nine digits), reported with the verdict.
+// The difference is relative, number by number: |got - expected| / |expected| (absolute where
+// the expected is 0; for a model, over its largest coordinate), the largest reported with the
+// verdict; 1e-9 asks for nine digits.
 
 /** What a cell's returned value becomes when it leaves the worker (cell_worker.ts). */
 export type CellValue = null | boolean | number | string | CellValue[] | { [key: string]: CellValue } | ModelValue;
@@ -56,15 +57,17 @@ export function compare(got: unknown, expected: unknown, tolerance: number): Ver
         message: `expected ${what}, got ${isModelValue(got) ? `a model of ${got.vertices} vertices` : `${a.length} numbers`}`,
       };
     }
-    let worst = 0,
-      scale = 0;
+    // Numbers each relative to the one expected (absolute where that is 0), so a small value
+    // beside a large one is held to its own digits; a model's positions relative to its size.
+    const size = isModelValue(expected) ? Math.max(...b.map(Math.abs)) : 0;
+    let difference = 0;
     for (let i = 0; i < a.length; ++i) {
-      worst = Math.max(worst, Math.abs(a[i] - b[i]));
-      scale = Math.max(scale, Math.abs(b[i]));
+      const d = Math.abs(a[i] - b[i]),
+        scale = size || Math.abs(b[i]);
+      difference = Math.max(difference, scale > 0 ? d / scale : d);
     }
     if (a.some((x) => !Number.isFinite(x)) && !a.every((x, i) => Object.is(x, b[i])))
       return { pass: false, difference: Infinity, message: 'the result holds a value that is not a finite number' };
-    const difference = scale > 0 ? worst / scale : worst;
     const pass = difference <= tolerance;
     // A few numbers are worth naming; a model's positions are not.
     const values = !pass && b.length <= 6 ? `expected ${JSON.stringify(expected)}, got ${JSON.stringify(got)}: ` : '';
