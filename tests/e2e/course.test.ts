@@ -38,6 +38,10 @@ while (true) {}
 \`\`\`check
 expect: 1
 \`\`\`
+
+\`\`\`js
+return [typeof indexedDB, typeof localStorage, typeof caches];
+\`\`\`
 `;
 
 let browser: Browser;
@@ -94,6 +98,9 @@ describe('course mode', () => {
     await runButtons.nth(2).click();
     await expect.poll(() => outputs.nth(2).textContent()).toBe('Stopped.');
     expect(await checks.nth(2).getAttribute('data-status')).toBe('fail');
+    // The page's storage (other exercises' work, the workspace) is out of a cell's reach.
+    await runButtons.nth(3).click();
+    await expect.poll(() => outputs.nth(3).textContent()).toBe('→ ["undefined","undefined","undefined"]');
     await page.locator('[data-testid="exercise-cell"]').nth(0).fill('return 6 * 8;');
     await runButtons.nth(0).click();
     await expect.poll(() => checks.nth(0).getAttribute('data-status')).toBe('fail');
