@@ -1,6 +1,6 @@
 // Picking through the BVH on a million triangles, as the 3D view does (a click's ray cast in
 // the core), and the build it needs first (at the first pick); the BSP tree's build and the
-// same rays through it, beside the BVH.
+// same rays through it, beside the BVH; closest points through the BVH and the OBB tree.
 #include <cmath>
 #include <memory>
 
@@ -8,6 +8,7 @@
 #include "core/geometry/random.h"
 #include "core/samples/samples.h"
 #include "core/spatial/bsp_tree.h"
+#include "core/spatial/obb_tree.h"
 #include "core/spatial/triangle_bvh.h"
 
 namespace polylab::bench {
@@ -79,6 +80,50 @@ const Registrar bsp_rays({"spatial.bsp_pick_1M", "rays",
                           },
                           3},
                          [] { torus_1M(); });
+
+// Points around the torus, near and far, as spatial.closest_point and distance measures ask.
+template <class Closest>
+double closest_points(Closest&& closest) {
+  Random random(37);
+  double sum = 0;
+  for (int q = 0; q < 100000; ++q) {
+    const double a = random.uniform(0, 2 * M_PI), r = random.uniform(0.5, 2.0);
+    sum += closest(Vec3(r * std::cos(a), r * std::sin(a), random.uniform(-0.8, 0.8)));
+  }
+  return sum > 0 ? 100000.0 : 0.0;
+}
+
+const Registrar bvh_closest({"spatial.bvh_closest_1M", "queries",
+                             [] {
+                               if (!bvh) bvh = std::make_unique<TriangleBvh>(torus_1M());
+                               return closest_points(
+                                   [](const Vec3& p) { return bvh->closest(p).distance; });
+                             },
+                             3},
+                            [] { torus_1M(); });
+
+std::unique_ptr<ObbTree> obb;
+
+const Registrar obb_build({"spatial.obb_build_1M", "triangles",
+                           [] {
+                             obb = std::make_unique<ObbTree>(torus_1M(), ObbTreeParams{});
+                             return double(obb->size());
+                           },
+                           3},
+                          [] { torus_1M(); });
+
+const Registrar obb_closest({"spatial.obb_closest_1M", "queries",
+                             [] {
+                               if (!obb)
+                                 obb = std::make_unique<ObbTree>(torus_1M(), ObbTreeParams{});
+                               return closest_points([](const Vec3& p) {
+                                 double d = 0;
+                                 obb->closest(p, &d);
+                                 return d;
+                               });
+                             },
+                             3},
+                            [] { torus_1M(); });
 
 }  // namespace
 
