@@ -78,7 +78,7 @@ double mean_feature_angle_error(const HalfedgeMesh& clean, const HalfedgeMesh& s
 
 }  // namespace
 
-TEST(Smoothing, TaubinAndImplicitRemoveNoiseAndKeepVolume) {
+TEST(Smoothing, TaubinKeepsVolumeAndBothRemoveNoise) {
   // The noise is white per vertex, so its low-frequency part looks like shape to any local
   // filter: a 5x cut needs a narrow pass band (k_PB = 1/lambda + 1/mu = 0.02) and many steps.
   const HalfedgeMesh noisy = noisy_sphere();
@@ -89,13 +89,36 @@ TEST(Smoothing, TaubinAndImplicitRemoveNoiseAndKeepVolume) {
   EXPECT_GT(taubin_gain, 5.0);
   EXPECT_LT(std::abs(enclosed_volume(taubin) / volume - 1), 0.01);
 
+  // (The implicit flow's volume is its rescaling's doing:
+  // ImplicitVolumeRescalingUndoesTheFlowsShrinking.)
   HalfedgeMesh implicit = noisy;
   smooth_implicit(implicit, {1.0, 3, true, {}}, quiet);
   const double implicit_gain = noise / rms_radial_error(implicit);
   EXPECT_GT(implicit_gain, 5.0);
-  EXPECT_LT(std::abs(enclosed_volume(implicit) / volume - 1), 0.01);
   RecordProperty("taubin_rms_gain", std::to_string(taubin_gain));
   RecordProperty("implicit_rms_gain", std::to_string(implicit_gain));
+}
+
+TEST(Smoothing, ImplicitVolumeRescalingUndoesTheFlowsShrinking) {
+  // Mean-curvature flow shrinks a closed surface; preserve_volume scales the step's result
+  // about its centroid by the cube root of the volume lost (Desbrun et al. 1999, sec. 2.3).
+  // Off the origin, so that a scaling about the wrong point shows.
+  HalfedgeMesh noisy = noisy_sphere();
+  for (VertexId v : noisy.vertices()) noisy.position(v) += Vec3(3, -1, 2);
+  const double before = enclosed_volume(noisy);
+  HalfedgeMesh flowed = noisy, kept = noisy;
+  smooth_implicit(flowed, {2.0, 1, false, {}}, quiet);
+  smooth_implicit(kept, {2.0, 1, true, {}}, quiet);
+  const double after = enclosed_volume(flowed);
+  EXPECT_LT(after, 0.995 * before) << "the flow itself shrinks the sphere";
+  Vec3 centroid = Vec3::Zero();
+  for (VertexId v : flowed.vertices()) centroid += flowed.position(v);
+  centroid /= double(flowed.n_vertices());
+  const double scale = std::cbrt(before / after);
+  for (VertexId v : flowed.vertices())
+    ASSERT_LT((kept.position(v) - (centroid + scale * (flowed.position(v) - centroid))).norm(),
+              1e-12);
+  EXPECT_NEAR(enclosed_volume(kept) / before, 1.0, 1e-9);
 }
 
 TEST(Smoothing, UniformLaplacianShrinksAndTaubinDoesNot) {
