@@ -99,7 +99,25 @@ describe('scripting and pictures', () => {
     const { readFileSync } = await import('node:fs');
     const png = readFileSync(await download.path());
     expect([...png.subarray(0, 8)]).toEqual([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
-    expect(png.length).toBeGreaterThan(10_000);
+    // It is the view: the canvas's size, and the bunny where the view shows it, shaded.
+    const saved = decodePng(png);
+    const canvas = await page
+      .locator('[data-testid="viewport"]')
+      .evaluate((c: HTMLCanvasElement) => [c.width, c.height]);
+    expect([saved.width, saved.height]).toEqual(canvas);
+    // What the canvas holds now (an element screenshot would include what lies over it).
+    const drawn = await page
+      .locator('[data-testid="viewport"]')
+      .evaluate((c: HTMLCanvasElement) => c.toDataURL('image/png').slice('data:image/png;base64,'.length));
+    const shown = coverage(decodePng(Buffer.from(drawn, 'base64')));
+    const file = coverage(saved);
+    expect(file.foreground).toBeGreaterThan(0.08);
+    expect(file.colors).toBeGreaterThan(150);
+    expect(file.box.left).toBeGreaterThan(0.02);
+    expect(file.box.right).toBeLessThan(0.98);
+    expect(Math.abs(file.foreground - shown.foreground)).toBeLessThan(0.02);
+    for (const side of ['left', 'right', 'top', 'bottom'] as const)
+      expect(Math.abs(file.box[side] - shown.box[side])).toBeLessThan(0.02);
     await page.close();
   });
 });
@@ -359,7 +377,8 @@ describe('registration', () => {
     await expect
       .poll(() => page.locator('[data-testid="history"] li.current').textContent())
       .toContain('register.pairs');
-    expect(await stat(page, 'bbox')).toBe(moved);
+    // The statistics follow the history list once the model is shown.
+    await expect.poll(() => stat(page, 'bbox')).toBe(moved);
     await page.close();
   });
 
