@@ -279,7 +279,7 @@ void trace_front(LevelSetParams& params, Trace& trace) {
       return step;
     });
   };
-  trace.model_at = [frames](size_t index) { return frames->model_at()(index); };
+  trace.model_at = frames->model_at();  // it shares the frames kept as the run goes
 }
 
 }  // namespace

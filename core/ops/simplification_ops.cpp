@@ -143,7 +143,7 @@ void trace_passes(IsotropicRemeshParams& params, Trace& trace) {
     });
     *before = so_far;
   };
-  trace.model_at = [frames](size_t index) { return frames->model_at()(index); };
+  trace.model_at = frames->model_at();  // it shares the frames kept as the run goes
 }
 
 }  // namespace

@@ -31,8 +31,17 @@ nlohmann::ordered_json trace_json(const Trace& trace) {
           {"steps", std::move(steps)}};
 }
 
+namespace {
+
+// About what a kept model takes: its positions and its connectivity.
+size_t frame_bytes(const HalfedgeMesh& mesh) {
+  return mesh.n_vertices() * 3 * sizeof(double) + mesh.n_halfedges() * 16;
+}
+
+}  // namespace
+
 bool TraceFrames::keep(size_t index, HalfedgeMesh mesh) {
-  const size_t bytes = mesh.n_vertices() * 3 * sizeof(double) + mesh.n_halfedges() * 16;
+  const size_t bytes = frame_bytes(mesh);
   if (bytes_ + bytes > max_bytes_) return false;
   mesh.garbage_collection();
   frames_->push_back({index, std::make_shared<const HalfedgeMesh>(std::move(mesh))});
@@ -44,8 +53,7 @@ bool TraceFrames::keep(size_t index, HalfedgeMesh mesh) {
       if (i % 2 == 0 || i + 1 == frames_->size()) kept.push_back((*frames_)[i]);
     *frames_ = std::move(kept);
     bytes_ = 0;
-    for (const Frame& f : *frames_)
-      bytes_ += f.mesh->n_vertices() * 3 * sizeof(double) + f.mesh->n_halfedges() * 16;
+    for (const Frame& f : *frames_) bytes_ += frame_bytes(*f.mesh);
   }
   return true;
 }

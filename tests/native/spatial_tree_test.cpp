@@ -153,14 +153,8 @@ namespace {
 
 Progress quiet;
 
-OpResult run(Model& m, const std::string& name,
-             std::vector<std::pair<std::string, std::string>> params) {
-  const Operation& o = registry().get(name);
-  return run_operation(m, o, o.parse(params), quiet);
-}
-
 OpResult run_knn(Model& m, std::vector<std::pair<std::string, std::string>> params) {
-  return run(m, "points.knn", std::move(params));
+  return run_op(m, "points.knn", std::move(params));
 }
 
 }  // namespace
@@ -515,7 +509,7 @@ TEST(BspTree, CastsRaysAsBruteForceDoesAndClipsEachPlaneToItsCell) {
 
 TEST(SpatialOperations, BspDrawsOnePolygonPerPlaneAndKnnMarksTheNodesItsSearchOpened) {
   Model bunny{make_sample("bunny"), {}};
-  const OpResult bsp = run(bunny, "spatial.bsp", {});
+  const OpResult bsp = run_op(bunny, "spatial.bsp", {});
   size_t polygons = 0;
   for (size_t at = 0; at < bsp.overlay.planes.size(); ++polygons)
     at += 3 + 3 * size_t(bsp.overlay.planes[at + 2]);
@@ -527,7 +521,7 @@ TEST(SpatialOperations, BspDrawsOnePolygonPerPlaneAndKnnMarksTheNodesItsSearchOp
   // The marked boxes are the nodes the drawn search opened: every one holds a neighbour or is
   // nearer the query than the k-th neighbour, and the segments reach the k neighbours.
   Model scan{make_sample("scan-torus"), {}};
-  const OpResult knn = run(scan, "points.knn", {{"k", "6"}, {"query", "17"}});
+  const OpResult knn = run_op(scan, "points.knn", {{"k", "6"}, {"query", "17"}});
   const Vec3 q = scan.mesh.position(VertexId(17));
   const double kth = scan.mesh.vertex_property<double>("v:knn_distance")[VertexId(17)];
   const auto& segments = knn.overlay.segments;
@@ -549,7 +543,7 @@ TEST(SpatialOperations, BspDrawsOnePolygonPerPlaneAndKnnMarksTheNodesItsSearchOp
   EXPECT_GT(marked, 3u);
   EXPECT_LT(marked, boxes / 4);
   EXPECT_NE(error_of([&] {
-              run(scan, "points.knn", {{"query", "99999999"}});
+              run_op(scan, "points.knn", {{"query", "99999999"}});
             }).find("no vertex"),
             std::string::npos);
 }

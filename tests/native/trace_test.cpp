@@ -15,12 +15,6 @@ namespace {
 
 Progress quiet;
 
-OpResult run(Model& m, const std::string& name,
-             std::vector<std::pair<std::string, std::string>> params) {
-  const Operation& o = registry().get(name);
-  return run_operation(m, o, o.parse(params), quiet);
-}
-
 // The same vertices (positions to the bit) and the same faces, in order.
 void expect_same_mesh(const HalfedgeMesh& a, const HalfedgeMesh& b) {
   ASSERT_EQ(a.n_vertices(), b.n_vertices());
@@ -86,14 +80,14 @@ TEST(Trace, QemReplaysToTheUntracedResultAtEveryFaceCount) {
     const HalfedgeMesh input = big ? make_torus(1.0, 0.4, 200, 100) : open_noisy_bunny();
     Model plain{input, {}}, traced{input, {}};
     if (big) {
-      run(plain, "mesh.triangulate", {});
+      run_op(plain, "mesh.triangulate", {});
       traced = plain;
     }
     const std::vector<std::pair<std::string, std::string>> params = {{"target_ratio", "0.1"}};
-    const OpResult a = run(plain, "simplify.qem", params);
+    const OpResult a = run_op(plain, "simplify.qem", params);
     auto with_trace = params;
     with_trace.emplace_back("trace", "true");
-    const OpResult b = run(traced, "simplify.qem", with_trace);
+    const OpResult b = run_op(traced, "simplify.qem", with_trace);
     EXPECT_FALSE(a.trace.enabled);
     ASSERT_TRUE(b.trace.enabled);
     expect_same_mesh(plain.mesh, traced.mesh);  // tracing changes nothing
@@ -125,8 +119,8 @@ TEST(Trace, SubdivisionLevelsEndInTheUntracedResult) {
   for (const char* scheme : {"subdivide.loop", "subdivide.catmull_clark", "subdivide.sqrt3"}) {
     SCOPED_TRACE(scheme);
     Model plain{input, {}}, traced{input, {}};
-    run(plain, scheme, {{"levels", "3"}});
-    const OpResult r = run(traced, scheme, {{"levels", "3"}, {"trace", "true"}});
+    run_op(plain, scheme, {{"levels", "3"}});
+    const OpResult r = run_op(traced, scheme, {{"levels", "3"}, {"trace", "true"}});
     expect_same_mesh(plain.mesh, traced.mesh);
     const Trace& trace = r.trace;
     ASSERT_EQ(trace.offered(), 4u);  // the input and three levels
@@ -197,8 +191,8 @@ TEST(Trace, FlipsReplayAndCountTheirValencesAsTheyGo) {
   // The open noisy bunny flipped toward valence 6: many flips, a histogram to keep up.
   const HalfedgeMesh input = open_noisy_bunny();
   Model plain{input, {}}, traced{input, {}};
-  run(plain, "optimize.flips", {{"energy", "valence"}});
-  const OpResult r = run(traced, "optimize.flips", {{"energy", "valence"}, {"trace", "true"}});
+  run_op(plain, "optimize.flips", {{"energy", "valence"}});
+  const OpResult r = run_op(traced, "optimize.flips", {{"energy", "valence"}, {"trace", "true"}});
   expect_same_mesh(plain.mesh, traced.mesh);
   const Trace& trace = r.trace;
   ASSERT_EQ(trace.offered(), r.figures.at("flips").get<size_t>());
@@ -232,10 +226,10 @@ TEST(Trace, RemeshingPassesEndInTheUntracedResult) {
   Model plain{input, {}}, traced{input, {}};
   const std::vector<std::pair<std::string, std::string>> params = {{"iterations", "4"},
                                                                    {"edge_length_ratio", "0.02"}};
-  const OpResult a = run(plain, "remesh.isotropic", params);
+  const OpResult a = run_op(plain, "remesh.isotropic", params);
   auto with = params;
   with.emplace_back("trace", "true");
-  const OpResult b = run(traced, "remesh.isotropic", with);
+  const OpResult b = run_op(traced, "remesh.isotropic", with);
   expect_same_mesh(plain.mesh, traced.mesh);
   const Trace& trace = b.trace;
   ASSERT_EQ(trace.offered(), 5u);  // four iterations and the regularization
@@ -263,8 +257,9 @@ TEST(Trace, MarchingCubesSlabsBuildTheSurfaceSlabBySlab) {
   // The signed distance of a noisy, uneven range scan (normals estimated), slab by slab.
   const HalfedgeMesh scan = make_sample("scan-torus");
   Model plain{scan, {}}, traced{scan, {}};
-  run(plain, "iso.marching_cubes", {{"resolution", "40"}});
-  const OpResult r = run(traced, "iso.marching_cubes", {{"resolution", "40"}, {"trace", "true"}});
+  run_op(plain, "iso.marching_cubes", {{"resolution", "40"}});
+  const OpResult r =
+      run_op(traced, "iso.marching_cubes", {{"resolution", "40"}, {"trace", "true"}});
   expect_same_mesh(plain.mesh, traced.mesh);
   const Trace& trace = r.trace;
   ASSERT_GT(trace.offered(), 12u);  // the torus is flat: fewer slabs across z
@@ -291,10 +286,10 @@ TEST(Trace, LevelSetFrontsEndInTheResult) {
   const std::vector<std::pair<std::string, std::string>> params = {{"resolution", "40"},
                                                                    {"iterations", "25"}};
   Model plain{scan, {}}, traced{scan, {}};
-  run(plain, "recon.level_set", params);
+  run_op(plain, "recon.level_set", params);
   auto with = params;
   with.emplace_back("trace", "true");
-  const OpResult r = run(traced, "recon.level_set", with);
+  const OpResult r = run_op(traced, "recon.level_set", with);
   expect_same_mesh(plain.mesh, traced.mesh);
   const Trace& trace = r.trace;
   ASSERT_EQ(trace.offered(), 26u);  // the start and 25 steps (the last not on the stride)
@@ -321,8 +316,8 @@ TEST(Trace, DelaunayInsertionsShowTheTriangulationOfThePointsSoFar) {
         Vec3(x, y, 0.2 * std::sin(3 * x) * std::cos(2 * y) + 0.003 * random.uniform()));
   }
   Model plain{terrain, {}}, traced{terrain, {}};
-  run(plain, "delaunay.triangulate", {{"plane", "xy"}});
-  const OpResult r = run(traced, "delaunay.triangulate", {{"plane", "xy"}, {"trace", "true"}});
+  run_op(plain, "delaunay.triangulate", {{"plane", "xy"}});
+  const OpResult r = run_op(traced, "delaunay.triangulate", {{"plane", "xy"}, {"trace", "true"}});
   expect_same_mesh(plain.mesh, traced.mesh);
   const Trace& trace = r.trace;
   ASSERT_EQ(trace.offered(), 3000u);
