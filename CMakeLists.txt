@@ -11,6 +11,18 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(POLYLAB_WERROR "Treat warnings in Polylab's own code as errors" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer over everything (clang); the same build gives the
+# libFuzzer targets of tests/fuzz, with coverage instrumentation only in the code they fuzz.
+option(POLYLAB_SANITIZE "Build with ASan + UBSan (clang) and build the libFuzzer targets" OFF)
+if(POLYLAB_SANITIZE)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "POLYLAB_SANITIZE needs clang (-DCMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  set(POLYLAB_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
+                              -fno-omit-frame-pointer)
+  add_compile_options(${POLYLAB_SANITIZER_FLAGS} -gline-tables-only)
+  add_link_options(${POLYLAB_SANITIZER_FLAGS})
+endif()
 find_program(NODE_EXECUTABLE NAMES node nodejs REQUIRED)
 
 # --- generated sources: the Stanford bunny from the npm package `bunny`, embedded in the core so
@@ -43,6 +55,15 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/core/io/gltf_impl.cpp PROPERTIES
 # The exact predicates' error-free transformations need every operation rounded on its own.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/core/geometry/predicates.cpp PROPERTIES
                             COMPILE_OPTIONS "-ffp-contract=off")
+if(POLYLAB_SANITIZE)
+  # libFuzzer's coverage where the fuzz targets reach (readers, mesh building, parameters): the
+  # rest of the core runs the native tests under the sanitizers without that cost.
+  file(GLOB POLYLAB_FUZZED_SOURCES ${CMAKE_SOURCE_DIR}/core/io/*.cpp ${CMAKE_SOURCE_DIR}/core/mesh/*.cpp
+       ${CMAKE_SOURCE_DIR}/core/ops/params.cpp ${CMAKE_SOURCE_DIR}/core/ops/registry.cpp
+       ${CMAKE_SOURCE_DIR}/cli/run_args.cpp ${CMAKE_SOURCE_DIR}/tests/fuzz/*.cpp)
+  set_property(SOURCE ${POLYLAB_FUZZED_SOURCES} APPEND PROPERTY COMPILE_OPTIONS
+               -fsanitize=fuzzer-no-link)
+endif()
 
 if(EMSCRIPTEN)
   # Emscripten's sysroot hides /usr/include and -I/usr/include breaks libc (TOOLCHAIN.md):
@@ -92,7 +113,8 @@ else()
 
   # The CLI fetches http(s) models with libcurl (the wasm build fetches through the browser).
   find_package(CURL REQUIRED)
-  add_executable(polylab ${CMAKE_SOURCE_DIR}/cli/main.cpp ${CMAKE_SOURCE_DIR}/cli/fetch_url.cpp)
+  add_executable(polylab ${CMAKE_SOURCE_DIR}/cli/main.cpp ${CMAKE_SOURCE_DIR}/cli/fetch_url.cpp
+                         ${CMAKE_SOURCE_DIR}/cli/run_args.cpp)
   target_compile_options(polylab PRIVATE ${POLYLAB_WARNINGS})
   target_link_libraries(polylab PRIVATE polylab_core CURL::libcurl)
 
@@ -107,6 +129,29 @@ else()
   add_dependencies(polylab_tests polylab)
   include(GoogleTest)
   gtest_discover_tests(polylab_tests DISCOVERY_TIMEOUT 60)
+
+  if(POLYLAB_SANITIZE)
+    # One libFuzzer binary per reader (NAME:FORMAT) and one for the CLI's arguments; their seed
+    # corpora and dictionaries are in tests/fuzz, and scripts/fuzz.mjs runs them.
+    set(POLYLAB_FUZZ_READERS obj:Obj off:Off ply_ascii:Ply ply_binary:Ply stl:Stl gltf:Gltf
+                             glb:Glb xyz:Xyz)
+    foreach(entry ${POLYLAB_FUZZ_READERS})
+      string(REPLACE ":" ";" pair ${entry})
+      list(GET pair 0 name)
+      list(GET pair 1 format)
+      add_executable(fuzz_${name} ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_reader.cpp)
+      target_compile_definitions(fuzz_${name} PRIVATE POLYLAB_FUZZ_FORMAT=${format})
+      list(APPEND POLYLAB_FUZZ_TARGETS fuzz_${name})
+    endforeach()
+    add_executable(fuzz_run_args ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_run_args.cpp
+                                 ${CMAKE_SOURCE_DIR}/cli/run_args.cpp)
+    list(APPEND POLYLAB_FUZZ_TARGETS fuzz_run_args)
+    foreach(target ${POLYLAB_FUZZ_TARGETS})
+      target_compile_options(${target} PRIVATE ${POLYLAB_WARNINGS})
+      target_link_libraries(${target} PRIVATE polylab_core)
+      target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+    endforeach()
+  endif()
 
 endif()
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli/fetch_url.h"
+#include "cli/run_args.h"
 #include "core/error.h"
 #include "core/io/io.h"
 #include "core/mesh/stats.h"
@@ -143,56 +144,10 @@ int command_ops(const std::vector<std::string>& args) {
   return 0;
 }
 
-struct Step {
-  const Operation* op;
-  std::vector<std::pair<std::string, std::string>> params;
-};
-
 int command_run(const std::vector<std::string>& args) {
-  std::vector<Step> steps;
-  std::vector<std::string> files;
-  bool json = false, quiet = false;
-  WriteOptions options;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](const char* flag) -> const std::string& {
-      if (i + 1 >= args.size()) throw InputError(std::string(flag) + " needs a value");
-      return args[++i];
-    };
-    if (a == "--param" || a == "-p") {
-      const std::string& kv = value("--param");
-      const size_t eq = kv.find('=');
-      if (eq == std::string::npos || eq == 0)
-        throw InputError("--param takes NAME=VALUE, got '" + kv + "'");
-      if (steps.empty()) throw InputError("--param must follow an operation");
-      steps.back().params.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
-    } else if (a == "--then") {
-      steps.push_back({&registry().get(value("--then")), {}});
-    } else if (a == "--json") {
-      json = true;
-    } else if (a == "--quiet") {
-      quiet = true;
-    } else if (a == "--ascii") {
-      options.binary = false;
-    } else if (!a.empty() && a[0] == '-') {
-      throw InputError("run: unknown option '" + a + "'");
-    } else if (steps.empty()) {
-      steps.push_back({&registry().get(a), {}});
-    } else {
-      files.push_back(a);
-    }
-  }
-  if (steps.empty()) throw InputError("run needs an operation (see `polylab ops`)");
-  if (files.empty()) throw InputError("run needs an input file or sample:NAME");
-  if (files.size() > 2)
-    throw InputError("run takes IN and optionally OUT, got " + std::to_string(files.size()) +
-                     " files");
   // Validate everything before doing any work.
-  std::vector<ParamValues> values;
-  for (const Step& s : steps) values.push_back(s.op->parse(s.params));
-  const FileFormat out_format = files.size() == 2 ? format_from_path(files[1]) : FileFormat::Ply;
-
-  Loaded loaded = load_input(files[0]);
+  const RunArgs run = parse_run_args(args);
+  Loaded loaded = load_input(run.input);
   Model model{std::move(loaded.mesh), loaded.repairs};
   // Other models named by parameters (reference, target): "original" is the input as loaded,
   // "previous" the model before the current step; anything else is loaded on demand and kept.
@@ -209,10 +164,10 @@ int command_run(const std::vector<std::string>& args) {
     }
     return *slot;
   };
-  const bool show = !quiet && isatty(STDERR_FILENO);
+  const bool show = !run.quiet && isatty(STDERR_FILENO);
   nlohmann::ordered_json report = nlohmann::ordered_json::object();
-  for (size_t k = 0; k < steps.size(); ++k) {
-    const std::string name = steps[k].op->name;
+  for (const RunStep& step : run.steps) {
+    const std::string name = step.op->name;
     Progress progress(
         [&](double f, const std::string& stage) {
           if (show)
@@ -220,7 +175,7 @@ int command_run(const std::vector<std::string>& args) {
         },
         nullptr, std::chrono::milliseconds(100));
     previous = model;
-    const OpResult r = run_operation(model, *steps[k].op, values[k], progress, &resolver);
+    const OpResult r = run_operation(model, *step.op, step.values, progress, &resolver);
     if (show) std::fprintf(stderr, "\r%s: done in %.2f s%40s\n", name.c_str(), r.seconds, "");
     std::string key = name;
     for (int n = 2; report.contains(key); ++n) key = name + "#" + std::to_string(n);
@@ -229,9 +184,10 @@ int command_run(const std::vector<std::string>& args) {
     if (r.trace.enabled) figures["trace"] = trace_json(r.trace);  // with trace=true
     report[key] = std::move(figures);
   }
-  if (files.size() == 2) write_file_bytes(files[1], write_mesh(model.mesh, out_format, options));
-  if (json) {
-    const nlohmann::ordered_json& out = steps.size() == 1 ? report.begin().value() : report;
+  if (!run.output.empty())
+    write_file_bytes(run.output, write_mesh(model.mesh, run.output_format, run.write));
+  if (run.json) {
+    const nlohmann::ordered_json& out = run.steps.size() == 1 ? report.begin().value() : report;
     std::cout << out.dump(2) << "\n";
   }
   return 0;

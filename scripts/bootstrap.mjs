@@ -20,6 +20,10 @@ const DEBIAN_PACKAGES = [
   'emscripten',
   'chromium',
   'clang-format',
+  // The sanitizer build and the fuzz targets: clang with its runtimes (ASan, UBSan, libFuzzer).
+  'clang-14',
+  'libclang-rt-14-dev',
+  'llvm-14',
   'libcurl4-openssl-dev',
 ];
 

@@ -1,6 +1,6 @@
 // Builds the native targets (library, CLI, tests, benchmarks) and/or the wasm module, each in
 // its own folder under build/. Incremental: configuring happens once, ninja does the rest.
-// Usage: node scripts/build.mjs [native] [wasm]   (both when none is given)
+// Usage: node scripts/build.mjs [native] [wasm] [sanitize]   (native and wasm when none is given)
 import { spawnSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import { dirname, join } from 'node:path';
@@ -10,6 +10,8 @@ import { writeBoundaryTypes } from './generate_types.mjs';
 export const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 export const nativeDir = join(root, 'build', 'native');
 export const wasmDir = join(root, 'build', 'wasm');
+// clang with AddressSanitizer + UndefinedBehaviorSanitizer: the native tests and the fuzz targets.
+export const sanitizeDir = join(root, 'build', 'sanitize');
 
 function run(command, args, env = process.env) {
   console.log(`[build] ${command} ${args.join(' ')}`);
@@ -25,6 +27,23 @@ export function buildNative() {
     run('cmake', ['-S', root, '-B', nativeDir, '-G', 'Ninja', '-DCMAKE_BUILD_TYPE=Release']);
   }
   run('ninja', ['-C', nativeDir]);
+}
+
+export function buildSanitize(targets = []) {
+  if (!existsSync(join(sanitizeDir, 'build.ninja'))) {
+    run('cmake', [
+      '-S',
+      root,
+      '-B',
+      sanitizeDir,
+      '-G',
+      'Ninja',
+      '-DCMAKE_BUILD_TYPE=Release',
+      '-DCMAKE_CXX_COMPILER=clang++-14',
+      '-DPOLYLAB_SANITIZE=ON',
+    ]);
+  }
+  run('ninja', ['-C', sanitizeDir, ...targets]);
 }
 
 export async function buildWasm() {
@@ -55,4 +74,5 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const targets = process.argv.slice(2);
   if (targets.length === 0 || targets.includes('native')) buildNative();
   if (targets.length === 0 || targets.includes('wasm')) await buildWasm();
+  if (targets.includes('sanitize')) buildSanitize();
 }

@@ -1,14 +1,29 @@
-// `npm test`: builds native and wasm, then runs every test layer: GoogleTest under ctest,
-// the TypeScript type check, Vitest against the wasm module in Node, and the end-to-end tests
-// in Debian's Chromium. Exits non-zero if any layer fails.
+// `npm test`: builds native and wasm, then runs every test layer: GoogleTest under ctest (in
+// Release, then again under ASan + UBSan), short runs of every fuzz target, the TypeScript type
+// check, Vitest against the wasm module in Node, and the end-to-end tests in Debian's Chromium.
+// Exits non-zero if any layer fails.
 import { spawnSync } from 'node:child_process';
 import { readdirSync } from 'node:fs';
 import { join } from 'node:path';
-import { buildNative, buildWasm, nativeDir, root } from './build.mjs';
+import { buildNative, buildSanitize, buildWasm, nativeDir, root, sanitizeDir } from './build.mjs';
+
+// Read by the sanitized binaries only: full stacks, symbolized by Debian's llvm-14.
+process.env.UBSAN_OPTIONS = 'print_stacktrace=1';
+process.env.ASAN_SYMBOLIZER_PATH = '/usr/bin/llvm-symbolizer-14';
 
 const started = Date.now();
 buildNative();
 await buildWasm();
+buildSanitize();
+
+// Under the sanitizers every test runs except these few, which repeat code the others cover on
+// inputs large enough to take minutes there (`npm run sanitize` runs them all).
+const SANITIZER_SKIPPED_TESTS = [
+  'Reconstruction.RbfAndLevelSetRebuildSampledSurfaces',
+  'ScanReconstruction.ScansMergedAroundAnObjectGiveItsSurfaceWithinHalfAPercent',
+  'ScanReconstruction.OneScanGivesOneComponentWithEachMethod',
+  'Qem.DistanceTrackingLowersTheErrorAndReportsIt',
+];
 
 // The project's own C++ (third-party code comes from packages and is not in the tree).
 function cppSources(dir) {
@@ -31,6 +46,12 @@ const steps = [
   ],
   ['TypeScript lint (eslint)', node, [join(root, 'node_modules/eslint/bin/eslint.js'), '--max-warnings', '0', '.']],
   ['native tests (ctest)', 'ctest', ['--test-dir', nativeDir, '--output-on-failure', '-j', '2']],
+  [
+    'native tests under ASan + UBSan (ctest)',
+    'ctest',
+    ['--test-dir', sanitizeDir, '--output-on-failure', '-j', '2', '-E', `^(${SANITIZER_SKIPPED_TESTS.join('|')})$`],
+  ],
+  ['fuzz targets, 10 s each', node, [join(root, 'scripts/fuzz.mjs'), '--seconds', '10']],
   ['type check (tsc)', node, [join(root, 'node_modules/typescript/bin/tsc'), '--noEmit', '-p', root]],
   [
     'wasm and API tests (vitest)',

@@ -287,12 +287,37 @@ SteinerPoint place(Triangulation2d& before, const Vec2& q) {
   return s;
 }
 
+// Ruppert's method needs segments that meet only at their ends. Two segments at a point that
+// run along one line to the same side overlap (a zero-area spike or a boundary folding back),
+// and no refinement separates them: refused with the point named. Projected into a best-fit
+// plane, such segments are collinear only to rounding, so an angle below 1e-9 radians counts.
+void check_segments_do_not_fold(const std::vector<Vec2>& points,
+                                const std::vector<std::pair<uint32_t, uint32_t>>& segments) {
+  std::unordered_map<uint32_t, std::vector<uint32_t>> ends;
+  for (const auto& [a, b] : segments) {
+    ends[a].push_back(b);
+    ends[b].push_back(a);
+  }
+  for (const auto& [v, others] : ends)
+    for (size_t i = 0; i < others.size(); ++i)
+      for (size_t j = i + 1; j < others.size(); ++j) {
+        const Vec2 &p = points[v], &u = points[others[i]], &w = points[others[j]];
+        const Vec2 a = u - p, b = w - p;
+        const bool folds = a.dot(b) > 0 && std::abs(cross(a, b)) <= 1e-9 * a.norm() * b.norm();
+        if (others[i] != others[j] && folds)
+          throw InputError("two boundary segments at vertex " + std::to_string(v) +
+                           " overlap (a zero-area face or a boundary folding back): remove "
+                           "degenerate faces first (mesh.clean)");
+      }
+}
+
 }  // namespace
 
 Refined2d delaunay_refine_2d(const std::vector<Vec2>& points, const Delaunay2dParams& params,
                              const Refine2dParams& refine, Progress& progress) {
   if (!(refine.min_angle >= 0 && refine.min_angle < 60))
     throw InputError("the smallest angle must be between 0 and 60 degrees");
+  check_segments_do_not_fold(points, params.constraints);
   Refined2d out;
   Triangulation2d tri =
       constrained_delaunay(points, params, progress, out.triangulation.duplicates);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/io/formats.h"
+#include "core/io/number_format.h"
 #include "core/io/reader_notes.h"
 #include "core/io/tinygltf_config.h"
 #include "core/mesh/weld.h"
@@ -115,6 +116,13 @@ double read_component(const unsigned char* p, int type, bool normalized) {
 
 // Reads accessor `index` as `components` numbers per element, with every offset checked
 // against its buffer view and buffer.
+// An index as read (accessors hold up to 32-bit integers, or floats in broken files).
+std::string index_text(double d) {
+  std::string text;
+  append_number(text, d);
+  return text;
+}
+
 std::vector<double> read_accessor(const tinygltf::Model& m, int index, int components,
                                   const std::string& what) {
   auto fail = [&](const std::string& why) -> void {
@@ -190,7 +198,11 @@ struct GltfReader {
     }
     auto attr = [&](const char* name) {
       auto it = prim.attributes.find(name);
-      return it == prim.attributes.end() ? -1 : it->second;
+      if (it == prim.attributes.end()) return -1;
+      if (it->second < 0 || size_t(it->second) >= model.accessors.size())
+        throw IoError("glTF: the " + std::string(name) + " of " + where + " names accessor " +
+                      std::to_string(it->second) + ", which does not exist");
+      return it->second;
     };
     const int pos_index = attr("POSITION");
     if (pos_index < 0) throw IoError("glTF: a primitive of " + where + " has no POSITION");
@@ -203,6 +215,9 @@ struct GltfReader {
     for (size_t i = 0; i < n; ++i) {
       const Eigen::Vector4d p(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], 1.0);
       soup.positions.push_back((world * p).head<3>());
+      if (!soup.positions.back().allFinite())
+        throw IoError("glTF: the node transforms of " + where + " take its vertex " +
+                      std::to_string(i) + " beyond double precision");
     }
     has_normal.resize(soup.positions.size(), 0);
     has_texcoord.resize(soup.positions.size(), 0);
@@ -215,8 +230,8 @@ struct GltfReader {
       if (v.size() != pos.size())
         throw IoError("glTF: NORMAL and POSITION counts differ in " + where);
       for (size_t k = 0; k < n; ++k) {
-        Eigen::Vector3d nn = normal_matrix * Eigen::Vector3d(v[3 * k], v[3 * k + 1], v[3 * k + 2]);
-        soup.normals[base + k] = nn.norm() > 0 ? Eigen::Vector3d(nn.normalized()) : nn;
+        soup.normals[base + k] =
+            unit_normal(normal_matrix * Eigen::Vector3d(v[3 * k], v[3 * k + 1], v[3 * k + 2]));
         has_normal[base + k] = 1;
       }
       any_normals = true;
@@ -239,8 +254,7 @@ struct GltfReader {
       if (v.size() / size_t(comps) != n)
         throw IoError("glTF: COLOR_0 and POSITION counts differ in " + where);
       for (size_t k = 0; k < n; ++k) {
-        soup.colors[base + k] =
-            Eigen::Vector3f(float(v[comps * k]), float(v[comps * k + 1]), float(v[comps * k + 2]));
+        soup.colors[base + k] = unit_rgb(v[comps * k], v[comps * k + 1], v[comps * k + 2]);
         has_color[base + k] = 1;
       }
       any_colors = true;
@@ -253,7 +267,7 @@ struct GltfReader {
       idx.reserve(v.size());
       for (double d : v) {
         if (d < 0 || d >= double(n))
-          throw IoError("glTF: " + where + " has the index " + std::to_string(int64_t(d)) +
+          throw IoError("glTF: " + where + " has the index " + index_text(d) +
                         " but its primitive has " + std::to_string(n) + " vertices");
         idx.push_back(uint32_t(d));
       }

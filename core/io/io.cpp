@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/io/formats.h"
+#include "core/io/number_format.h"
 #include "core/mesh/triangulate.h"
 
 namespace polylab {
@@ -110,8 +111,38 @@ PolygonSoup read_soup(ByteView bytes, FileFormat format, const ReadOptions& opti
   throw IoError("unknown format");
 }
 
+namespace {
+
+// STL and glTF hold single precision only: a value beyond its range would be written as
+// infinity, so the write is refused with the element at fault instead.
+void require_float_range(const PolygonSoup& soup, const char* format) {
+  auto shortest = [](double v) {
+    std::string text;
+    append_number(text, v);
+    return text;
+  };
+  auto check = [&](const double* values, size_t count, size_t per_element, const char* what) {
+    for (size_t i = 0; i < count * per_element; ++i)
+      if (!fits_float(values[i]))
+        throw IoError(std::string(format) + " stores single precision, and " + what + " " +
+                      std::to_string(i / per_element) + " holds " + shortest(values[i]) +
+                      ", beyond its range: save as PLY or OBJ instead");
+  };
+  check(reinterpret_cast<const double*>(soup.positions.data()), soup.positions.size(), 3, "vertex");
+  check(reinterpret_cast<const double*>(soup.normals.data()), soup.normals.size(), 3,
+        "the normal of vertex");
+  check(reinterpret_cast<const double*>(soup.texcoords.data()), soup.texcoords.size(), 2,
+        "the texture coordinate of vertex");
+  for (const ScalarField& s : soup.vertex_scalars)
+    check(s.values.data(), s.values.size(), 1, ("the '" + s.name + "' value of vertex").c_str());
+}
+
+}  // namespace
+
 std::vector<uint8_t> write_soup(const PolygonSoup& soup, FileFormat format,
                                 const WriteOptions& options) {
+  if (format == FileFormat::Stl || format == FileFormat::Gltf || format == FileFormat::Glb)
+    require_float_range(soup, format == FileFormat::Stl ? "STL" : "glTF");
   switch (format) {
     case FileFormat::Obj:
       return write_obj(soup);

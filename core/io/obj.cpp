@@ -135,7 +135,7 @@ PolygonSoup read_obj(ByteView bytes) {
           if (!s.at_line_end()) {
             const double g = s.number("a green value"), b = s.number("a blue value");
             soup.colors.resize(soup.positions.size(), Eigen::Vector3f(1, 1, 1));
-            soup.colors.back() = Eigen::Vector3f(float(a), float(g), float(b));
+            soup.colors.back() = unit_rgb(a, g, b);
             ++colored_vertices;
           }
         }
@@ -249,8 +249,7 @@ PolygonSoup read_obj(ByteView bytes) {
     soup.normals.assign(soup.positions.size(), Eigen::Vector3d::Zero());
     for (size_t c = 0; c < corner_vn.size(); ++c)
       if (corner_vn[c] >= 0) soup.normals[soup.face_vertices[c]] += vn[size_t(corner_vn[c])];
-    for (auto& n : soup.normals)
-      if (n.norm() > 0) n.normalize();
+    for (auto& n : soup.normals) n = unit_normal(n);
   } else if (!vn.empty() && vn.size() == soup.positions.size()) {
     soup.normals = vn;  // normals listed per vertex without face references (point clouds)
   }

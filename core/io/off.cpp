@@ -69,9 +69,8 @@ void read_off_vertex(TextScanner& s, const OffHeader& header, PolygonSoup& soup)
   if (header.texcoords) soup.texcoords.emplace_back(rest[count - 2], rest[count - 1]);
   if (header.colors) {
     const bool integers = rest[0] > 1 || rest[1] > 1 || rest[2] > 1;
-    const float scale = integers ? 1.0f / 255.0f : 1.0f;
-    soup.colors.emplace_back(float(rest[0]) * scale, float(rest[1]) * scale,
-                             float(rest[2]) * scale);
+    const double scale = integers ? 1.0 / 255.0 : 1.0;
+    soup.colors.push_back(unit_rgb(rest[0] * scale, rest[1] * scale, rest[2] * scale));
   }
 }
 

@@ -210,8 +210,8 @@ void add_vertex(PolygonSoup& soup, const VertexLayout& vl, const std::vector<dou
   if (vl.nx >= 0 && vl.ny >= 0 && vl.nz >= 0)
     soup.normals.emplace_back(at(vl.nx), at(vl.ny), at(vl.nz));
   if (vl.r >= 0 && vl.g >= 0 && vl.b >= 0) {
-    const float s = vl.color_is_integer ? 1.0f / 255.0f : 1.0f;
-    soup.colors.emplace_back(float(at(vl.r)) * s, float(at(vl.g)) * s, float(at(vl.b)) * s);
+    const double s = vl.color_is_integer ? 1.0 / 255.0 : 1.0;
+    soup.colors.push_back(unit_rgb(at(vl.r) * s, at(vl.g) * s, at(vl.b) * s));
   }
   if (vl.u >= 0 && vl.v >= 0) soup.texcoords.emplace_back(at(vl.u), at(vl.v));
   for (size_t s = 0; s < vl.scalars.size(); ++s)
@@ -265,6 +265,10 @@ PolygonSoup read_ply(ByteView bytes) {
         h.fail("unknown property type '" + std::string(t.substr(0, 40)) + "'");
       p.name = std::string(h.token());
       if (p.name.empty()) h.fail("a property has no name");
+      for (const PlyProperty& other : elements.back().properties)
+        if (other.name == p.name)
+          h.fail("element '" + elements.back().name + "' has two properties named '" +
+                 p.name.substr(0, 40) + "'");
       elements.back().properties.push_back(std::move(p));
     } else if (key == "end_header") {
       break;
@@ -273,6 +277,11 @@ PolygonSoup read_ply(ByteView bytes) {
     }
   }
   if (!have_format) throw IoError("PLY: the header has no format line");
+  // Entries without properties take no bytes, so nothing bounds their count: refuse them.
+  for (const PlyElement& e : elements)
+    if (e.properties.empty() && e.count > 0)
+      throw IoError("PLY: element '" + e.name.substr(0, 40) + "' has " +
+                    count_with_separators(e.count) + " entries but no properties");
   const size_t body = h.offset_after_line();
 
   // Counts are trusted only as far as the body can hold them: allocations follow the bytes
@@ -455,6 +464,13 @@ class PlyWriter {
       at_line_start_ = false;
     }
   }
+  /// A real number as float or double, as the header declared it.
+  void real(double v, bool as_float) {
+    if (as_float)
+      value(float(v));
+    else
+      value(v);
+  }
   void end_element() {
     if (!binary_) {
       out_ += '\n';
@@ -472,11 +488,26 @@ class PlyWriter {
 }  // namespace
 
 std::vector<uint8_t> write_ply(const PolygonSoup& soup, bool binary) {
-  // Positions are written as float when that loses nothing, as double otherwise.
+  // Positions are written as float when that loses nothing, as double otherwise; the other
+  // attributes as float unless a value is beyond single precision's range.
   bool positions_fit_float = true;
   for (const auto& p : soup.positions)
     for (int k = 0; k < 3; ++k)
       if (double(float(p[k])) != p[k]) positions_fit_float = false;
+  // Eigen's fixed vectors are plain doubles, so each attribute is one array of them.
+  auto float_range = [](const auto& values, size_t per_element) {
+    const double* v = reinterpret_cast<const double*>(values.data());
+    for (size_t i = 0; i < values.size() * per_element; ++i)
+      if (!fits_float(v[i])) return false;
+    return true;
+  };
+  const bool normals_float = float_range(soup.normals, 3),
+             tex_float = float_range(soup.texcoords, 2),
+             corner_tex_float = float_range(soup.corner_texcoords, 2);
+  std::vector<bool> vertex_scalar_float, face_scalar_float;
+  for (const auto& s : soup.vertex_scalars) vertex_scalar_float.push_back(float_range(s.values, 1));
+  for (const auto& s : soup.face_scalars) face_scalar_float.push_back(float_range(s.values, 1));
+  auto real_type = [](bool as_float) { return as_float ? "float" : "double"; };
   size_t max_face = 0;
   for (size_t f = 0; f < soup.num_faces(); ++f) max_face = std::max(max_face, soup.face_size(f));
 
@@ -488,18 +519,26 @@ std::vector<uint8_t> write_ply(const PolygonSoup& soup, bool binary) {
   for (const char* c : {"x", "y", "z"}) header += std::string("property ") + ptype + " " + c + "\n";
   const bool normals = !soup.normals.empty(), colors = !soup.colors.empty(),
              tex = !soup.texcoords.empty(), corner_tex = !soup.corner_texcoords.empty();
-  if (normals) header += "property float nx\nproperty float ny\nproperty float nz\n";
+  if (normals)
+    for (const char* c : {"nx", "ny", "nz"})
+      header += std::string("property ") + real_type(normals_float) + " " + c + "\n";
   if (colors) header += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
-  if (tex) header += "property float texture_u\nproperty float texture_v\n";
-  for (const auto& s : soup.vertex_scalars) header += "property float " + s.name + "\n";
+  if (tex)
+    for (const char* c : {"texture_u", "texture_v"})
+      header += std::string("property ") + real_type(tex_float) + " " + c + "\n";
+  for (size_t k = 0; k < soup.vertex_scalars.size(); ++k)
+    header += std::string("property ") + real_type(vertex_scalar_float[k]) + " " +
+              soup.vertex_scalars[k].name + "\n";
   if (soup.num_faces() > 0 || !soup.face_scalars.empty()) {
     header += "element face " + std::to_string(soup.num_faces()) + "\n";
     header += std::string("property list ") + (max_face > 255 ? "uint" : "uchar") +
               " int vertex_indices\n";
     if (corner_tex)
-      header +=
-          std::string("property list ") + (max_face > 127 ? "uint" : "uchar") + " float texcoord\n";
-    for (const auto& s : soup.face_scalars) header += "property float " + s.name + "\n";
+      header += std::string("property list ") + (max_face > 127 ? "uint" : "uchar") + " " +
+                real_type(corner_tex_float) + " texcoord\n";
+    for (size_t k = 0; k < soup.face_scalars.size(); ++k)
+      header += std::string("property ") + real_type(face_scalar_float[k]) + " " +
+                soup.face_scalars[k].name + "\n";
   }
   header += "end_header\n";
 
@@ -507,20 +546,16 @@ std::vector<uint8_t> write_ply(const PolygonSoup& soup, bool binary) {
   w.text() = header;
   w.text().reserve(header.size() + soup.positions.size() * 16 + soup.face_vertices.size() * 5);
   for (size_t i = 0; i < soup.positions.size(); ++i) {
-    for (int k = 0; k < 3; ++k) {
-      if (positions_fit_float)
-        w.value(float(soup.positions[i][k]));
-      else
-        w.value(soup.positions[i][k]);
-    }
+    for (int k = 0; k < 3; ++k) w.real(soup.positions[i][k], positions_fit_float);
     if (normals)
-      for (int k = 0; k < 3; ++k) w.value(float(soup.normals[i][k]));
+      for (int k = 0; k < 3; ++k) w.real(soup.normals[i][k], normals_float);
     if (colors)
       for (int k = 0; k < 3; ++k)
         w.value(uint8_t(std::lround(std::clamp(soup.colors[i][k], 0.0f, 1.0f) * 255.0f)));
     if (tex)
-      for (int k = 0; k < 2; ++k) w.value(float(soup.texcoords[i][k]));
-    for (const auto& s : soup.vertex_scalars) w.value(float(s.values[i]));
+      for (int k = 0; k < 2; ++k) w.real(soup.texcoords[i][k], tex_float);
+    for (size_t k = 0; k < soup.vertex_scalars.size(); ++k)
+      w.real(soup.vertex_scalars[k].values[i], vertex_scalar_float[k]);
     w.end_element();
   }
   for (size_t f = 0; f < soup.num_faces(); ++f) {
@@ -537,11 +572,12 @@ std::vector<uint8_t> write_ply(const PolygonSoup& soup, bool binary) {
       else
         w.value(uint8_t(2 * n));
       for (uint32_t c = soup.face_offsets[f]; c < soup.face_offsets[f + 1]; ++c) {
-        w.value(float(soup.corner_texcoords[c].x()));
-        w.value(float(soup.corner_texcoords[c].y()));
+        w.real(soup.corner_texcoords[c].x(), corner_tex_float);
+        w.real(soup.corner_texcoords[c].y(), corner_tex_float);
       }
     }
-    for (const auto& s : soup.face_scalars) w.value(float(s.values[f]));
+    for (size_t k = 0; k < soup.face_scalars.size(); ++k)
+      w.real(soup.face_scalars[k].values[f], face_scalar_float[k]);
     w.end_element();
   }
   return std::vector<uint8_t>(w.text().begin(), w.text().end());

@@ -5,7 +5,9 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,6 +18,26 @@ struct ScalarField {
   std::string name;
   std::vector<double> values;
 };
+
+/// A colour as the soup keeps it: each channel clamped to [0, 1] (files hold values out of range,
+/// such as 1e308 where a colour was expected, and single precision would make them infinite).
+inline Eigen::Vector3f unit_rgb(double r, double g, double b) {
+  auto unit = [](double c) { return float(c < 0 ? 0 : c > 1 ? 1 : c); };
+  return {unit(r), unit(g), unit(b)};
+}
+
+/// n at unit length, or zero when n is zero or not finite; scaled by its largest component
+/// first, so that normals near the ends of double precision neither overflow nor vanish.
+inline Eigen::Vector3d unit_normal(const Eigen::Vector3d& n) {
+  const double largest = n.cwiseAbs().maxCoeff();
+  if (!(largest > 0) || !std::isfinite(largest)) return Eigen::Vector3d::Zero();
+  return (n / largest).normalized();
+}
+
+/// True when v is finite in single precision, as float-only formats (STL, glTF) store it.
+inline bool fits_float(double v) {
+  return std::abs(v) <= double(std::numeric_limits<float>::max());
+}
 
 struct PolygonSoup {
   std::vector<Eigen::Vector3d> positions;

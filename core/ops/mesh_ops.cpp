@@ -98,7 +98,9 @@ void register_mesh_operations(Registry& r) {
            const NormalizeReport report = normalize_to_unit_box(m.mesh);
            ctx.figures["scale"] = report.scale;
            ctx.figures["center"] = {report.center.x(), report.center.y(), report.center.z()};
-         }});
+         },
+         {},
+         /*any_extent=*/true});
 
   r.add({"mesh.transform",
          "Apply a 4x4 (or 3x4) matrix: the pose of a model, as register.* reports it",

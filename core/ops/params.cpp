@@ -162,6 +162,39 @@ void ParamParser::check_range(const ParamSpec& s, double v) const {
          number_text(s.max) + " (got " + number_text(v) + ")");
 }
 
+namespace {
+
+// Well-formed UTF-8 (RFC 3629: shortest forms, no surrogates, at most U+10FFFF). Text values go
+// into JSON reports and the web app's history, which hold only valid text.
+bool is_utf8(const std::string& text) {
+  const auto* p = reinterpret_cast<const unsigned char*>(text.data());
+  const auto* end = p + text.size();
+  while (p < end) {
+    const unsigned c = *p++;
+    if (c < 0x80) continue;
+    int more = 0;
+    unsigned lo = 0x80, hi = 0xBF;  // the range of the first continuation byte
+    if (c >= 0xC2 && c <= 0xDF) {
+      more = 1;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      more = 2;
+      if (c == 0xE0) lo = 0xA0;
+      if (c == 0xED) hi = 0x9F;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      more = 3;
+      if (c == 0xF0) lo = 0x90;
+      if (c == 0xF4) hi = 0x8F;
+    } else {
+      return false;
+    }
+    for (int k = 0; k < more; ++k, lo = 0x80, hi = 0xBF)
+      if (p >= end || *p < lo || *p++ > hi) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 ParamValue ParamParser::parse_text(const ParamSpec& s, const std::string& text) const {
   switch (s.type) {
     case ParamType::Int: {
@@ -194,6 +227,7 @@ ParamValue ParamParser::parse_text(const ParamSpec& s, const std::string& text) 
     case ParamType::Text:
     case ParamType::Model:
       if (text.size() > kMaxTextLength) fail("parameter '" + s.name + "' is too long");
+      if (!is_utf8(text)) fail("parameter '" + s.name + "' is not valid UTF-8 text");
       return text;
   }
   fail("internal: unknown parameter type");

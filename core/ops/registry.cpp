@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/geometry/bbox.h"
+
 namespace polylab {
 
 const char* input_kind_name(InputKind kind) {
@@ -190,6 +192,54 @@ std::vector<std::string> drop_stale_fields(HalfedgeMesh& mesh, const Operation& 
 
 }  // namespace
 
+namespace {
+
+// Refuses a model outside the range of lengths the operations compute with (registry.h).
+void check_extent(const HalfedgeMesh& mesh, const std::string& operation) {
+  BoundingBox box;
+  for (VertexId v : mesh.vertices()) box.add(mesh.position(v));
+  const double largest = std::max(box.min.cwiseAbs().maxCoeff(), box.max.cwiseAbs().maxCoeff());
+  const double extent = 2 * (0.5 * box.max - 0.5 * box.min).maxCoeff();  // halves: no overflow
+  if (!(largest <= kLargestCoordinate))
+    throw InputError(operation + ": the model's coordinates reach " + param_value_text(largest) +
+                     ", beyond the " + param_value_text(kLargestCoordinate) +
+                     " Polylab computes with (areas and volumes would overflow); bring it into "
+                     "range with mesh.normalize first");
+  if (extent > 0 && extent < kSmallestExtent)
+    throw InputError(operation + ": the model is " + param_value_text(extent) +
+                     " across, below the " + param_value_text(kSmallestExtent) +
+                     " Polylab computes with (areas and volumes would vanish); bring it into "
+                     "range with mesh.normalize first");
+}
+
+// The first figure that is not a finite number ("" when all are): a result is never returned
+// with one, since JSON would carry it as null.
+std::string non_finite_figure(const nlohmann::ordered_json& j, const std::string& path) {
+  if (j.is_number_float() && !std::isfinite(j.get<double>())) return path;
+  for (auto it = j.begin(); j.is_structured() && it != j.end(); ++it) {
+    const std::string key = j.is_object() ? "." + it.key() : "[]";
+    const std::string found = non_finite_figure(it.value(), path + key);
+    if (!found.empty()) return found;
+  }
+  return "";
+}
+
+// A result with an infinite or undefined position or figure is an error, never a model: the
+// operation overflowed or divided by zero on this input.
+void check_finite_result(const HalfedgeMesh& mesh, const nlohmann::ordered_json& figures,
+                         const std::string& operation) {
+  for (VertexId v : mesh.vertices())
+    if (!mesh.position(v).allFinite())
+      throw InputError(operation + ": the result's vertex " + std::to_string(v.idx()) +
+                       " is not finite (the computation overflowed on this model)");
+  const std::string figure = non_finite_figure(figures, "");
+  if (!figure.empty())
+    throw InputError(operation + ": the figure " + figure.substr(1) +
+                     " is not finite (the computation overflowed on this model)");
+}
+
+}  // namespace
+
 OpResult run_operation(Model& model, const Operation& operation, const ParamValues& params,
                        Progress& progress, const ModelResolver* resolver) {
   const bool cloud = model.mesh.n_faces() == 0;
@@ -199,6 +249,7 @@ OpResult run_operation(Model& model, const Operation& operation, const ParamValu
     throw InputError(operation.name +
                      " works on point clouds; this model has faces (sample points from it first)");
   if (model.mesh.n_vertices() == 0) throw InputError(operation.name + ": the model is empty");
+  if (!operation.any_extent) check_extent(model.mesh, operation.name);
 
   const auto started = std::chrono::steady_clock::now();
   Model work = model;  // the caller's model stays untouched until the operation succeeded
@@ -223,6 +274,7 @@ OpResult run_operation(Model& model, const Operation& operation, const ParamValu
       throw std::logic_error(operation.name + ": figure and field share the name " + f.name);
     result.figures[f.name] = field_summary(work.mesh, f);
   }
+  check_finite_result(work.mesh, result.figures, operation.name);
   result.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   model = std::move(work);

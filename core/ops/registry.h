@@ -88,6 +88,9 @@ struct Operation {
   std::function<void(Model&, const ParamValues&, OpContext&)> run;
   /// Reshapes only: Text parameters whose value names a field that stays valid (a selection).
   std::vector<std::string> keeps = {};
+  /// Runs at any extent (mesh.normalize): the way to bring a model whose coordinates are beyond
+  /// kLargestCoordinate, or whose extent is below kSmallestExtent, into range.
+  bool any_extent = false;
 
   std::string topic() const { return name.substr(0, name.find('.')); }
   ParamValues parse(const std::vector<std::pair<std::string, std::string>>& text) const {
@@ -113,6 +116,12 @@ class Registry {
 
 /// Every operation, registered once on first use (immutable afterwards).
 const Registry& registry();
+
+/// The range of lengths the operations compute with. Areas, volumes and quadrics hold squares,
+/// cubes and fourth powers of lengths, which must stay within double precision (about 1e±308):
+/// a model beyond this range is refused with a message instead of giving infinities or zeros.
+constexpr double kLargestCoordinate = 1e50;
+constexpr double kSmallestExtent = 1e-50;
 
 struct OpResult {
   nlohmann::ordered_json figures;  // the operation's figures plus min/max/mean/median per field

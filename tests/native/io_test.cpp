@@ -693,3 +693,51 @@ TEST(Io, CutOrCorruptedTriangleStripsNeverCrash) {
   }
   EXPECT_GT(loaded, 100u);
 }
+
+// Findings of the reader fuzzers (tests/fuzz): values that are finite in double precision but
+// not in single, and header names that collide, must not make a file Polylab writes unreadable.
+TEST(Io, ColoursOutOfRangeAreClampedToTheUnitRange) {
+  const std::string obj = "v 0 0 0 1e308 -3 0.25\nv 1 0 0 0.5 0.5 0.5\nv 0 1 0 2 2 2\nf 1 2 3\n";
+  const PolygonSoup soup = read_soup(bytes_of(obj), FileFormat::Obj);
+  ASSERT_EQ(soup.colors.size(), 3u);
+  EXPECT_EQ(soup.colors[0], Eigen::Vector3f(1, 0, 0.25f));
+  EXPECT_EQ(soup.colors[2], Eigen::Vector3f(1, 1, 1));
+  const PolygonSoup again = read_soup(write_soup(soup, FileFormat::Obj), FileFormat::Obj);
+  EXPECT_EQ(again.colors, soup.colors);
+  const std::string off =
+      "COFF\n3 1 0\n0 0 0 300 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 1e300 1\n3 0 1 2\n";
+  EXPECT_EQ(read_soup(bytes_of(off), FileFormat::Off).colors[2], Eigen::Vector3f(0, 0, 1));
+}
+
+TEST(Io, PlyPropertyNamesMustBeUniqueWithinAnElement) {
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+      "property float z\nproperty double y\nend_header\n0 0 0 1e300\n";
+  EXPECT_EQ(read_error(ply, FileFormat::Ply),
+            "PLY header line 7: element 'vertex' has two properties named 'y'");
+}
+
+TEST(Io, ValuesBeyondSinglePrecisionAreWrittenAsDoublesOrRefused) {
+  PolygonSoup soup;
+  soup.positions = {{0, 0, 0}, {1e300, 0, 0}, {0, 1, 0}};
+  soup.add_face({0, 1, 2});
+  soup.vertex_scalars.push_back({"quality", {1, 1e200, -1e-310}});
+  soup.texcoords = {{0, 0}, {1e39, 0}, {0, 1}};
+  for (bool binary : {true, false}) {
+    const PolygonSoup again =
+        read_soup(write_soup(soup, FileFormat::Ply, {binary}), FileFormat::Ply);
+    EXPECT_EQ(again.positions, soup.positions);
+    EXPECT_EQ(again.vertex_scalars[0].values, soup.vertex_scalars[0].values);
+    EXPECT_EQ(again.texcoords, soup.texcoords);
+  }
+  for (FileFormat format : {FileFormat::Stl, FileFormat::Gltf, FileFormat::Glb}) {
+    try {
+      write_soup(soup, format);
+      ADD_FAILURE() << format_extension(format) << " wrote 1e300 in single precision";
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find("vertex 1 holds 1e+300, beyond its range"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}

@@ -105,6 +105,22 @@ TEST(Params, TextAndJsonAreValidatedAgainstTheSchema) {
             std::string::npos);
   EXPECT_NE(error_of([&] { parser.from_json(nlohmann::json::parse("[1]")); }).find("object"),
             std::string::npos);
+
+  // Text goes into JSON reports: malformed UTF-8 (a stray continuation byte, an overlong form,
+  // a surrogate, a sequence cut short) is refused, well-formed text of every length accepted.
+  const std::vector<ParamSpec> model_spec = {ParamSpec::model("target", "the model to align to")};
+  ParamParser named("register.test", model_spec);
+  for (const char* bad : {"orr\x97"
+                          "al",
+                          "\xC0\xAF", "\xED\xA0\x80", "scan\xE2\x82", "\xF4\x90\x80\x80"})
+    EXPECT_EQ(error_of([&] {
+                named.from_text({{"target", bad}});
+              }),
+              "register.test: parameter 'target' is not valid UTF-8 text")
+        << bad;
+  for (const char* good :
+       {"scan.ply", "b\xC3\xA6rentzen.ply", "\xE2\x82\xAC", "\xF0\x9F\x90\xB0.obj"})
+    EXPECT_EQ(named.from_text({{"target", good}}).text("target"), good);
 }
 
 TEST(RunOperation, FailureOrCancelLeavesTheModelIdentical) {
@@ -217,12 +233,17 @@ Model input_for(const Operation& op) {
 
 }  // namespace
 
-TEST(RunOperation, EveryOperationRunsWithItsDefaults) {
-  // Catches an operation whose figures and fields share a name, or whose defaults are invalid.
+TEST(RunOperation, EveryOperationGivesASoundVisibleResultWithItsDefaults) {
+  // Each operation, with its defaults on a model it is meant for, returns a sound result (valid
+  // mesh, finite positions, normals and figures: test_util.h), keeps what its effect promises,
+  // and shows something: figures, fields, or a changed model. Awkward inputs are in
+  // awkward_meshes_test.cpp.
   const Model sphere{make_icosphere(1.0, 3), {}};
   const ModelResolver resolver = [&](const std::string&) -> const Model& { return sphere; };
   for (const Operation& op : registry().all()) {
+    SCOPED_TRACE(op.name);
     Model model = input_for(op);
+    const Model before = model;
     nlohmann::json params = nlohmann::json::object();
     for (const ParamSpec& p : op.params)
       if (p.type == ParamType::Model) params[p.name] = "original";
@@ -231,7 +252,21 @@ TEST(RunOperation, EveryOperationRunsWithItsDefaults) {
       EXPECT_THROW(run_operation(model, op, op.parse(params), progress, &resolver), InputError);
       continue;
     }
-    EXPECT_NO_THROW(run_operation(model, op, op.parse(params), progress, &resolver)) << op.name;
+    const OpResult r = run_operation(model, op, op.parse(params), progress, &resolver);
+    EXPECT_EQ(result_problem(model.mesh, r), "");
+    const bool same_elements = model.mesh.n_vertices() == before.mesh.n_vertices() &&
+                               model.mesh.n_faces() == before.mesh.n_faces();
+    if (op.effect != Effect::Rebuilds) {
+      EXPECT_TRUE(same_elements);
+    }
+    if (op.effect == Effect::Measures) {
+      EXPECT_EQ(model.mesh.positions(), before.mesh.positions());
+    }
+    const PolygonSoup after_soup = to_soup(model.mesh), before_soup = to_soup(before.mesh);
+    const bool changed = !same_elements || after_soup.positions != before_soup.positions ||
+                         after_soup.face_vertices != before_soup.face_vertices ||
+                         after_soup.normals != before_soup.normals;
+    EXPECT_TRUE(changed || !r.fields.empty() || r.figures.size() > 0) << "nothing to show";
   }
 }
 

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 #include <string>
 #include <utility>
@@ -35,4 +36,52 @@ inline std::string error_of(const std::function<void()>& f) {
     return e.what();
   }
   return "(no error)";
+}
+
+/// The first figure that is null or not a finite number, or "" (a non-finite double becomes
+/// null when the figures are written as JSON).
+inline std::string figure_problem(const nlohmann::ordered_json& j, const std::string& path) {
+  if (j.is_null()) return path + " is null";
+  if (j.is_number_float() && !std::isfinite(j.get<double>()))
+    return path + " is " + std::to_string(j.get<double>());
+  if (j.is_object())
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      const std::string p = figure_problem(it.value(), path + "." + it.key());
+      if (!p.empty()) return p;
+    }
+  if (j.is_array())
+    for (size_t i = 0; i < j.size(); ++i) {
+      const std::string p = figure_problem(j[i], path + "[" + std::to_string(i) + "]");
+      if (!p.empty()) return p;
+    }
+  return "";
+}
+
+/// What is wrong with an operation's result, or "" when it is sound: a valid mesh whose positions,
+/// normals and figures are finite, and whose fields hold finite numbers or NaN ("no value").
+inline std::string result_problem(const polylab::HalfedgeMesh& mesh,
+                                  const polylab::OpResult& result) {
+  const polylab::ValidityReport validity = polylab::check_validity(mesh);
+  if (!validity.ok()) return "invalid mesh: " + validity.summary();
+  for (polylab::VertexId v : mesh.vertices())
+    if (!mesh.position(v).allFinite())
+      return "vertex " + std::to_string(v.idx()) + " is not finite";
+  if (auto normals = mesh.get_vertex_property<polylab::Vec3>("v:normal"))
+    for (polylab::VertexId v : mesh.vertices())
+      if (!normals[v].allFinite()) return "the normal of vertex " + std::to_string(v.idx());
+  for (const polylab::FieldInfo& field : result.fields) {
+    if (field.location == polylab::FieldLocation::Vertex) {
+      if (auto p = mesh.get_vertex_property<double>("v:" + field.name))
+        for (polylab::VertexId v : mesh.vertices())
+          if (std::isinf(p[v]))
+            return "field " + field.name + " at vertex " + std::to_string(v.idx()) + " is " +
+                   std::to_string(p[v]);
+    } else if (auto p = mesh.get_face_property<double>("f:" + field.name)) {
+      for (polylab::FaceId f : mesh.faces())
+        if (std::isinf(p[f]))
+          return "field " + field.name + " at face " + std::to_string(f.idx()) + " is " +
+                 std::to_string(p[f]);
+    }
+  }
+  return figure_problem(result.figures, "figures");
 }
