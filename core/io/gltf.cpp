@@ -116,13 +116,6 @@ double read_component(const unsigned char* p, int type, bool normalized) {
 
 // Reads accessor `index` as `components` numbers per element, with every offset checked
 // against its buffer view and buffer.
-// An index as read (accessors hold up to 32-bit integers, or floats in broken files).
-std::string index_text(double d) {
-  std::string text;
-  append_number(text, d);
-  return text;
-}
-
 std::vector<double> read_accessor(const tinygltf::Model& m, int index, int components,
                                   const std::string& what) {
   auto fail = [&](const std::string& why) -> void {
@@ -267,7 +260,7 @@ struct GltfReader {
       idx.reserve(v.size());
       for (double d : v) {
         if (d < 0 || d >= double(n))
-          throw IoError("glTF: " + where + " has the index " + index_text(d) +
+          throw IoError("glTF: " + where + " has the index " + number_string(d) +
                         " but its primitive has " + std::to_string(n) + " vertices");
         idx.push_back(uint32_t(d));
       }

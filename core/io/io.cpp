@@ -116,17 +116,12 @@ namespace {
 // STL and glTF hold single precision only: a value beyond its range would be written as
 // infinity, so the write is refused with the element at fault instead.
 void require_float_range(const PolygonSoup& soup, const char* format) {
-  auto shortest = [](double v) {
-    std::string text;
-    append_number(text, v);
-    return text;
-  };
   auto check = [&](const double* values, size_t count, size_t per_element, const char* what) {
-    for (size_t i = 0; i < count * per_element; ++i)
-      if (!fits_float(values[i]))
-        throw IoError(std::string(format) + " stores single precision, and " + what + " " +
-                      std::to_string(i / per_element) + " holds " + shortest(values[i]) +
-                      ", beyond its range: save as PLY or OBJ instead");
+    const size_t i = first_beyond_float(values, count * per_element);
+    if (i < count * per_element)
+      throw IoError(std::string(format) + " stores single precision, and " + what + " " +
+                    std::to_string(i / per_element) + " holds " + number_string(values[i]) +
+                    ", beyond its range: save as PLY or OBJ instead");
   };
   check(reinterpret_cast<const double*>(soup.positions.data()), soup.positions.size(), 3, "vertex");
   check(reinterpret_cast<const double*>(soup.normals.data()), soup.normals.size(), 3,

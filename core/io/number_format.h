@@ -40,6 +40,13 @@ inline void append_number(std::string& out, double v) {
 #endif
 }
 
+/// The shortest text that reads back as v, for messages.
+inline std::string number_string(double v) {
+  std::string text;
+  append_number(text, v);
+  return text;
+}
+
 inline void append_number(std::string& out, float v) {
   if (v == 0) v = 0;
 #if defined(__cpp_lib_to_chars)

@@ -494,12 +494,9 @@ std::vector<uint8_t> write_ply(const PolygonSoup& soup, bool binary) {
   for (const auto& p : soup.positions)
     for (int k = 0; k < 3; ++k)
       if (double(float(p[k])) != p[k]) positions_fit_float = false;
-  // Eigen's fixed vectors are plain doubles, so each attribute is one array of them.
   auto float_range = [](const auto& values, size_t per_element) {
-    const double* v = reinterpret_cast<const double*>(values.data());
-    for (size_t i = 0; i < values.size() * per_element; ++i)
-      if (!fits_float(v[i])) return false;
-    return true;
+    const size_t n = values.size() * per_element;
+    return first_beyond_float(reinterpret_cast<const double*>(values.data()), n) == n;
   };
   const bool normals_float = float_range(soup.normals, 3),
              tex_float = float_range(soup.texcoords, 2),

@@ -39,6 +39,14 @@ inline bool fits_float(double v) {
   return std::abs(v) <= double(std::numeric_limits<float>::max());
 }
 
+/// The index of the first of count values beyond single precision, or count when none is.
+/// Eigen's fixed vectors are plain doubles, so an attribute is read as count * size values.
+inline size_t first_beyond_float(const double* values, size_t count) {
+  for (size_t i = 0; i < count; ++i)
+    if (!fits_float(values[i])) return i;
+  return count;
+}
+
 struct PolygonSoup {
   std::vector<Eigen::Vector3d> positions;
   /// Face f uses face_vertices[face_offsets[f] .. face_offsets[f+1]); face_offsets starts at 0
