@@ -1,11 +1,40 @@
 #include "core/mesh/stats.h"
 
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "core/io/number_format.h"
 
 #include "core/mesh/topology.h"
 
 namespace polylab {
+
+namespace {
+
+// A figure past the double range would reach JSON as null and the panel as "NaN": such a model
+// is refused by name, with what to do about it, instead (the hardening issue's awkward inputs).
+void check_figures_finite(const MeshStats& s) {
+  const std::pair<const char*, double> figures[] = {
+      {"bounding-box diagonal", s.bbox.is_empty() ? 0.0 : s.bbox.diagonal()},
+      {"area", s.area},
+      {"volume", s.volume},
+      {"largest edge length", s.edge_lengths.max},
+      {"mean edge length", s.edge_lengths.mean},
+      {"edge-length deviation", s.edge_lengths.stddev}};
+  for (const auto& [name, value] : figures) {
+    if (std::isfinite(value)) continue;
+    const double largest = s.bbox.is_empty() ? 0.0
+                                             : std::max(s.bbox.min.cwiseAbs().maxCoeff(),
+                                                        s.bbox.max.cwiseAbs().maxCoeff());
+    throw InputError(
+        std::string("the model's ") + name + " overflows double precision (its coordinates reach " +
+        number_string(largest) + "); scale it down with mesh.normalize before measuring it");
+  }
+}
+
+}  // namespace
 
 MeshStats compute_stats(const HalfedgeMesh& mesh, const BuildReport& repairs) {
   MeshStats s;
@@ -47,6 +76,7 @@ MeshStats compute_stats(const HalfedgeMesh& mesh, const BuildReport& repairs) {
     if (name.rfind("v:", 0) == 0 && name != "v:point" && name != "v:normal" &&
         mesh.get_vertex_property<Vec3>(name))
       s.vector_fields.push_back(name.substr(2));
+  check_figures_finite(s);
   return s;
 }
 

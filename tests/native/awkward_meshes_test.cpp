@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "core/geometry/random.h"
 #include "core/mesh/build.h"
+#include "core/mesh/stats.h"
 #include "core/mesh/validity.h"
 #include "core/ops/registry.h"
 #include "core/samples/samples.h"
@@ -213,4 +214,27 @@ TEST(AwkwardInputs, EveryCloudOperationGivesASoundResultOrAClearError) {
   const std::vector<AwkwardInput> clouds = awkward_clouds();
   for (const Operation& op : registry().all())
     if (op.input != InputKind::Mesh) expect_sound_on(op, clouds);
+}
+
+// `polylab info` and the web panel: every figure is a number, or the model is refused with a
+// message (coordinates near 1e308 give areas past the double range, which JSON would print as
+// null).
+TEST(AwkwardInputs, StatisticsAreNumbersOrAClearError) {
+  std::vector<AwkwardInput> inputs = awkward_meshes();
+  for (AwkwardInput& cloud_input : awkward_clouds()) inputs.push_back(std::move(cloud_input));
+  int refused = 0;
+  for (const AwkwardInput& input : inputs) {
+    SCOPED_TRACE(input.name);
+    const BuildResult built = build_mesh(input.soup);
+    try {
+      const std::string json = stats_to_json(compute_stats(built.mesh, built.report));
+      EXPECT_EQ(json.find("null"), std::string::npos) << json;
+    } catch (const InputError& e) {
+      ++refused;
+      EXPECT_NE(std::string(e.what()).find("overflows double precision"), std::string::npos)
+          << e.what();
+      EXPECT_NE(input.name.find("1e308"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(refused, 2);  // the mesh and the cloud near 1e308
 }
