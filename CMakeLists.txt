@@ -42,7 +42,11 @@ add_custom_command(
 file(GLOB_RECURSE POLYLAB_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/*.cpp)
 add_library(polylab_core STATIC ${POLYLAB_CORE_SOURCES} ${GENERATED_DIR}/bunny_data.cpp)
 target_include_directories(polylab_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_compile_definitions(polylab_core PUBLIC EIGEN_MPL2_ONLY)
+# EIGEN_DONT_VECTORIZE: Eigen 3.4 has no WebAssembly SIMD path, so its wasm build is scalar;
+# its SSE2 path natively sums in another order (a Vector3d's norm differs in the last bit), and
+# the same pipeline would give other counts natively and in the browser (issue 18). The compiler
+# still vectorizes our own loops.
+target_compile_definitions(polylab_core PUBLIC EIGEN_MPL2_ONLY EIGEN_DONT_VECTORIZE)
 
 set(POLYLAB_WARNINGS -Wall -Wextra -Wpedantic)
 if(POLYLAB_WERROR)
@@ -125,7 +129,7 @@ else()
   target_compile_options(polylab_tests PRIVATE ${POLYLAB_WARNINGS})
   target_link_libraries(polylab_tests PRIVATE polylab_core GTest::gtest GTest::gtest_main)
   target_compile_definitions(polylab_tests PRIVATE
-    POLYLAB_CLI_PATH="$<TARGET_FILE:polylab>")
+    POLYLAB_CLI_PATH="$<TARGET_FILE:polylab>" POLYLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(polylab_tests polylab)
   include(GoogleTest)
   gtest_discover_tests(polylab_tests DISCOVERY_TIMEOUT 60)

@@ -1,6 +1,8 @@
 // `npm run fuzz`: runs every libFuzzer target of tests/fuzz (one per reader, one for the CLI's
 // parameters) for a given time, from its seed corpus and dictionary, in the ASan + UBSan build.
-// Usage: node scripts/fuzz.mjs [--seconds N | --runs N] [TARGET...]   (TARGET: obj, ply_binary, ...)
+// Usage: node scripts/fuzz.mjs [--seconds N | --runs N] [--timeout S] [TARGET...]
+//        (TARGET: obj, ply_binary, ...; --timeout raises the 1 s limit for a long run on a busy
+//        machine, where the limit measures wall time; each run prints its slowest input's time).
 // Limits, as the hardening issue sets them: no input may take over 1 s (-timeout), allocate over
 // 1 GB at once (-malloc_limit_mb) or hold 2 GB in all (-rss_limit_mb). A finding is saved under
 // build/sanitize/fuzz/artifacts/ and printed with the command that replays it; the exit status is 1.
@@ -42,7 +44,7 @@ function fuzzOne(name, budget) {
     name === 'run_args' ? join(work, 'run_args.dict') : join(root, 'tests', 'fuzz', 'dict', `${name}.dict`);
   const args = [
     budget.runs ? `-runs=${budget.runs}` : `-max_total_time=${budget.seconds}`,
-    '-timeout=1',
+    `-timeout=${budget.timeout}`,
     '-malloc_limit_mb=1024',
     '-rss_limit_mb=2048',
     '-max_len=65536',
@@ -67,6 +69,7 @@ function fuzzOne(name, budget) {
     runs: stat('number_of_executed_units'),
     execPerSecond: stat('average_exec_per_sec'),
     peakMb: stat('peak_rss_mb'),
+    slowestSeconds: stat('slowest_unit_time_sec'),
     corpus: readdirSync(corpus).length,
     seconds: (Date.now() - started) / 1000,
   };
@@ -87,7 +90,8 @@ export function fuzz(targets, budget) {
     const r = fuzzOne(name, budget);
     console.log(
       `[fuzz] ${name.padEnd(10)} ${r.ok ? 'clean' : 'FINDING'}  ${String(r.runs).padStart(11)} runs  ` +
-        `${String(r.execPerSecond).padStart(7)}/s  peak ${r.peakMb} MB  corpus ${r.corpus}  ${r.seconds.toFixed(0)} s`,
+        `${String(r.execPerSecond).padStart(7)}/s  slowest ${r.slowestSeconds} s  peak ${r.peakMb} MB  ` +
+        `corpus ${r.corpus}  ${r.seconds.toFixed(0)} s`,
     );
     if (r.replay) console.log(`[fuzz] replay: ${r.replay}`);
     results.push(r);
@@ -97,11 +101,12 @@ export function fuzz(targets, budget) {
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const argv = process.argv.slice(2);
-  const budget = { seconds: 60, runs: 0 };
+  const budget = { seconds: 60, runs: 0, timeout: 1 };
   const targets = [];
   for (let i = 0; i < argv.length; ++i) {
     if (argv[i] === '--seconds') budget.seconds = Number(argv[++i]);
     else if (argv[i] === '--runs') budget.runs = Number(argv[++i]);
+    else if (argv[i] === '--timeout') budget.timeout = Number(argv[++i]);
     else if (FUZZ_TARGETS.includes(argv[i])) targets.push(argv[i]);
     else {
       console.error(`fuzz: unknown argument '${argv[i]}' (targets: ${FUZZ_TARGETS.join(', ')})`);

@@ -4,7 +4,6 @@
 #include <deque>
 
 #include "core/delaunay/delaunay_3d.h"
-#include "core/geometry/ordered_sums.h"
 
 namespace polylab {
 
@@ -13,19 +12,18 @@ namespace {
 // The squared circumradius of a tetrahedron (infinite when it is flat in doubles).
 double circumradius2(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   const Vec3 u = b - a, v = c - a, w = d - a;
-  const double det = 2 * ordered_dot(u, v.cross(w));
+  const double det = 2 * u.dot(v.cross(w));
   if (det == 0) return INFINITY;
-  const Vec3 x = (ordered_norm2(u) * v.cross(w) + ordered_norm2(v) * w.cross(u) +
-                  ordered_norm2(w) * u.cross(v)) /
-                 det;
-  return ordered_norm2(x);
+  const Vec3 x =
+      (u.squaredNorm() * v.cross(w) + v.squaredNorm() * w.cross(u) + w.squaredNorm() * u.cross(v)) /
+      det;
+  return x.squaredNorm();
 }
 
 // The centre of a triangle's circumcircle, in its plane.
 Vec3 circumcentre(const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 u = b - a, v = c - a, w = u.cross(v);
-  return a +
-         (ordered_norm2(u) * v.cross(w) + ordered_norm2(v) * w.cross(u)) / (2 * ordered_norm2(w));
+  return a + (u.squaredNorm() * v.cross(w) + v.squaredNorm() * w.cross(u)) / (2 * w.squaredNorm());
 }
 
 // Turns the triangles so that every edge two of them share runs opposite ways in the two:
@@ -125,12 +123,12 @@ AlphaShape alpha_shape(const std::vector<Vec3>& points, double alpha, Progress& 
         const auto face = corners(t, i);
         const Vec3 &a = points[face[0]], &b = points[face[1]], &c = points[face[2]];
         const Vec3 centre = circumcentre(a, b, c);
-        const double r2 = ordered_norm2(a - centre);
-        bool attached = !(r2 < alpha2) || ordered_norm2(points[d.tetrahedra[t][i]] - centre) < r2;
+        const double r2 = (a - centre).squaredNorm();
+        bool attached = !(r2 < alpha2) || (points[d.tetrahedra[t][i]] - centre).squaredNorm() < r2;
         if (other != Delaunay3d::kHull)
           for (uint32_t v : d.tetrahedra[other])
             if (v != face[0] && v != face[1] && v != face[2])
-              attached = attached || ordered_norm2(points[v] - centre) < r2;
+              attached = attached || (points[v] - centre).squaredNorm() < r2;
         in = !attached;
       }
       in_complex[4 * t + i] = in;

@@ -4,7 +4,6 @@
 #include <tuple>
 #include <unordered_map>
 
-#include "core/geometry/ordered_sums.h"
 #include "core/geometry/predicates.h"
 
 namespace polylab {
@@ -34,8 +33,8 @@ class Quickhull {
   // small that rounding is not relative, goes to the exact orient3d.
   bool sees(const Face& f, uint32_t i) const {
     const Vec3 w = p_[i] - p_[f.v[0]];
-    const double d = ordered_dot(f.normal, w);
-    const double scale = ordered_dot(f.magnitude, w.cwiseAbs());
+    const double d = f.normal.dot(w);
+    const double scale = f.magnitude.dot(w.cwiseAbs());
     if (scale > 1e-280) {
       const double bound = 1.7763568394002505e-15 * scale;  // 16 * 2^-53
       if (d > bound) return true;
@@ -43,9 +42,7 @@ class Quickhull {
     }
     return orient3d(p_[f.v[0]], p_[f.v[1]], p_[f.v[2]], p_[i]) < 0;
   }
-  double distance(const Face& f, uint32_t i) const {
-    return ordered_dot(f.normal, p_[i] - p_[f.v[0]]);
-  }
+  double distance(const Face& f, uint32_t i) const { return f.normal.dot(p_[i] - p_[f.v[0]]); }
 
   uint32_t add_face(uint32_t a, uint32_t b, uint32_t c) {
     Face f;

@@ -86,7 +86,8 @@ void report_icp(const IcpReport& r, double diagonal, OpContext& ctx) {
   std::vector<double> rms;
   for (double x : r.rms) rms.push_back(x / diagonal);
   ctx.figures["iterations"] = r.iterations;
-  ctx.figures["converged"] = r.converged;
+  ctx.figures["converged"] = r.converged();
+  ctx.figures["stopped"] = stop_reason_name(r.stopped);
   ctx.figures["pairs"] = r.pairs;
   ctx.figures["rms_ratio"] = r.final_rms / diagonal;
   ctx.figures["rms_per_iteration"] = rms;

@@ -6,8 +6,6 @@
 #include <array>
 #include <cmath>
 
-#include "core/geometry/ordered_sums.h"
-
 #include "core/ops/op_support.h"
 #include "core/ops/registry.h"
 #include "core/spatial/bsp_tree.h"
@@ -80,7 +78,7 @@ size_t nearest_to_middle(const std::vector<Vec3>& points) {
   const Vec3 middle = (lo + hi) / 2;
   size_t best = 0;
   for (size_t i = 1; i < points.size(); ++i)
-    if (ordered_distance2(points[i], middle) < ordered_distance2(points[best], middle)) best = i;
+    if ((points[i] - middle).squaredNorm() < (points[best] - middle).squaredNorm()) best = i;
   return best;
 }
 
@@ -139,7 +137,7 @@ void register_spatial_operations(Registry& r) {
            std::vector<double> distance(m.mesh.vertices_size(), NAN);
            for (VertexId v : m.mesh.vertices()) {
              const Vec3& q = m.mesh.position(v);
-             distance[v.idx()] = std::sqrt(ordered_distance2(queries[tree.knn(q, 1)[0]], q));
+             distance[v.idx()] = std::sqrt((queries[tree.knn(q, 1)[0]] - q).squaredNorm());
            }
            store_vertex_field(m, ctx, "distance_to_other", distance);
            ctx.figures["points"] = queries.size();
@@ -277,7 +275,7 @@ void register_spatial_operations(Registry& r) {
              double d = 0;
              for (uint32_t j : near) {
                if (j == i) continue;
-               if (++seen == k) d = std::sqrt(ordered_distance2(points[j], points[i]));
+               if (++seen == k) d = std::sqrt((points[j] - points[i]).squaredNorm());
              }
              distance[vertex[i]] = d;
              // Points per unit area of a sampled surface: k in the disc of radius d.

@@ -66,7 +66,10 @@ RigidTransform icp(const std::vector<Vec3>& source, const std::vector<Vec3>& sou
   std::vector<Vec3> moved(source.size());
   const bool told = bool(params.on_iteration);
   std::vector<std::pair<uint32_t, uint32_t>> kept, rejected;  // for on_iteration
-  double previous = INFINITY;
+  StoppingParams stopping = params.stopping;
+  stopping.max_iterations = params.max_iterations;
+  stopping.exact = exact;
+  StoppingRule rule(stopping);
   for (int it = 0;; ++it) {
     progress.step(double(it) / std::max(1, params.max_iterations), "closest points");
     // Correspondences from the current pose.
@@ -114,14 +117,11 @@ RigidTransform icp(const std::vector<Vec3>& source, const std::vector<Vec3>& sou
       for (const Pair& p : pairs) kept.emplace_back(p.source, p.target);
       params.on_iteration({it, rms, &t, &moved, &kept, &rejected});
     }
-    const bool small_change =
-        std::isfinite(previous) && std::abs(previous - rms) <= params.tolerance * previous;
-    if (rms <= exact || small_change || it >= params.max_iterations) {
-      r.converged = rms <= exact || small_change;
-      r.iterations = it;
+    if (rule.observe(rms) != StopReason::Running) {
+      r.stopped = rule.reason();
+      r.iterations = rule.iterations();
       break;
     }
-    previous = rms;
     // One update, composed onto the current transform.
     RigidTransform step;
     if (plane) {

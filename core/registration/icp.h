@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/geometry/stopping_rule.h"
 #include "core/registration/rigid_transform.h"
 #include "core/spatial/point_kdtree.h"
 
@@ -35,8 +36,9 @@ struct IcpParams {
   double trim_fraction = 0;
   double reject_distance = INFINITY;  // pairs farther apart are dropped (model units)
   double max_normal_angle = 60;       // degrees; pairs whose normals differ more are dropped
-  double tolerance = 1e-7;  // stop when the RMS changes by less than this, relatively (or is
-                            // below 1e-9 of the target's size: exact)
+  /// When to stop, on the RMS (core/geometry/stopping_rule.h); max_iterations above is its
+  /// cap, and an RMS below 1e-9 of the target's size is exact alignment.
+  StoppingParams stopping;
   bool with_scale = false;  // point-to-point only: a uniform scale too
   /// Told of every iteration (a trace); the rejected pairs are gathered only when set.
   std::function<void(const IcpIteration&)> on_iteration;
@@ -47,7 +49,8 @@ struct IcpReport {
   int iterations = 0;
   double final_rms = 0;  // over the kept pairs at the result
   size_t pairs = 0;      // kept at the last iteration
-  bool converged = false;
+  StopReason stopped = StopReason::Running;
+  bool converged() const { return stopped == StopReason::Converged; }
 };
 
 /// The target side: points, optional normals (needed by point-to-plane), and their tree.

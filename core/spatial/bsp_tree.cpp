@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "core/geometry/ordered_sums.h"
 #include "core/geometry/ray_triangle.h"
 
 namespace polylab {
@@ -25,7 +24,7 @@ struct Plane {
 };
 
 double signed_distance(const Plane& plane, const Vec3& p) {
-  return ordered_dot(plane.normal, p) - plane.offset;
+  return plane.normal.dot(p) - plane.offset;
 }
 
 // A triangle with any part more than `coplanar` in front is in front, more than that behind
@@ -108,9 +107,9 @@ void BspTree::split(uint32_t node, std::vector<uint32_t>& triangles, const BspTr
   for (size_t c = 0; c < tried; ++c) {
     const auto& t = triangles_[triangles[c * n / tried]];
     const Vec3 normal = (t[1] - t[0]).cross(t[2] - t[0]);
-    const double length = std::sqrt(ordered_norm2(normal));
+    const double length = normal.norm();
     if (!(length > 0)) continue;
-    candidates.push_back({normal / length, ordered_dot(normal / length, t[0])});
+    candidates.push_back({normal / length, (normal / length).dot(t[0])});
   }
   Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
   for (uint32_t t : triangles) {
@@ -222,8 +221,8 @@ BspTree::Hit BspTree::raycast(const Vec3& origin, const Vec3& direction,
       if (hit < best.t || (hit == best.t && t < best.triangle)) best = {hit, t};
     }
     if (n.leaf()) continue;
-    const double start = ordered_dot(n.normal, origin) - n.offset;
-    const double rate = ordered_dot(n.normal, direction);
+    const double start = n.normal.dot(origin) - n.offset;
+    const double rate = n.normal.dot(direction);
     // The side the ray starts in (on the plane: the side it moves into).
     const bool starts_front = start > 0 || (start == 0 && rate >= 0);
     const uint32_t near = starts_front ? n.front : n.back, far = starts_front ? n.back : n.front;
@@ -245,7 +244,7 @@ uint32_t BspTree::locate(const Vec3& p) const {
   uint32_t node = 0;
   while (!nodes_[node].leaf()) {
     const Node& n = nodes_[node];
-    node = ordered_dot(n.normal, p) - n.offset >= 0 ? n.front : n.back;
+    node = n.normal.dot(p) - n.offset >= 0 ? n.front : n.back;
   }
   return node;
 }
@@ -274,7 +273,7 @@ std::vector<std::vector<Vec3>> BspTree::plane_polygons() const {
     const Node& n = nodes_[v.node];
     if (n.leaf()) continue;
     // A square on the plane larger than the root box, cut down to the cell.
-    const Vec3 foot = centre - n.normal * (ordered_dot(n.normal, centre) - n.offset);
+    const Vec3 foot = centre - n.normal * (n.normal.dot(centre) - n.offset);
     const Vec3 u = n.normal.unitOrthogonal() * reach, w = n.normal.cross(u.normalized()) * reach;
     std::vector<Vec3> polygon{foot - u - w, foot + u - w, foot + u + w, foot - u + w};
     for (const Plane& keep : cell) polygon = clip(polygon, keep);

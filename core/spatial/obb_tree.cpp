@@ -5,7 +5,6 @@
 
 #include "core/geometry/best_fit_plane.h"
 #include "core/geometry/closest_point.h"
-#include "core/geometry/ordered_sums.h"
 
 namespace polylab {
 
@@ -21,7 +20,7 @@ double obb_squared_distance(const ObbTree::Node& box, const Vec3& p) {
   const Vec3 d = p - box.centre;
   double d2 = 0;
   for (int k = 0; k < 3; ++k) {
-    const double outside = std::abs(ordered_dot(d, box.axis[size_t(k)])) - box.half[k];
+    const double outside = std::abs(d.dot(box.axis[size_t(k)])) - box.half[k];
     if (outside > 0) d2 += outside * outside;
   }
   return d2;
@@ -54,7 +53,7 @@ void ObbTree::fit(Node& node) const {
   Vec3 lo = Vec3::Constant(INFINITY), hi = -lo;
   for (const Vec3& c : corners)
     for (int k = 0; k < 3; ++k) {
-      const double s = ordered_dot(c, node.axis[size_t(k)]);
+      const double s = c.dot(node.axis[size_t(k)]);
       lo[k] = std::min(lo[k], s);
       hi[k] = std::max(hi[k], s);
     }
@@ -76,16 +75,15 @@ void ObbTree::split(uint32_t node, const ObbTreeParams&) {
   // position in the list, so every library builds the same tree).
   double mean = 0;
   for (uint32_t t = n.first; t < n.first + n.count; ++t)
-    mean += ordered_dot(centroid(triangles_[t]), direction);
+    mean += centroid(triangles_[t]).dot(direction);
   mean /= n.count;
   const auto begin = triangles_.begin() + n.first, end = begin + n.count;
-  auto mid = std::stable_partition(begin, end, [&](const std::array<Vec3, 3>& t) {
-    return ordered_dot(centroid(t), direction) < mean;
-  });
+  auto mid = std::stable_partition(
+      begin, end, [&](const std::array<Vec3, 3>& t) { return centroid(t).dot(direction) < mean; });
   if (mid == begin || mid == end) {
     mid = begin + n.count / 2;
     std::stable_sort(begin, end, [&](const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b) {
-      return ordered_dot(centroid(a), direction) < ordered_dot(centroid(b), direction);
+      return centroid(a).dot(direction) < centroid(b).dot(direction);
     });
   }
   Node left, right;
@@ -116,7 +114,7 @@ Vec3 ObbTree::closest(const Vec3& p, double* distance) const {
         const Vec3 c =
             closest_point_on_triangle(p, triangles_[t][0], triangles_[t][1], triangles_[t][2]);
         const Vec3 e = c - p;
-        const double d2 = ordered_norm2(e);
+        const double d2 = e.squaredNorm();
         if (d2 < best2) best2 = d2, best = c;
       }
       continue;

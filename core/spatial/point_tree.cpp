@@ -4,8 +4,6 @@
 #include <numeric>
 #include <string>
 
-#include "core/geometry/ordered_sums.h"
-
 namespace polylab {
 
 double box_squared_distance(const Vec3& lo, const Vec3& hi, const Vec3& q) {
@@ -155,7 +153,7 @@ std::vector<uint32_t> PointTree::knn(const Vec3& q, size_t k,
     const Node& n = nodes_[node];
     if (n.first_child == kNone) {
       for (uint32_t j = n.first; j < n.first + n.count; ++j) {
-        const std::pair<double, uint32_t> candidate{ordered_distance2(in_order_[j], q), order_[j]};
+        const std::pair<double, uint32_t> candidate{(in_order_[j] - q).squaredNorm(), order_[j]};
         if (best.size() == k && !(candidate < best.back())) continue;
         best.insert(std::upper_bound(best.begin(), best.end(), candidate), candidate);
         if (best.size() > k) best.pop_back();
@@ -197,7 +195,7 @@ std::vector<uint32_t> PointTree::within(const Vec3& q, double radius,
     if (visited) visited->push_back(node);
     if (n.first_child == kNone) {
       for (uint32_t j = n.first; j < n.first + n.count; ++j)
-        if (ordered_distance2(in_order_[j], q) <= r2) out.push_back(order_[j]);
+        if ((in_order_[j] - q).squaredNorm() <= r2) out.push_back(order_[j]);
     } else {
       for (uint32_t c = n.children; c-- > 0;) stack.push_back(n.first_child + c);
     }

@@ -107,7 +107,7 @@ TEST(Icp, RecoversARandomRigidMotionWithBothMetrics) {
       IcpParams params;
       params.metric = metric;
       params.max_iterations = 200;
-      params.tolerance = 0;
+      params.stopping.tolerance = 0;
       IcpReport report;
       const RigidTransform found =
           icp(source.points, source.normals, tree, {}, params, progress, &report);
@@ -173,13 +173,12 @@ TEST(Icp, PointToPlaneNeedsFewerIterations) {
   IcpReport point, plane;
   IcpParams params;
   params.max_iterations = 300;
-  params.tolerance = 1e-6;
   params.metric = IcpMetric::PointToPoint;
   const RigidTransform a = icp(source.points, source.normals, tree, {}, params, progress, &point);
   params.metric = IcpMetric::PointToPlane;
   const RigidTransform b = icp(source.points, source.normals, tree, {}, params, progress, &plane);
-  EXPECT_TRUE(point.converged);
-  EXPECT_TRUE(plane.converged);
+  EXPECT_TRUE(point.converged());
+  EXPECT_TRUE(plane.converged());
   EXPECT_LT(plane.iterations, point.iterations);
   RecordProperty("point_to_point_iterations", std::to_string(point.iterations));
   RecordProperty("point_to_plane_iterations", std::to_string(plane.iterations));
