@@ -129,7 +129,8 @@ else()
   target_compile_options(polylab_tests PRIVATE ${POLYLAB_WARNINGS})
   target_link_libraries(polylab_tests PRIVATE polylab_core GTest::gtest GTest::gtest_main)
   target_compile_definitions(polylab_tests PRIVATE
-    POLYLAB_CLI_PATH="$<TARGET_FILE:polylab>" POLYLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    POLYLAB_CLI_PATH="$<TARGET_FILE:polylab>" POLYLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    POLYLAB_BINARY_DIR="${CMAKE_BINARY_DIR}")
   add_dependencies(polylab_tests polylab)
   include(GoogleTest)
   gtest_discover_tests(polylab_tests DISCOVERY_TIMEOUT 60)

@@ -1,6 +1,6 @@
 // The same answer natively and in wasm (issue 18): the pipelines of tests/pipelines/
 // pipelines.json run here, under ctest, and their counts and figures are written to
-// pipelines.native.json in the working directory (the build folder); tests/web/pipelines.test.ts
+// pipelines.native.json in the build folder; tests/web/pipelines.test.ts
 // runs the same pipelines in wasm and compares. Here each pipeline also runs twice and must give
 // bit-identical figures, and every iterative step must say why it stopped.
 #include <gtest/gtest.h>
@@ -68,7 +68,8 @@ nlohmann::ordered_json run_all() {
 
 TEST(Pipelines, GiveTheSameFiguresEveryRunAndSayWhyTheyStopped) {
   const nlohmann::ordered_json first = run_all();
-  std::ofstream("pipelines.native.json") << first.dump(1) << "\n";
+  std::ofstream(std::string(POLYLAB_BINARY_DIR) + "/pipelines.native.json")
+      << first.dump(1) << "\n";
   const nlohmann::ordered_json second = run_all();
   for (auto it = first.begin(); it != first.end(); ++it) {
     SCOPED_TRACE(it.key());
