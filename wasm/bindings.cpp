@@ -12,6 +12,7 @@
 //   seams          Uint32Array, 2 vertex indices per texture-seam edge
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
+#include <malloc.h>
 
 #include <cmath>
 #include <map>
@@ -490,4 +491,7 @@ EMSCRIPTEN_BINDINGS(polylab) {
       "operationsJson", +[] { return operations_json().dump(); });
   function(
       "liveMeshCount", +[] { return live_meshes; });
+  // Bytes malloc has handed out and not had back (the heap itself only grows): leak checks.
+  function(
+      "heapBytesInUse", +[] { return double(mallinfo().uordblks); });
 }

@@ -66,6 +66,8 @@ export interface PolylabWasmModule {
   planarDrawingJson(request: string): string;
   /** Mesh objects created and not yet deleted. */
   liveMeshCount(): number;
+  /** Bytes of the heap allocated and not freed (mallinfo's uordblks). */
+  heapBytesInUse(): number;
   HEAPU8: Uint8Array;
 }
 

@@ -72,4 +72,50 @@ describe('WorkerEngine', () => {
     expect(new TextDecoder().decode(stats.slice(0, 3))).toBe('OFF');
     engine.dispose();
   });
+
+  it(
+    'runs 1,000 operations in a row within 10% of the heap after the first 10, deleting every Mesh',
+    { timeout: 120_000 },
+    async () => {
+      const engine = new WorkerEngine(() => new FakeWorker() as unknown as Worker);
+      const meshesBefore = core.liveObjects();
+      const loaded = await engine.loadSample('bunny', { snapshot: true });
+      const original = loaded.snapshot!;
+      // Ten steps that leave the model as large as they found it: fields, a trace, a reference
+      // model, a refused run, and a subdivision simplified back.
+      const cycle: [string, Record<string, string | number | boolean>][] = [
+        ['smooth.taubin', { iterations: 2 }],
+        ['curvature.mean', {}],
+        ['mesh.normals', {}],
+        ['subdivide.loop', { levels: 1 }],
+        ['simplify.qem', { target_faces: 3674, track_distance: 'off', trace: true }],
+        ['measure.distance', { reference: 'original', samples: 10000 }],
+        ['smooth.laplacian', { iterations: 1, selection: 'no such selection' }],
+        ['remesh.isotropic', { edge_length_ratio: 0.02, iterations: 1 }],
+        ['points.sample', { count: 3000 }],
+        ['recon.poisson', { depth: 5 }],
+      ];
+      let afterFirstTen = 0;
+      let meshesDuring = 0;
+      for (let round = 0; round < 100; ++round) {
+        for (const [operation, params] of cycle) {
+          await engine
+            .run(loaded.model, operation, params, { snapshot: true, references: { original } })
+            .catch((e: unknown) => expect((e as { code: string }).code).toBe('input'));
+        }
+        if (round === 0) {
+          afterFirstTen = core.heapBytesInUse();
+          meshesDuring = core.liveObjects();
+          expect(meshesDuring).toBe(meshesBefore + 1); // the model itself, no reference left over
+        }
+        expect(core.liveObjects()).toBe(meshesDuring);
+      }
+      const afterThousand = core.heapBytesInUse();
+      console.log(`heap in use after 10 operations ${afterFirstTen} B, after 1,000 ${afterThousand} B`);
+      expect(afterThousand).toBeLessThanOrEqual(1.1 * afterFirstTen);
+      await engine.release(loaded.model);
+      engine.dispose();
+      expect(core.liveObjects()).toBe(meshesBefore);
+    },
+  );
 });

@@ -240,6 +240,11 @@ export class Core {
   liveObjects(): number {
     return this.module.liveMeshCount();
   }
+
+  /** Bytes of the wasm heap in use (allocated and not freed), for leak checks in tests. */
+  heapBytesInUse(): number {
+    return this.module.heapBytesInUse();
+  }
 }
 
 export async function loadCore(options: CoreOptions = {}): Promise<Core> {
