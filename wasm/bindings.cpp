@@ -30,6 +30,7 @@
 #include "core/mesh/stats.h"
 #include "core/mesh/triangulate.h"
 #include "core/ops/boundary_schema.h"
+#include "core/memory_budget.h"
 #include "core/ops/registry.h"
 #include "core/parametrization/atlas.h"
 #include "core/samples/samples.h"
@@ -85,6 +86,7 @@ FileFormat format_from_name(const std::string& name) {
 
 // Meshes alive in this module, so JavaScript tests can prove every object was deleted.
 int live_meshes = 0;
+bool fail_next_run_for_want_of_memory = false;  // failNextRunForWantOfMemory (tests)
 
 // An Overlay (core/ops/overlay.h) as {boxes, segments, planes} of Float32Arrays.
 val overlay_value(const Overlay& o) {
@@ -233,6 +235,10 @@ class Mesh {
         throw InputError("there is no model '" + other +
                          "' to use here; use original, previous or sample:NAME");
       };
+      if (fail_next_run_for_want_of_memory) {
+        fail_next_run_for_want_of_memory = false;
+        throw std::bad_alloc();
+      }
       OpResult result = run_operation(model_, op, values, progress, &resolver);
       std::string json = run_result_json(result).dump();  // before the trace moves out
       overlay_ = std::move(result.overlay);
@@ -449,6 +455,10 @@ std::string parse_params(const std::string& operation, const std::string& given,
 
 EMSCRIPTEN_BINDINGS(polylab) {
   using namespace emscripten;
+  // WebAssembly's 32-bit heap ends at 4 GB (-sMAXIMUM_MEMORY); what operations may still
+  // allocate is that less the heap in use (core/memory_budget.h).
+  set_memory_budget({[] { return 4294967296.0 - double(mallinfo().uordblks); },
+                     "a browser tab's 4 GB of WebAssembly memory"});
   class_<Mesh>("Mesh")
       .class_function("fromBytes", &Mesh::from_bytes, allow_raw_pointers())
       .class_function("fromArrays", &Mesh::from_arrays, allow_raw_pointers())
@@ -494,4 +504,7 @@ EMSCRIPTEN_BINDINGS(polylab) {
   // Bytes malloc has handed out and not had back (the heap itself only grows): leak checks.
   function(
       "heapBytesInUse", +[] { return double(mallinfo().uordblks); });
+  // A real run out of memory takes minutes to reach 4 GB; tests make the next run fail so.
+  function(
+      "failNextRunForWantOfMemory", +[] { fail_next_run_for_want_of_memory = true; });
 }

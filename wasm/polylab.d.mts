@@ -68,6 +68,8 @@ export interface PolylabWasmModule {
   liveMeshCount(): number;
   /** Bytes of the heap allocated and not freed (mallinfo's uordblks). */
   heapBytesInUse(): number;
+  /** For tests: the next Mesh.run throws std::bad_alloc, as a run out of memory does. */
+  failNextRunForWantOfMemory(): void;
   HEAPU8: Uint8Array;
 }
 

@@ -9,6 +9,7 @@
 #include "core/isosurface/analytic_fields.h"
 #include "core/isosurface/dual_contouring.h"
 #include "core/isosurface/marching_cubes.h"
+#include "core/memory_budget.h"
 #include "core/mesh/measures.h"
 #include "core/mesh/topology.h"
 #include "core/ops/op_support.h"
@@ -171,6 +172,21 @@ void reconstruct_from_points(Model& m, const ParamValues& p, OpContext& ctx, con
   finish_surface(m, std::move(mesh), p, ctx, pts.points, empty_message);
 }
 
+// Refuses, before any work, a grid over `box` that would not fit in memory; bytes_per_cell
+// covers the grids a method holds at once and the surface it extracts.
+void check_grid_memory(const std::string& operation, const BoundingBox& box, int resolution,
+                       double bytes_per_cell) {
+  const Vec3 extent = box.is_empty() ? Vec3(1, 1, 1) : Vec3(box.max - box.min);
+  const double longest = extent.maxCoeff();
+  double cells = 1;
+  for (int k = 0; k < 3; ++k)
+    cells *= (longest > 0 ? std::ceil(resolution * extent[k] / longest) : 1) + 6;  // + padding
+  check_memory(
+      operation, cells * bytes_per_cell,
+      "a grid of " + count_text(cells) + " cells at resolution " + std::to_string(resolution),
+      "lower the resolution");
+}
+
 ParamSpec resolution_param(int def) {
   return ParamSpec::integer("resolution", def, 8, 512, "Grid cells along the longest side",
                             "cells");
@@ -186,9 +202,13 @@ ParamSpec field_param() {
 
 // The grid of the chosen field: the points' signed distance, closed where the points leave
 // it unknown, or an analytic field.
-ScalarGrid field_grid(Model& m, const ParamValues& p, OpContext& ctx, OrientedPoints* pts) {
+ScalarGrid field_grid(const char* operation, Model& m, const ParamValues& p, OpContext& ctx,
+                      OrientedPoints* pts) {
+  constexpr double kBytesPerCell = 32;  // the field, the crossings, the surface
   const std::string field = p.text("field");
   const int resolution = int(p.integer("resolution"));
+  check_grid_memory(operation, field == "points" ? bounding_box(m.mesh) : analytic_field(field).box,
+                    resolution, kBytesPerCell);
   if (field != "points") {
     const AnalyticField& f = analytic_field(field);
     ScalarGrid grid = grid_over(f.box, resolution, 1);
@@ -347,6 +367,8 @@ void register_reconstruction_operations(Registry& r) {
                                  "Centre budget (the dense solve grows as its cube)")},
              true),
          [](Model& m, const ParamValues& p, OpContext& ctx) {
+           check_grid_memory("recon.rbf", bounding_box(m.mesh), int(p.integer("resolution")),
+                             36);  // the field and its surface
            RbfParams params;
            params.kernel = p.text("kernel") == "linear" ? RbfKernel::Linear : RbfKernel::Cubic;
            params.resolution = int(p.integer("resolution"));
@@ -382,6 +404,8 @@ void register_reconstruction_operations(Registry& r) {
                                  "a dozen of them")},
              true),
          [](Model& m, const ParamValues& p, OpContext& ctx) {
+           check_grid_memory("recon.level_set", bounding_box(m.mesh), int(p.integer("resolution")),
+                             40);  // phi, its update, the surface
            LevelSetParams params;
            params.resolution = int(p.integer("resolution"));
            params.iterations = int(p.integer("iterations"));
@@ -411,7 +435,7 @@ void register_reconstruction_operations(Registry& r) {
                             true),
          [](Model& m, const ParamValues& p, OpContext& ctx) {
            OrientedPoints pts;
-           const ScalarGrid grid = field_grid(m, p, ctx, &pts);
+           const ScalarGrid grid = field_grid("iso.marching_cubes", m, p, ctx, &pts);
            MarchingCubesParams params;
            if (ctx.trace.enabled) trace_slabs(grid, params, ctx.trace);
            finish_surface(m, marching_cubes(grid, params, ctx.progress), p, ctx, pts.points,
@@ -428,7 +452,7 @@ void register_reconstruction_operations(Registry& r) {
          with_point_options({resolution_param(96), field_param()}, true),
          [](Model& m, const ParamValues& p, OpContext& ctx) {
            OrientedPoints pts;
-           const ScalarGrid grid = field_grid(m, p, ctx, &pts);
+           const ScalarGrid grid = field_grid("iso.dual_contouring", m, p, ctx, &pts);
            DualContouringReport report;
            finish_surface(m, dual_contouring(grid, {}, ctx.progress, &report), p, ctx, pts.points,
                           "the field has no zero set in the grid");

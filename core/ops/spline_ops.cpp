@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/memory_budget.h"
 #include "core/mesh/build.h"
 #include "core/mesh/measures.h"
 #include "core/ops/op_support.h"
@@ -130,6 +131,13 @@ void register_spline_operations(Registry& r) {
            throw InputError("a NURBS net needs its weights as the vertex field 'weight'");
          // Each sheet of the net is a surface of its own (the teapot's 32 patches).
          const std::vector<ControlGrid> grids = control_grids(m.mesh);
+         const double samples = double(p.integer("samples"));
+         const double faces = 2 * double(grids.size()) * (samples - 1) * (samples - 1);
+         check_memory("spline.surface", mesh_bytes(faces),
+                      std::to_string(grids.size()) + (grids.size() == 1 ? " sheet" : " sheets") +
+                          " of " + std::to_string(int64_t(samples)) + " x " +
+                          std::to_string(int64_t(samples)) + " points",
+                      "use fewer samples");
          std::vector<SplineSurface> surfaces;
          for (const ControlGrid& grid : grids) surfaces.push_back(surface_of_grid(m.mesh, grid, p));
          PolygonSoup soup;

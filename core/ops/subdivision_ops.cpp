@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/memory_budget.h"
 #include "core/mesh/measures.h"
 #include "core/ops/op_support.h"
 #include "core/ops/registry.h"
@@ -18,9 +19,6 @@
 namespace polylab {
 
 namespace {
-
-/// Refined meshes grow fast (four times per level): past this the browser runs out of memory.
-constexpr double kMaxFaces = 20e6;
 
 std::vector<ParamSpec> scheme_params() {
   return {ParamSpec::integer("levels", 1, 1, 8, "Times to subdivide (each multiplies the faces)"),
@@ -45,8 +43,8 @@ SubdivisionParams params_of(const HalfedgeMesh& mesh, const ParamValues& p) {
   return s;
 }
 
-/// InputError before any work when the result would be too large to hold (with a selection,
-/// as if all its faces grew and none else).
+/// InputError before any work when the result would not fit in memory (with a selection, as if
+/// all its faces grew and none else).
 void check_growth(const HalfedgeMesh& mesh, const SubdivisionParams& s, const char* name,
                   double first, double then) {
   double grown = double(mesh.n_faces());
@@ -56,10 +54,10 @@ void check_growth(const HalfedgeMesh& mesh, const SubdivisionParams& s, const ch
   }
   const int levels = s.levels;
   const double faces = double(mesh.n_faces()) - grown + grown * first * std::pow(then, levels - 1);
-  if (faces > kMaxFaces)
-    throw InputError(std::string(name) + ": " + std::to_string(levels) + " levels would make " +
-                     std::to_string(int64_t(faces)) + " faces, more than " +
-                     std::to_string(int64_t(kMaxFaces)) + "; use fewer levels");
+  check_memory(name, mesh_bytes(faces) + mesh_bytes(double(mesh.n_faces())),
+               std::to_string(levels) + (levels == 1 ? " level: " : " levels: ") +
+                   count_text(faces) + " faces",
+               "use fewer levels, or refine a selection");
 }
 
 // The refined model and the figures every scheme reports.

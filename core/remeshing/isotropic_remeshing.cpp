@@ -6,6 +6,7 @@
 
 #include "core/geometry/random.h"
 #include "core/measures/quality.h"
+#include "core/memory_budget.h"
 #include "core/mesh/measures.h"
 #include "core/mesh/operators.h"
 #include "core/remeshing/edge_flips.h"
@@ -391,15 +392,12 @@ IsotropicRemeshReport remesh_isotropic(HalfedgeMesh& mesh, const IsotropicRemesh
   if (mesh.n_faces() == 0) throw InputError("remeshing needs a mesh with faces");
   if (!mesh.is_triangle_mesh())
     throw InputError("remeshing needs triangles; run mesh.triangulate first");
-  const double diagonal = bounding_box(mesh).diagonal();
-  // Each face becomes about (area / (sqrt(3)/4 L^2)) triangles: refuse what would not fit
-  // in memory rather than run out of it.
+  // Equilateral triangles of the target edge L cover the area in 4 / sqrt(3) area / L^2.
   const double expected =
       2.31 * surface_area(mesh) / (params.target_edge_length * params.target_edge_length);
-  if (expected > 5e7)
-    throw InputError("the target edge length " + std::to_string(params.target_edge_length) +
-                     " would make about " + std::to_string(size_t(expected)) +
-                     " triangles (diagonal " + std::to_string(diagonal) + "); choose a longer one");
+  check_memory("remeshing", mesh_bytes(expected),
+               "about " + count_text(expected) + " triangles at that edge length",
+               "choose a longer edge");
   const bool had_normals = mesh.has_vertex_property("v:normal");
   for (const char* name : {"v:color", "v:texcoord"})
     if (mesh.has_vertex_property(name)) mesh.remove_vertex_property(name);

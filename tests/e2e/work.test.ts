@@ -171,6 +171,39 @@ describe('links from files', () => {
 });
 
 describe('fields follow the geometry', () => {
+  it('a run that would not fit in 4 GB is refused with its estimate, one that runs out of memory restarts the engine; the model and history stay', async () => {
+    const page = await openPage(inject('baseUrl'));
+    const steps = await history(page).count();
+    const error = page.locator('[data-testid="error"]');
+    await page.selectOption('[data-testid="op-select"]', 'subdivide.loop');
+    await page.locator('[data-testid="param-levels"]').fill('7');
+    await page.click('[data-testid="op-run"]');
+    await expect
+      .poll(() => error.textContent())
+      .toMatch(
+        /this would need about [\d.]+ GB \(7 levels: [\d,]+ faces\), more than the [\d.]+ GB left of a browser tab's 4 GB/,
+      );
+    expect(await stat(page, 'faces')).toBe('3,674');
+    expect(await history(page).count()).toBe(steps);
+    // As if an estimate fell short: std::bad_alloc inside the next run, in the page's worker.
+    await page.evaluate(() =>
+      (
+        window.polylabApp as unknown as { engine: { failNextRunForTests(): Promise<void> } }
+      ).engine.failNextRunForTests(),
+    );
+    await page.locator('[data-testid="param-levels"]').fill('1');
+    await page.click('[data-testid="op-run"]');
+    await expect.poll(() => error.textContent()).toMatch(/out of memory.*the engine was restarted/);
+    expect(await stat(page, 'faces')).toBe('3,674');
+    expect(await history(page).count()).toBe(steps);
+    await run(page, 'subdivide.loop', { levels: '1' });
+    expect(await stat(page, 'faces')).toBe('14,696');
+    expect(await history(page).count()).toBe(steps + 1);
+    await page.click('[data-testid="undo"]');
+    await expect.poll(() => stat(page, 'faces')).toBe('3,674');
+    await page.close();
+  });
+
   it('a remesh drops the curvature it no longer matches and says so; undo brings it back', async () => {
     const page = await openPage(inject('baseUrl'));
     await run(page, 'curvature.mean');

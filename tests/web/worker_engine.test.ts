@@ -73,6 +73,24 @@ describe('WorkerEngine', () => {
     engine.dispose();
   });
 
+  it('recovers from a run out of memory with a new worker and every model as it was', async () => {
+    const engine = new WorkerEngine(() => new FakeWorker() as unknown as Worker);
+    const meshesBefore = core.liveObjects();
+    const model = await engine.loadSample('bunny', { snapshot: true });
+    const other = await engine.loadSample('torus', { snapshot: true });
+    core.module.failNextRunForWantOfMemory(); // as std::bad_alloc deep in an operation
+    const failed = engine.run(model.model, 'subdivide.loop', { levels: 2 });
+    await expect(failed).rejects.toMatchObject({ code: 'out-of-memory' });
+    await expect(failed).rejects.toThrow(/out of memory.*the engine was restarted; every model is as it was before/);
+    expect(engine.restarts).toBe(1);
+    expect(await engine.snapshot(model.model)).toEqual(model.snapshot);
+    expect(await engine.snapshot(other.model)).toEqual(other.snapshot);
+    const after = await engine.run(model.model, 'subdivide.loop', { levels: 1 });
+    expect(after.stats.faces).toBe(4 * 3674);
+    engine.dispose();
+    expect(core.liveObjects()).toBe(meshesBefore);
+  });
+
   it(
     'runs 1,000 operations in a row within 10% of the heap after the first 10, deleting every Mesh',
     { timeout: 120_000 },

@@ -39,7 +39,7 @@ export class WorkerEngine implements Engine {
   private models = new Map<number, { local: number; snapshot: Uint8Array }>();
   private nextModel = 1;
   private restoring: Promise<void> = Promise.resolve();
-  /** Number of times the worker was restarted to cancel an operation. */
+  /** Number of times the worker was restarted: to cancel an operation, or after a failure. */
   restarts = 0;
 
   constructor(
@@ -73,6 +73,15 @@ export class WorkerEngine implements Engine {
       for (const w of this.pending.values()) w.reject(error);
       this.pending.clear();
     };
+  }
+
+  /** After a run out of memory, or a failure inside the core, the worker's heap is spent (wasm
+   * memory never shrinks) or may be broken: a new worker gets every model back as it was before
+   * the run, and the error says so. */
+  private recoverFrom(error: unknown): unknown {
+    if (!(error instanceof PolylabError) || (error.code !== 'out-of-memory' && error.code !== 'internal')) return error;
+    this.restart();
+    return new PolylabError(`${error.message} (the engine was restarted; every model is as it was before)`, error.code);
   }
 
   /** Terminates the worker (cancelling whatever runs) and restores every model in a new one. */
@@ -204,6 +213,8 @@ export class WorkerEngine implements Engine {
       const entry = this.models.get(model);
       if (entry) entry.snapshot = result.snapshot!;
       return { ...result, model, snapshot: options.snapshot ? result.snapshot : undefined };
+    } catch (error) {
+      throw this.recoverFrom(error);
     } finally {
       options.signal?.removeEventListener('abort', onAbort);
     }
@@ -246,6 +257,10 @@ export class WorkerEngine implements Engine {
 
   async snapshot(model: number): Promise<Uint8Array> {
     return this.send<Uint8Array>({ kind: 'snapshot', model: await this.local(model) }, false);
+  }
+
+  async failNextRunForTests(): Promise<void> {
+    await this.call({ kind: 'failNextRun' });
   }
 
   async release(model: number): Promise<void> {

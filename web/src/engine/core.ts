@@ -241,6 +241,11 @@ export class Core {
     return this.module.liveMeshCount();
   }
 
+  /** For tests: the next run throws std::bad_alloc, as one out of memory does. */
+  failNextRunForWantOfMemory(): void {
+    this.module.failNextRunForWantOfMemory();
+  }
+
   /** Bytes of the wasm heap in use (allocated and not freed), for leak checks in tests. */
   heapBytesInUse(): number {
     return this.module.heapBytesInUse();

@@ -99,6 +99,8 @@ export interface Engine {
   snapshot(model: number): Promise<Uint8Array>;
   /** Frees the model's C++ object. Idempotent. */
   release(model: number): Promise<void>;
+  /** For tests: the next run fails as one out of memory does (std::bad_alloc in the core). */
+  failNextRunForTests(): Promise<void>;
   /** Stops the engine and frees everything. */
   dispose(): void;
 }
@@ -224,6 +226,10 @@ export class LocalEngine implements Engine {
   /** An exact image of the model (see Core.meshFromSnapshot). */
   async snapshot(model: number): Promise<Uint8Array> {
     return this.get(model).snapshot();
+  }
+
+  async failNextRunForTests(): Promise<void> {
+    this.core.failNextRunForWantOfMemory();
   }
 
   async release(model: number): Promise<void> {

@@ -29,7 +29,8 @@ export type Request =
   | { kind: 'setField'; model: number; name: string; values: Float32Array | Float64Array; location: FieldLocation }
   | { kind: 'exportModel'; model: number; format: FileFormat; binary: boolean }
   | { kind: 'snapshot'; model: number }
-  | { kind: 'release'; model: number };
+  | { kind: 'release'; model: number }
+  | { kind: 'failNextRun' };
 
 export interface RequestMessage {
   id: number;
