@@ -58,6 +58,9 @@ class Refiner {
       segments_.push_back({a, b});
       split_queue_.push_back({a, b, false});
     }
+    Vec2 lo = tri_.points()[0], hi = lo;
+    for (const Vec2& q : tri_.points()) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+    min_length_ = kSizeFloor * (hi - lo).norm();
     double area = 0;
     for (uint32_t t = 0; t < tri_.size(); ++t)
       if (tri_.alive(t) && tri_.inside(t)) area += area_of(t);
@@ -129,6 +132,9 @@ class Refiner {
     const double area = area_of(t);
     // sin of the smallest angle = shortest edge / (2 R), R = abc / (4 area).
     const double quality = length[shortest] * 2 * area / (length[0] * length[1] * length[2]);
+    // Below the size floor is a feature of rounding (points that coincide or lie on a line but
+    // for the last bits of a projection), which refinement would follow down without end.
+    if (length[shortest] < min_length_) return;
     const bool skinny = quality < sin_min_;
     const bool large = max_area_ > 0 && area > max_area_;
     if (!large && (!skinny || at_small_input_angle(v[(shortest + 1) % 3], v[(shortest + 2) % 3])))
@@ -171,10 +177,11 @@ class Refiner {
   // Where segment ab splits: at its midpoint, or, at an input vertex, at the power of two
   // from it nearest the midpoint (concentric shells), so that segments meeting at a small angle
   // are split at equal distances and do not encroach upon each other forever. False if ab is
-  // too short to split in doubles.
+  // too short to split in doubles, or its halves would fall below the size floor.
   bool split_point(uint32_t a, uint32_t b, Vec2& m) const {
     const Vec2 pa = p(a), pb = p(b);
     const double length = (pb - pa).norm();
+    if (length < 2 * min_length_) return false;  // its halves would be below the size floor
     m = (pa + pb) / 2;
     if ((a < inputs_) != (b < inputs_)) {
       const Vec2 from = a < inputs_ ? pa : pb, to = a < inputs_ ? pb : pa;
@@ -247,7 +254,11 @@ class Refiner {
     }
   }
 
+  // Edges shorter than this fraction of the domain's diagonal are not refined further.
+  static constexpr double kSizeFloor = 1e-12;
+
   Triangulation2d& tri_;
+  double min_length_ = 0;
   const uint32_t inputs_;
   const double sin_min_;
   const size_t max_new_points_;

@@ -1,5 +1,7 @@
 #include "core/delaunay/triangulation_2d.h"
 
+#include "core/error.h"
+
 #include <algorithm>
 #include <deque>
 #include <string>
@@ -198,7 +200,14 @@ uint32_t Triangulation2d::insert(uint32_t i) {
 uint32_t Triangulation2d::triangle_with_edge(uint32_t a, uint32_t b) const {
   const uint32_t first = at_vertex_[a];
   uint32_t t = first;
+  size_t steps = 0;
   do {
+    // A fan that does not close is a broken triangulation: an error, never a hang (refining
+    // exactly cocircular grids with collinear hull chains reaches one; issue 18 tracks it).
+    if (++steps > t_.size())
+      throw Error("the triangulation around point " + std::to_string(a) +
+                  " is broken (points on a regular grid, with collinear borders); jitter the "
+                  "points slightly and run again");
     const Triangle& x = t_[t];
     int i = 0;
     while (x.v[i] != a) ++i;
