@@ -1,5 +1,7 @@
 #include "core/delaunay/refine_2d.h"
 
+#include "core/geometry/portable_math.h"
+
 #include <algorithm>
 #include <cmath>
 #include <queue>
@@ -7,6 +9,7 @@
 
 #include "core/delaunay/triangulation_2d.h"
 #include "core/delaunay/voronoi.h"
+#include "core/geometry/portable_math.h"
 #include "core/geometry/predicates.h"
 
 namespace polylab {
@@ -15,18 +18,6 @@ namespace {
 
 constexpr uint32_t kNone = Triangulation2d::kNone;
 constexpr uint32_t kInfinite = Triangulation2d::kInfinite;
-
-// sin x for 0 <= x <= pi / 2 by its Taylor series, in plain arithmetic: the C libraries of
-// the CLI and of the browser may round std::sin differently, and the threshold decides which
-// triangles are refined, so both must see the same bits.
-double portable_sin(double x) {
-  double term = x, sum = x;
-  for (int k = 1; k < 14; ++k) {
-    term *= -x * x / double((2 * k) * (2 * k + 1));
-    sum += term;
-  }
-  return sum;
-}
 
 double cross(const Vec2& u, const Vec2& w) {
   return u.x() * w.y() - u.y() * w.x();

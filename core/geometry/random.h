@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/geometry/portable_math.h"
+
 namespace polylab {
 
 /// SplitMix64 (Steele, Lea and Flood 2014): fast, full period, good enough for sampling.
@@ -33,10 +35,10 @@ class Random {
     double u = 0;
     while (u <= 0) u = uniform();
     const double v = uniform();
-    const double r = std::sqrt(-2.0 * std::log(u));
-    spare_ = r * std::sin(6.283185307179586 * v);
+    const double r = std::sqrt(-2.0 * portable_log(u));
+    spare_ = r * portable_sin(6.283185307179586 * v);
     has_spare_ = true;
-    return r * std::cos(6.283185307179586 * v);
+    return r * portable_cos(6.283185307179586 * v);
   }
 
  private:

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/geometry/portable_math.h"
 #include "core/geometry/random.h"
 #include "core/mesh/measures.h"
 #include "core/spatial/triangle_bvh.h"
@@ -29,7 +30,7 @@ HalfedgeMesh simulate_range_scan(const HalfedgeMesh& surface, const RangeScanPar
   const Vec3 right = forward.cross(helper).normalized();
   const Vec3 up = right.cross(forward);
   const double half_extent = std::tan(std::asin(radius / distance));
-  const double cos_limit = std::cos(params.max_incidence_deg * M_PI / 180);
+  const double cos_limit = portable_cos(params.max_incidence_deg * M_PI / 180);
 
   const TriangleBvh bvh(surface);
   Random rng(params.seed);

@@ -1,5 +1,6 @@
 #include "core/samples/samples.h"
 
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -7,6 +8,7 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "core/geometry/portable_math.h"
 #include "core/geometry/random.h"
 #include "core/mesh/build.h"
 #include "core/mesh/measures.h"
@@ -89,9 +91,9 @@ HalfedgeMesh make_torus(double major_radius, double minor_radius, int major_segm
     const double theta = 2 * kPi * i / n;
     for (int j = 0; j < m; ++j) {
       const double phi = 2 * kPi * j / m;
-      const double ring = major_radius + minor_radius * std::cos(phi);
-      soup.positions.emplace_back(ring * std::cos(theta), ring * std::sin(theta),
-                                  minor_radius * std::sin(phi));
+      const double ring = major_radius + minor_radius * portable_cos(phi);
+      soup.positions.emplace_back(ring * portable_cos(theta), ring * portable_sin(theta),
+                                  minor_radius * portable_sin(phi));
     }
   }
   auto id = [&](int i, int j) { return uint32_t(((i % n) * m) + (j % m)); };
@@ -144,7 +146,8 @@ HalfedgeMesh make_cylinder(double radius, double height, int segments, int rings
   for (int j = 0; j <= rings; ++j)
     for (int i = 0; i < segments; ++i) {
       const double a = 2 * kPi * i / segments;
-      soup.positions.emplace_back(radius * std::cos(a), radius * std::sin(a), height * j / rings);
+      soup.positions.emplace_back(radius * portable_cos(a), radius * portable_sin(a),
+                                  height * j / rings);
     }
   auto id = [&](int i, int j) { return uint32_t(j * segments + (i % segments)); };
   for (int j = 0; j < rings; ++j)
@@ -256,7 +259,7 @@ HalfedgeMesh sample_control_net() {
   HalfedgeMesh net = make_grid(6, 6, 2.0, 2.0, true);
   for (Vec3& p : net.positions()) {
     p -= Vec3(1, 1, 0);
-    p.z() = 0.5 * std::sin(2.2 * p.x()) * std::cos(1.7 * p.y()) + 0.15 * p.x() * p.y();
+    p.z() = 0.5 * portable_sin(2.2 * p.x()) * portable_cos(1.7 * p.y()) + 0.15 * p.x() * p.y();
   }
   return net;
 }

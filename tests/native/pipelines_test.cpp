@@ -37,8 +37,13 @@ nlohmann::ordered_json without_times(const nlohmann::ordered_json& figures) {
 nlohmann::ordered_json run_pipeline(const nlohmann::json& pipeline,
                                     const std::map<std::string, Model>& results, Model& model) {
   model = Model{make_sample(pipeline["input"].get<std::string>()), {}};
+  std::map<std::string, Model> samples;
   const ModelResolver resolver = [&](const std::string& name) -> const Model& {
-    return results.at(name.substr(1));  // "@NAME"
+    if (name.rfind('@', 0) == 0) return results.at(name.substr(1));  // "@NAME": a pipeline's
+    auto it = samples.find(name);                                    // "sample:NAME"
+    if (it == samples.end())
+      it = samples.emplace(name, Model{make_sample(name.substr(7)), {}}).first;
+    return it->second;
   };
   auto stats = [&] {
     return nlohmann::ordered_json::parse(stats_to_json(compute_stats(model.mesh, model.repairs)));

@@ -51,6 +51,7 @@ function nativeRecords(): { [name: string]: Json } {
   const dir = join(root, 'build', 'native');
   const r = spawnSync(join(dir, 'polylab_tests'), ['--gtest_filter=Pipelines.*'], { cwd: dir, encoding: 'utf8' });
   if (r.error) throw r.error;
+  if (r.status !== 0) throw new Error(`the native pipelines failed:\n${r.stdout.slice(-3000)}`);
   return JSON.parse(readFileSync(join(dir, 'pipelines.native.json'), 'utf8')) as { [name: string]: Json };
 }
 
