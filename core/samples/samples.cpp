@@ -1,6 +1,5 @@
 #include "core/samples/samples.h"
 
-
 #include <algorithm>
 #include <array>
 #include <cmath>
