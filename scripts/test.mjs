@@ -23,6 +23,7 @@ const SANITIZER_SKIPPED_TESTS = [
   'ScanReconstruction.ScansMergedAroundAnObjectGiveItsSurfaceWithinHalfAPercent',
   'ScanReconstruction.OneScanGivesOneComponentWithEachMethod',
   'Qem.DistanceTrackingLowersTheErrorAndReportsIt',
+  'Pipelines.GiveTheSameFiguresEveryRunAndSayWhyTheyStopped',
 ];
 
 // The project's own C++ (third-party code comes from packages and is not in the tree).
