@@ -70,7 +70,7 @@ Case icp_case(const char* name, IcpMetric metric) {
             IcpParams params;
             params.metric = metric;
             params.trim_fraction = 0.2;
-            params.tolerance = 1e-5;
+            params.stopping.tolerance = 1e-5;
             found = icp(pair().source, pair().source_normals, *pair().target, {}, params, quiet,
                         &report);
             return double(pair().source.size());
