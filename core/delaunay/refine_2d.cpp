@@ -1,7 +1,5 @@
 #include "core/delaunay/refine_2d.h"
 
-#include "core/geometry/portable_math.h"
-
 #include <algorithm>
 #include <cmath>
 #include <queue>
@@ -36,13 +34,7 @@ class Refiner {
         sin_min_(portable_sin(params.min_angle * M_PI / 180)),
         max_new_points_(params.max_new_points) {
     tri_.track_vertices();
-    if (hull_is_boundary)
-      for (uint32_t t = 0; t < tri_.size(); ++t)
-        if (tri_.alive(t) && tri_.ghost(t)) {
-          int i = 0;
-          while (tri_.vertex(t, i) != kInfinite) ++i;
-          tri_.keep(tri_.vertex(t, (i + 1) % 3), tri_.vertex(t, (i + 2) % 3));
-        }
+    if (hull_is_boundary) keep_flattened_hull();
     on_segment_.assign(inputs_, kNone);
     for (const auto& [a, b] : tri_.kept_edges()) {
       segment_of_[Triangulation2d::key(a, b)] = uint32_t(segments_.size());
@@ -106,6 +98,40 @@ class Refiner {
   };
 
   const Vec2& p(uint32_t v) const { return tri_.points()[v]; }
+
+  // Keeps the hull's edges as segments, but for slivers: points on a straight border,
+  // projected onto a best-fit plane, lie on it only to rounding, and the exact hull passes
+  // over some of them with a zero-area triangle between. Refinement would split that hull
+  // edge within rounding of the point beneath it, and the triangles there would invert. The
+  // sliver is peeled off instead, its point joining the hull, and its two inner edges become
+  // the segments (a vertex on a segment splits it, as when segments are inserted).
+  void keep_flattened_hull() {
+    std::vector<std::array<uint32_t, 2>> edges;  // counter-clockwise in the triangle inside
+    for (uint32_t t = 0; t < tri_.size(); ++t)
+      if (tri_.alive(t) && tri_.ghost(t)) {
+        int i = 0;
+        while (tri_.vertex(t, i) != kInfinite) ++i;
+        edges.push_back({tri_.vertex(t, (i + 2) % 3), tri_.vertex(t, (i + 1) % 3)});
+      }
+    while (!edges.empty()) {
+      const auto [a, b] = edges.back();
+      edges.pop_back();
+      const uint32_t t = tri_.triangle_with_edge(a, b);
+      int k = 0;
+      while (tri_.vertex(t, k) != a) ++k;
+      const uint32_t c = tri_.vertex(t, (k + 2) % 3);
+      const double length = (p(b) - p(a)).norm();
+      const double along = (p(c) - p(a)).dot(p(b) - p(a)) / (length * length);
+      const double off = cross(p(b) - p(a), p(c) - p(a)) / length;
+      if (tri_.inside(t) && along > 0 && along < 1 && off <= kOnSegment * length) {
+        tri_.peel(a, b);
+        edges.push_back({a, c});
+        edges.push_back({c, b});
+      } else {
+        tri_.keep(a, b);
+      }
+    }
+  }
   double area_of(uint32_t t) const {
     return cross(p(tri_.vertex(t, 1)) - p(tri_.vertex(t, 0)),
                  p(tri_.vertex(t, 2)) - p(tri_.vertex(t, 0))) /
@@ -183,16 +209,18 @@ class Refiner {
       const double shell = std::ldexp(1.0, exponent - 1);
       m = from + (to - from) * (shell / length);
     }
+    // One step of iterative refinement brings m closer to the line through a and b (as
+    // Shewchuk's Triangle does), which rounding left it beside.
+    const Vec2 d = pb - pa, normal(-d.y(), d.x());
+    const double off = cross(d, m - pa) / d.squaredNorm();
+    if (std::isfinite(off)) m -= off * normal;
     return m != pa && m != pb;
   }
 
   void split(uint32_t a, uint32_t b) {
     Vec2 m;
     if (!split_point(a, b, m)) return;
-    uint32_t t0 = tri_.triangle_with_edge(a, b);
-    if (t0 == kNone || tri_.ghost(t0)) t0 = tri_.triangle_with_edge(b, a);
     const uint32_t segment = segment_of_.at(Triangulation2d::key(a, b));
-    tri_.find_cavity(t0, m, Triangulation2d::key(a, b));
     const uint32_t i = tri_.add_point(m);
     on_segment_.push_back(segment);
     new_points_.push_back(i);
@@ -203,7 +231,7 @@ class Refiner {
       segment_of_[Triangulation2d::key(end, i)] = segment;
       split_queue_.push_back({std::min(end, i), std::max(end, i), false});
     }
-    joined(i);
+    joined(i, tri_.split_edge(a, b, i));
   }
 
   // Inserts t's circumcentre, unless it lies outside the domain or encroaches upon segments,
@@ -231,15 +259,18 @@ class Refiner {
     const uint32_t i = tri_.add_point(c);
     on_segment_.push_back(kNone);
     new_points_.push_back(i);
-    joined(i);
+    tri_.fill_cavity(i);
+    joined(i, tri_.triangles_at(i));
   }
 
-  // Fills the cavity found with point i, checks the new triangles, and queues the segments
-  // around it, which i may encroach upon.
-  void joined(uint32_t i) {
-    for (uint32_t t : tri_.fill_cavity(i)) {
+  // Checks the triangles around the new point i, and queues the segments facing it, which i
+  // may encroach upon.
+  void joined(uint32_t i, const std::vector<uint32_t>& around) {
+    for (uint32_t t : around) {
       check(t);
-      const uint32_t u = tri_.vertex(t, 0), w = tri_.vertex(t, 1);  // the edge facing i
+      int k = 0;
+      while (tri_.vertex(t, k) != i) ++k;
+      const uint32_t u = tri_.vertex(t, (k + 1) % 3), w = tri_.vertex(t, (k + 2) % 3);
       if (u != kInfinite && w != kInfinite && tri_.kept(u, w))
         split_queue_.push_back({std::min(u, w), std::max(u, w), false});
     }
@@ -247,6 +278,8 @@ class Refiner {
 
   // Edges shorter than this fraction of the domain's diagonal are not refined further.
   static constexpr double kSizeFloor = 1e-12;
+  // A point within this fraction of a hull edge's length of it lies on it.
+  static constexpr double kOnSegment = 1e-9;
 
   Triangulation2d& tri_;
   double min_length_ = 0;

@@ -125,7 +125,7 @@ uint32_t Triangulation2d::locate(const Vec2& q, uint32_t from) {
   }
 }
 
-void Triangulation2d::find_cavity(uint32_t t0, const Vec2& q, uint64_t crossing) {
+void Triangulation2d::find_cavity(uint32_t t0, const Vec2& q) {
   ++round_;
   cavity_.assign(1, t0);
   mark_[t0] = 2 * round_;  // even: in conflict; odd: tested and not
@@ -138,10 +138,8 @@ void Triangulation2d::find_cavity(uint32_t t0, const Vec2& q, uint64_t crossing)
       if (mark_[nb] == 2 * round_) continue;
       if (mark_[nb] != 2 * round_ + 1) {
         const uint32_t u = t_[t].v[(e + 1) % 3], w = t_[t].v[(e + 2) % 3];
-        const bool finite = u != kInfinite && w != kInfinite;
-        const bool crossed = crossing != 0 && finite && key(u, w) == crossing;
-        const bool wall = walls && finite && !crossed && kept(u, w);
-        if (crossed || (!wall && conflict(nb, q))) {
+        const bool wall = walls && u != kInfinite && w != kInfinite && kept(u, w);
+        if (!wall && conflict(nb, q)) {
           mark_[nb] = 2 * round_;
           cavity_.push_back(nb);
           continue;
@@ -187,6 +185,98 @@ const std::vector<uint32_t>& Triangulation2d::fill_cavity(uint32_t i) {
   return created_;
 }
 
+void Triangulation2d::relink(uint32_t neighbour, uint32_t from, uint32_t replacement) {
+  for (uint32_t& back : t_[neighbour].n)
+    if (back == from) back = replacement;
+}
+
+std::vector<uint32_t> Triangulation2d::split_edge(uint32_t a, uint32_t b, uint32_t i) {
+  // t1 = (a, b, c) and t2 = (b, a, d) become (a, i, c), (i, b, c), (b, i, d) and (i, a, d);
+  // c or d may be the vertex at infinity, which splits a ghost in two ghosts.
+  const uint32_t t1 = triangle_with_edge(a, b), t2 = triangle_with_edge(b, a);
+  auto corner = [&](uint32_t t, uint32_t v) {
+    int k = 0;
+    while (t_[t].v[k] != v) ++k;
+    return k;
+  };
+  const int ka = corner(t1, a), kb = corner(t2, b);
+  const uint32_t c = t_[t1].v[(ka + 2) % 3], d = t_[t2].v[(kb + 2) % 3];
+  const uint32_t across_bc = t_[t1].n[ka], across_ca = t_[t1].n[(ka + 1) % 3];
+  const uint32_t across_ad = t_[t2].n[kb], across_db = t_[t2].n[(kb + 1) % 3];
+  const uint32_t A = make(a, i, c), B = make(i, b, c), C = make(b, i, d), D = make(i, a, d);
+  t_[A].n[0] = B, t_[A].n[1] = across_ca, t_[A].n[2] = D;
+  t_[B].n[0] = across_bc, t_[B].n[1] = A, t_[B].n[2] = C;
+  t_[C].n[0] = D, t_[C].n[1] = across_db, t_[C].n[2] = B;
+  t_[D].n[0] = across_ad, t_[D].n[1] = C, t_[D].n[2] = A;
+  relink(across_ca, t1, A), relink(across_bc, t1, B);
+  relink(across_db, t2, C), relink(across_ad, t2, D);
+  inside_[A] = inside_[B] = inside_[t1];
+  inside_[C] = inside_[D] = inside_[t2];
+  release(t1), release(t2);
+  for (uint32_t t : {A, B, C, D}) legalize(t, i);
+  hint_ = at_vertex_[i];
+  return triangles_at(i);
+}
+
+void Triangulation2d::legalize(uint32_t t, uint32_t i) {
+  int k = 0;
+  while (t_[t].v[k] != i) ++k;
+  const uint32_t u = t_[t].v[(k + 1) % 3], w = t_[t].v[(k + 2) % 3], nb = t_[t].n[k];
+  if (u == kInfinite || w == kInfinite || ghost(nb) || kept(u, w)) return;
+  int m = 0;
+  while (t_[nb].v[m] == u || t_[nb].v[m] == w) ++m;
+  const uint32_t e = t_[nb].v[m];
+  const Vec2 &pi = p_[i], &pu = p_[u], &pw = p_[w], &pe = p_[e];
+  // Only a convex quadrilateral flips (near a rounding-level sliver, the circle test alone
+  // could ask for a flip that inverts a triangle).
+  if (incircle(pi, pu, pw, pe) <= 0 || orient2d(pi, pu, pe) <= 0 || orient2d(pi, pe, pw) <= 0)
+    return;
+  // t = (i, u, w) and nb = (w, u, e) become t = (i, u, e) and nb = (i, e, w).
+  const uint32_t across_wi = t_[t].n[(k + 1) % 3], across_iu = t_[t].n[(k + 2) % 3];
+  const uint32_t across_ue = t_[nb].n[(m + 1) % 3], across_ew = t_[nb].n[(m + 2) % 3];
+  t_[t] = {{i, u, e}, {across_ue, nb, across_iu}};
+  t_[nb] = {{i, e, w}, {across_ew, across_wi, t}};
+  relink(across_ue, nb, t);
+  relink(across_wi, t, nb);
+  at_vertex_[i] = at_vertex_[u] = at_vertex_[e] = t;
+  at_vertex_[w] = nb;
+  legalize(t, i);
+  legalize(nb, i);
+}
+
+uint32_t Triangulation2d::peel(uint32_t a, uint32_t b) {
+  // t = (a, b, c) and its ghost g = (b, a, inf) become the ghosts (c, a, inf) and (b, c, inf).
+  const uint32_t t = triangle_with_edge(a, b), g = triangle_with_edge(b, a);
+  int k = 0;
+  while (t_[t].v[k] != a) ++k;
+  const uint32_t c = t_[t].v[(k + 2) % 3];
+  const uint32_t across_bc = t_[t].n[k], across_ca = t_[t].n[(k + 1) % 3];
+  int j = 0;
+  while (t_[g].v[j] != b) ++j;
+  const uint32_t ghost_before = t_[g].n[j], ghost_after = t_[g].n[(j + 1) % 3];
+  t_[g] = {{c, a, kInfinite}, {ghost_before, t, across_ca}};
+  t_[t] = {{b, c, kInfinite}, {g, ghost_after, across_bc}};
+  relink(across_ca, t, g);
+  relink(ghost_after, g, t);
+  at_vertex_[a] = at_vertex_[c] = g;
+  at_vertex_[b] = t;
+  inside_[t] = inside_[g] = 0;
+  return c;
+}
+
+std::vector<uint32_t> Triangulation2d::triangles_at(uint32_t v) const {
+  std::vector<uint32_t> fan;
+  const uint32_t first = at_vertex_[v];
+  uint32_t t = first;
+  do {
+    fan.push_back(t);
+    int i = 0;
+    while (t_[t].v[i] != v) ++i;
+    t = t_[t].n[(i + 2) % 3];
+  } while (t != first && fan.size() <= t_.size());
+  return fan;
+}
+
 uint32_t Triangulation2d::insert(uint32_t i) {
   const Vec2& q = p_[i];
   const uint32_t t0 = locate(q);
@@ -202,12 +292,10 @@ uint32_t Triangulation2d::triangle_with_edge(uint32_t a, uint32_t b) const {
   uint32_t t = first;
   size_t steps = 0;
   do {
-    // A fan that does not close is a broken triangulation: an error, never a hang (refining
-    // exactly cocircular grids with collinear hull chains reaches one; issue 18 tracks it).
+    // A fan that does not close is a broken triangulation: an error, never a hang.
     if (++steps > t_.size())
       throw Error("the triangulation around point " + std::to_string(a) +
-                  " is broken (points on a regular grid, with collinear borders); jitter the "
-                  "points slightly and run again");
+                  " is broken (an internal error: please report the input)");
     const Triangle& x = t_[t];
     int i = 0;
     while (x.v[i] != a) ++i;

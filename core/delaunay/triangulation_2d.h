@@ -65,10 +65,21 @@ class Triangulation2d {
   /// (ch. 12) from `from`, or from the last triangle made.
   uint32_t locate(const Vec2& q, uint32_t from = kNone);
   /// The triangles in conflict with q (whose open circumcircle holds it) reachable from t0
-  /// without crossing a kept edge, and the edges around them; nothing changes yet. The kept
-  /// edge `crossing` (a key(), or 0) is being split at q: the triangles on both its sides are
-  /// in the cavity whatever the circle tests say, so it goes even if q is off it by rounding.
-  void find_cavity(uint32_t t0, const Vec2& q, uint64_t crossing = 0);
+  /// without crossing a kept edge, and the edges around them; nothing changes yet.
+  void find_cavity(uint32_t t0, const Vec2& q);
+  /// Puts point i on edge a -> b (on it but for rounding), the triangles on its two sides
+  /// becoming two each, then flips the edges facing i that are not kept until the triangles
+  /// around it are Delaunay (Lawson 1977). A cavity would not do: rounding puts i a little off
+  /// the edge, and beyond a nearly collinear border the cavity's boundary edges no longer all
+  /// face it, so triangles would invert. Returns the triangles around i.
+  std::vector<uint32_t> split_edge(uint32_t a, uint32_t b, uint32_t i);
+  /// Takes the triangle inside the hull edge a -> b out of the triangulation, its third vertex
+  /// c joining the hull between a and b (two ghosts replace the triangle and the ghost beyond
+  /// it); returns c. For a sliver, c on a -> b but for rounding: the hull is then concave at c
+  /// by as much (vertices tracked).
+  uint32_t peel(uint32_t a, uint32_t b);
+  /// The live triangles around vertex v, ghosts among them (vertices tracked).
+  std::vector<uint32_t> triangles_at(uint32_t v) const;
   /// The edges around the last cavity found, counter-clockwise seen from inside.
   std::vector<std::array<uint32_t, 2>> cavity_boundary() const;
   /// Replaces the last cavity found by triangles joining its boundary to point i; returns them.
@@ -102,6 +113,11 @@ class Triangulation2d {
   };
 
   uint32_t make(uint32_t a, uint32_t b, uint32_t c);
+  // Where a triangle's neighbour across one of its edges points back to it, points to
+  // `replacement` instead.
+  void relink(uint32_t neighbour, uint32_t from, uint32_t replacement);
+  // Flips the edge of t facing its corner i while that makes it Delaunay, recursively.
+  void legalize(uint32_t t, uint32_t i);
   void release(uint32_t t);
   // Whether q lies in t's open circumcircle; for a ghost on the hull edge a -> b, strictly
   // beyond the edge, or on it between a and b.

@@ -177,9 +177,6 @@ bool same_model(const HalfedgeMesh& a, const HalfedgeMesh& b) {
 void expect_sound_on(const Operation& op, const std::vector<AwkwardInput>& inputs) {
   for (const AwkwardInput& input : inputs) {
     SCOPED_TRACE(op.name + " on " + input.name);
-    // Open (issue 18): refining a regular grid, cocircular with collinear borders, breaks the
-    // triangulation's fan around a point; it fails with an error instead of hanging.
-    if (op.name == "delaunay.refine" && input.name == "points on a plane") continue;
     BuildResult built = build_mesh(input.soup);
     Model model{std::move(built.mesh), built.report};
     const Model original = model;

@@ -122,6 +122,31 @@ TEST(DelaunayRefinement, RandomPointsInASquareReachTheAngleAndTheArea) {
   }
 }
 
+// A regular grid turned by an angle: its borders are straight but for rounding, so the exact
+// hull passes over some border points with zero-area slivers beneath (as a scan of a flat
+// part projected onto its best-fit plane does), and every circle of four neighbours is
+// cocircular or nearly. Splitting such a hull edge once made inverted triangles and a fan
+// that did not close.
+TEST(DelaunayRefinement, ATurnedGridKeepsItsBordersStraightAndItsArea) {
+  for (const double turn : {0.0, 0.3, 1.1, 2.0}) {
+    const double c = std::cos(turn), s = std::sin(turn);
+    auto turned = [&](double x, double y) { return Vec2(c * x - s * y, s * x + c * y); };
+    std::vector<Vec2> points;
+    for (int i = 0; i < 400; ++i) points.push_back(turned((i % 20) * 0.05, (i / 20) * 0.05));
+    Refine2dParams refine;
+    refine.min_angle = 33;
+    refine.max_area_fraction = 0.0001;
+    const Refined2d r = delaunay_refine_2d(points, {}, refine, quiet);
+    EXPECT_FALSE(r.capped);
+    const Summary summary =
+        check(points, r,
+              loop_segments({turned(0, 0), turned(0.95, 0), turned(0.95, 0.95), turned(0, 0.95)}));
+    EXPECT_GE(summary.smallest, 33 - 1e-9) << turn;
+    EXPECT_NEAR(summary.area, 0.95 * 0.95, 1e-12) << turn;
+    EXPECT_LE(summary.largest, 0.0001 * 0.95 * 0.95 * (1 + 1e-9)) << turn;
+  }
+}
+
 TEST(DelaunayRefinement, APolygonWithAHoleKeepsItsSegmentsAndItsArea) {
   std::vector<Vec2> points;
   Delaunay2dParams params;
