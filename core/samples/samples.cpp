@@ -127,11 +127,16 @@ HalfedgeMesh make_cube(double size, int segments, bool quads) {
             q[c] = v + dv;
             return vertex(q[0], q[1], q[2]);
           };
+          // One by one, in this order: corner() numbers new vertices, and the order in which
+          // a call's arguments are evaluated differs between compilers (GCC's native build
+          // and clang's wasm build numbered the cube's vertices differently).
+          const uint32_t c00 = corner(0, 0), c10 = corner(1, 0), c11 = corner(1, 1),
+                         c01 = corner(0, 1);
           // (b, c) is counter-clockwise seen from +a; the side at 0 faces -a.
           if (side == n)
-            add_quad(soup, corner(0, 0), corner(1, 0), corner(1, 1), corner(0, 1), quads);
+            add_quad(soup, c00, c10, c11, c01, quads);
           else
-            add_quad(soup, corner(0, 0), corner(0, 1), corner(1, 1), corner(1, 0), quads);
+            add_quad(soup, c00, c01, c11, c10, quads);
         }
     }
   }

@@ -33,7 +33,8 @@ nlohmann::ordered_json without_times(const nlohmann::ordered_json& figures) {
   return out;
 }
 
-// One pipeline's record: every step's figures, then the result's statistics.
+// One pipeline's record: every step's figures, then the result's statistics and a checksum of
+// its vertices in order.
 nlohmann::ordered_json run_pipeline(const nlohmann::json& pipeline,
                                     const std::map<std::string, Model>& results, Model& model) {
   model = Model{make_sample(pipeline["input"].get<std::string>()), {}};
@@ -56,7 +57,16 @@ nlohmann::ordered_json run_pipeline(const nlohmann::json& pipeline,
     const OpResult r = run_operation(model, op, op.parse(step[1]), quiet, &resolver);
     steps.push_back({{"operation", op.name}, {"figures", without_times(r.figures)}});
   }
-  return {{"steps", steps}, {"stats", stats()}};
+  // The vertices' order: statistics agree whatever it is, but what follows a step (a cut, a
+  // pin, a seed) may not. Positions as the renderer's floats, as tests/web/pipelines.test.ts
+  // reads them.
+  double order = 0;
+  for (size_t i = 0; i < model.mesh.positions().size(); ++i) {
+    const Vec3& p = model.mesh.positions()[i];
+    order += double(i % 97 + 1) *
+             (double(float(p.x())) + 2 * double(float(p.y())) + 3 * double(float(p.z())));
+  }
+  return {{"steps", steps}, {"stats", stats()}, {"vertex_order", order}};
 }
 
 nlohmann::ordered_json run_all() {

@@ -76,7 +76,11 @@ describe('pipelines natively and in wasm', () => {
           const r = await model.run(operation, values);
           steps.push({ operation, figures: withoutTimes(r.figures) });
         }
-        const record: Json = { steps, stats: model.stats() as unknown as Json };
+        const positions = model.toArrays().positions;
+        let order = 0;
+        for (let i = 0; i < positions.length / 3; ++i)
+          order += ((i % 97) + 1) * (positions[3 * i] + 2 * positions[3 * i + 1] + 3 * positions[3 * i + 2]);
+        const record: Json = { steps, stats: model.stats() as unknown as Json, vertex_order: order };
         differences(native[pipeline.name] ?? null, record, pipeline.name, mismatches);
       }
     } finally {
