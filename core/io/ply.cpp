@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <string_view>
@@ -163,43 +164,66 @@ struct VertexLayout {
   bool alpha = false;  // an alpha channel, which is not kept
 };
 
+// The vertex properties the reader gives a meaning, by every name in use (a null slot: alpha,
+// read and dropped). One table, so that the writer can keep fields from these names.
+struct StandardVertexName {
+  const char* name;
+  int VertexLayout::*slot;
+};
+constexpr StandardVertexName kStandardVertexNames[] = {
+    {"x", &VertexLayout::x},
+    {"y", &VertexLayout::y},
+    {"z", &VertexLayout::z},
+    {"nx", &VertexLayout::nx},
+    {"ny", &VertexLayout::ny},
+    {"nz", &VertexLayout::nz},
+    {"red", &VertexLayout::r},
+    {"diffuse_red", &VertexLayout::r},
+    {"r", &VertexLayout::r},
+    {"green", &VertexLayout::g},
+    {"diffuse_green", &VertexLayout::g},
+    {"g", &VertexLayout::g},
+    {"blue", &VertexLayout::b},
+    {"diffuse_blue", &VertexLayout::b},
+    {"b", &VertexLayout::b},
+    {"u", &VertexLayout::u},
+    {"s", &VertexLayout::u},
+    {"texture_u", &VertexLayout::u},
+    {"texture_s", &VertexLayout::u},
+    {"v", &VertexLayout::v},
+    {"t", &VertexLayout::v},
+    {"texture_v", &VertexLayout::v},
+    {"texture_t", &VertexLayout::v},
+    {"alpha", nullptr},
+    {"diffuse_alpha", nullptr},
+    {"a", nullptr},
+};
+// The face properties the reader gives a meaning.
+constexpr const char* kStandardFaceNames[] = {"vertex_indices", "vertex_index", "texcoord"};
+
 VertexLayout vertex_layout(const PlyElement& e) {
   VertexLayout l;
   for (int i = 0; i < int(e.properties.size()); ++i) {
     const PlyProperty& p = e.properties[size_t(i)];
     if (p.is_list) continue;
-    const std::string& n = p.name;
-    int* slot = nullptr;
-    if (n == "x")
-      slot = &l.x;
-    else if (n == "y")
-      slot = &l.y;
-    else if (n == "z")
-      slot = &l.z;
-    else if (n == "nx")
-      slot = &l.nx;
-    else if (n == "ny")
-      slot = &l.ny;
-    else if (n == "nz")
-      slot = &l.nz;
-    else if (n == "red" || n == "diffuse_red" || n == "r")
-      slot = &l.r;
-    else if (n == "green" || n == "diffuse_green" || n == "g")
-      slot = &l.g;
-    else if (n == "blue" || n == "diffuse_blue" || n == "b")
-      slot = &l.b;
-    else if (n == "u" || n == "s" || n == "texture_u" || n == "texture_s")
-      slot = &l.u;
-    else if (n == "v" || n == "t" || n == "texture_v" || n == "texture_t")
-      slot = &l.v;
-    if (slot && *slot < 0) {
-      *slot = i;
-    } else if (n == "alpha" || n == "diffuse_alpha" || n == "a") {
+    const StandardVertexName* standard = nullptr;
+    for (const StandardVertexName& s : kStandardVertexNames)
+      if (p.name == s.name) standard = &s;
+    if (standard && standard->slot && l.*(standard->slot) < 0)
+      l.*(standard->slot) = i;
+    else if (standard && !standard->slot)
       l.alpha = true;
-    } else {
-      l.scalars.push_back(i);
-    }
+    else
+      l.scalars.push_back(i);  // a field, or a second name for a slot already filled
   }
+  // Part of a normal, a colour or a texture coordinate (a lone u) is a field, not dropped.
+  for (const std::vector<int*>& group :
+       {std::vector<int*>{&l.nx, &l.ny, &l.nz}, {&l.r, &l.g, &l.b}, {&l.u, &l.v}}) {
+    if (std::all_of(group.begin(), group.end(), [](const int* s) { return *s >= 0; })) continue;
+    for (int* s : group)
+      if (*s >= 0) l.scalars.push_back(*s), *s = -1;
+  }
+  std::sort(l.scalars.begin(), l.scalars.end());
   if (l.r >= 0) l.color_is_integer = is_integer(e.properties[size_t(l.r)].type);
   return l;
 }
@@ -487,6 +511,24 @@ class PlyWriter {
 
 }  // namespace
 
+namespace {
+
+// A field's property name: one word, and none the reader would take for something else (a
+// field named "blue" beside the colours, or "alpha", which it drops) or that the element
+// already has; such a name gets a numbered suffix. The name is added to `taken`.
+std::string field_property_name(const std::string& field, std::vector<std::string>& taken) {
+  std::string base;
+  for (char c : field) base += std::isgraph(static_cast<unsigned char>(c)) ? c : '_';
+  if (base.empty()) base = "field";
+  std::string name = base;
+  for (int k = 2; std::find(taken.begin(), taken.end(), name) != taken.end(); ++k)
+    name = base + "_" + std::to_string(k);
+  taken.push_back(name);
+  return name;
+}
+
+}  // namespace
+
 std::vector<uint8_t> write_ply(const PolygonSoup& soup, bool binary) {
   // Positions are written as float when that loses nothing, as double otherwise; the other
   // attributes as float unless a value is beyond single precision's range.
@@ -523,9 +565,11 @@ std::vector<uint8_t> write_ply(const PolygonSoup& soup, bool binary) {
   if (tex)
     for (const char* c : {"texture_u", "texture_v"})
       header += std::string("property ") + real_type(tex_float) + " " + c + "\n";
+  std::vector<std::string> taken;
+  for (const StandardVertexName& s : kStandardVertexNames) taken.push_back(s.name);
   for (size_t k = 0; k < soup.vertex_scalars.size(); ++k)
     header += std::string("property ") + real_type(vertex_scalar_float[k]) + " " +
-              soup.vertex_scalars[k].name + "\n";
+              field_property_name(soup.vertex_scalars[k].name, taken) + "\n";
   if (soup.num_faces() > 0 || !soup.face_scalars.empty()) {
     header += "element face " + std::to_string(soup.num_faces()) + "\n";
     header += std::string("property list ") + (max_face > 255 ? "uint" : "uchar") +
@@ -533,9 +577,10 @@ std::vector<uint8_t> write_ply(const PolygonSoup& soup, bool binary) {
     if (corner_tex)
       header += std::string("property list ") + (max_face > 127 ? "uint" : "uchar") + " " +
                 real_type(corner_tex_float) + " texcoord\n";
+    taken.assign(std::begin(kStandardFaceNames), std::end(kStandardFaceNames));
     for (size_t k = 0; k < soup.face_scalars.size(); ++k)
       header += std::string("property ") + real_type(face_scalar_float[k]) + " " +
-                soup.face_scalars[k].name + "\n";
+                field_property_name(soup.face_scalars[k].name, taken) + "\n";
   }
   header += "end_header\n";
 

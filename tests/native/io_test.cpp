@@ -717,6 +717,31 @@ TEST(Io, PlyPropertyNamesMustBeUniqueWithinAnElement) {
             "PLY header line 7: element 'vertex' has two properties named 'y'");
 }
 
+// Found by fuzzing (issue 18): "b" and "blue" both name the blue channel; the reader takes the
+// first and keeps the second as a field named "blue", which the writer then wrote beside its
+// own blue, and the file it wrote could not be read back.
+TEST(Io, PlyFieldsKeepNamesTheReaderGivesNoOtherMeaning) {
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nproperty uchar red\nproperty uchar green\nproperty uchar b\n"
+      "property uchar blue\nproperty float u\nend_header\n"
+      "0 0 0 255 0 0 7 1\n1 0 0 0 255 0 8 2\n0 1 0 0 0 255 9 3\n";
+  const PolygonSoup soup = read_soup(bytes_of(ply), FileFormat::Ply);
+  ASSERT_EQ(soup.vertex_scalars.size(), 2u);  // "blue", and "u" (a u without a v)
+  EXPECT_EQ(soup.vertex_scalars[0].name, "blue");
+  for (const bool binary : {false, true}) {
+    const std::vector<uint8_t> written = write_soup(soup, FileFormat::Ply, WriteOptions{binary});
+    const std::string text(written.begin(), written.end());
+    EXPECT_NE(text.find("property float blue_2\n"), std::string::npos) << text.substr(0, 400);
+    EXPECT_NE(text.find("property float u_2\n"), std::string::npos);
+    const PolygonSoup again = read_soup(written, FileFormat::Ply);
+    EXPECT_EQ(again.colors, soup.colors);
+    ASSERT_EQ(again.vertex_scalars.size(), 2u);
+    EXPECT_EQ(again.vertex_scalars[0].values, soup.vertex_scalars[0].values);
+    EXPECT_EQ(again.vertex_scalars[1].values, soup.vertex_scalars[1].values);
+  }
+}
+
 TEST(Io, ValuesBeyondSinglePrecisionAreWrittenAsDoublesOrRefused) {
   PolygonSoup soup;
   soup.positions = {{0, 0, 0}, {1e300, 0, 0}, {0, 1, 0}};
