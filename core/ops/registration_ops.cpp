@@ -197,8 +197,11 @@ void register_registration_operations(Registry& r) {
          IcpReport report;
          const RigidTransform t =
              icp(a.source, a.source_normals, *a.target, start, params, ctx.progress, &report);
-         // The convergence the user sees runs through the coarse stage's refinement too.
-         report.rms.insert(report.rms.begin(), coarse.rms.begin(), coarse.rms.end());
+         // The convergence the user sees runs through the coarse stage's refinement too; that
+         // stage's last RMS is this run's first (the same pose), so it is not listed twice: one
+         // RMS at the start and one after each iteration.
+         if (!coarse.rms.empty())
+           report.rms.insert(report.rms.begin(), coarse.rms.begin(), coarse.rms.end() - 1);
          report.iterations += coarse.iterations;
          report_icp(report, a.diagonal, ctx);
          apply_and_report(m, t, *a.target, a.diagonal, ctx);

@@ -220,6 +220,16 @@ TEST(RegistrationOperations, AlignToATargetAndRefuseWhatCannotBeAligned) {
       scan, op, op.parse(nlohmann::json{{"target", "sample:points-bunny"}}), progress, &resolver);
   EXPECT_LT(r.figures["rms_ratio"].get<double>(), 1e-6);
   EXPECT_GT(r.figures["rms_per_iteration"].size(), 2u);
+  // One RMS at the start and one after each iteration, through a coarse stage too.
+  EXPECT_EQ(r.figures["rms_per_iteration"].size(), r.figures["iterations"].get<size_t>() + 1);
+  {
+    Model coarse = target;
+    transform_mesh(coarse.mesh, random_motion(rng, 20, 0.5));
+    const OpResult c = run_operation(
+        coarse, op, op.parse(nlohmann::json{{"target", "sample:points-bunny"}, {"init", "coarse"}}),
+        progress, &resolver);
+    EXPECT_EQ(c.figures["rms_per_iteration"].size(), c.figures["iterations"].get<size_t>() + 1);
+  }
   EXPECT_EQ(r.figures["transform"].size(), 16u);
   EXPECT_TRUE(scan.mesh.has_vertex_property("v:residual"));
   for (VertexId v : scan.mesh.vertices())

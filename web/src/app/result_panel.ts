@@ -12,7 +12,7 @@ function figureText(key: string, value: JsonValue): string {
     const first = value[0],
       last = value[value.length - 1];
     if (typeof first === 'number' && typeof last === 'number')
-      return `${value.length} iterations, ${formatNumber(first)} → ${formatNumber(last)}`;
+      return `${formatNumber(first)} → ${formatNumber(last)} (${value.length} values)`;
   }
   if (typeof value === 'number') return formatNumber(value);
   if (Array.isArray(value))
