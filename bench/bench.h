@@ -26,6 +26,9 @@ struct Case {
   /// cold time (the first run in a fresh process, as a user meets it) with --cold; so do cases
   /// with a setup (which then builds the inputs).
   std::function<void()> prepare = nullptr;
+  /// Whether --cold measures the case (with a prepare or a setup); off where a first run
+  /// teaches nothing the fixed-size cases do not, and would rebuild large inputs.
+  bool cold = true;
 };
 
 std::vector<Case>& registry();

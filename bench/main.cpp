@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
         "{\"case\":\"%s\",\"ms\":%.3f,\"min_ms\":%.3f,\"items\":%.0f,\"unit\":\"%s\",\"cold\":%s,"
         "\"figures\":{",
         c.name.c_str(), times[times.size() / 2], times.front(), items, c.items_unit.c_str(),
-        c.prepare || c.setup ? "true" : "false");
+        (c.prepare || c.setup) && c.cold ? "true" : "false");
     bool first = true;
     for (const auto& [k, v] : figures) {
       std::printf("%s\"%s\":%.9g", first ? "" : ",", k.c_str(), v);

@@ -189,10 +189,12 @@ const lines = [
   '',
   '| case | size | native ms | wasm ms | wasm/native | cold native ms | cold wasm ms | cold wasm/native | wasm Mitems/s | figures (wasm) |',
   '|---|---|---:|---:|---:|---:|---:|---:|---:|---|',
-  ...rows.map(
-    (r) =>
-      `| ${r.case} | ${(r.items / 1e6).toFixed(2)}M ${r.unit} | ${fmt(r.native_ms)} | ${fmt(r.wasm_ms)} | ${fmt(r.ratio, 2)} | ${fmt(r.native_cold_ms)} | ${fmt(r.wasm_cold_ms)} | ${fmt(r.wasm_cold_ms && r.native_cold_ms ? r.wasm_cold_ms / r.native_cold_ms : undefined, 2)} | ${fmt(r.wasm_ms ? r.items / r.wasm_ms / 1e3 : undefined, 2)} | ${figureText(r.figures.wasm ?? r.figures.native)} |`,
-  ),
+  ...rows
+    .filter((r) => !r.case.startsWith('growth.'))
+    .map(
+      (r) =>
+        `| ${r.case} | ${(r.items / 1e6).toFixed(2)}M ${r.unit} | ${fmt(r.native_ms)} | ${fmt(r.wasm_ms)} | ${fmt(r.ratio, 2)} | ${fmt(r.native_cold_ms)} | ${fmt(r.wasm_cold_ms)} | ${fmt(r.wasm_cold_ms && r.native_cold_ms ? r.wasm_cold_ms / r.native_cold_ms : undefined, 2)} | ${fmt(r.wasm_ms ? r.items / r.wasm_ms / 1e3 : undefined, 2)} | ${figureText(r.figures.wasm ?? r.figures.native)} |`,
+    ),
 ];
 if (peers.length > 0) {
   const pct = (v) => (v === undefined ? '–' : v.toExponential(2));
@@ -240,6 +242,52 @@ for (const { ours: name, what, peer, name: peerName } of sideBySide) {
   lines.push(
     `| ${peerName} (npm, JS) | ${peer.faces} | ${fmt(peer.ms)} | ${fmt(peer.cold_ms)} | ${ours ? fmt(peer.ms / ours.wasm_ms, 2) : '–'} |`,
   );
+}
+// Cost growth: each kernel at three sizes; the exponent of time against size, fitted by least
+// squares on the logarithms, and between the two largest sizes (where caches stop helping).
+const growth = new Map();
+for (const r of rows.filter((x) => x.case.startsWith('growth.'))) {
+  const kernel = r.case.slice('growth.'.length, r.case.lastIndexOf('/'));
+  if (!growth.has(kernel)) growth.set(kernel, []);
+  growth.get(kernel).push(r);
+}
+function growthExponent(points) {
+  const xs = points.map((p) => Math.log(p.n)),
+    ys = points.map((p) => Math.log(p.ms));
+  const mx = xs.reduce((a, b) => a + b, 0) / xs.length,
+    my = ys.reduce((a, b) => a + b, 0) / ys.length;
+  let sxy = 0,
+    sxx = 0;
+  for (let i = 0; i < xs.length; ++i) {
+    sxy += (xs[i] - mx) * (ys[i] - my);
+    sxx += (xs[i] - mx) ** 2;
+  }
+  return sxy / sxx;
+}
+if (growth.size > 0) {
+  lines.push(
+    '',
+    "Cost growth: time against size at three sizes (warm medians); the exponent fitted over all three, and between the two largest. Flagged: above the method's own by more than 0.2.",
+    '',
+    '| kernel | sizes | native ms | wasm ms | exponent native (last) | exponent wasm (last) | method | |',
+    '|---|---|---|---|---:|---:|---:|---|',
+  );
+  for (const [kernel, rs] of growth) {
+    const expected = rs[0].figures.native?.expected_exponent ?? 1;
+    const of = (key) => rs.map((r) => ({ n: r.items, ms: r[key] })).filter((p) => p.ms > 0);
+    const fit = (key) => {
+      const p = of(key);
+      if (p.length < 2) return undefined;
+      return { all: growthExponent(p), last: growthExponent(p.slice(-2)) };
+    };
+    const native = fit('native_ms'),
+      wasm = fit('wasm_ms');
+    const text = (f) => (f ? `${f.all.toFixed(2)} (${f.last.toFixed(2)})` : '–');
+    const over = [native, wasm].some((f) => f && f.all > expected + 0.2);
+    lines.push(
+      `| ${kernel} | ${rs.map((r) => r.case.slice(r.case.lastIndexOf('/') + 1)).join(', ')} ${rs[0].unit} | ${rs.map((r) => fmt(r.native_ms, 0)).join(', ')} | ${rs.map((r) => fmt(r.wasm_ms, 0)).join(', ')} | ${text(native)} | ${text(wasm)} | ${expected} | ${over ? 'above' : ''} |`,
+    );
+  }
 }
 if (browser !== undefined) {
   lines.push(
