@@ -136,6 +136,7 @@ std::string size_text(size_t n) {
 
 Model model;
 size_t current_size = 0;
+nlohmann::json last_figures;
 
 struct GrowthCases {
   GrowthCases() {
@@ -159,10 +160,15 @@ struct GrowthCases {
           };
           const size_t items =
               k.input == Input::Points ? model.mesh.n_vertices() : model.mesh.n_faces();
-          run_operation(model, op, op.parse(k.params), quiet, &resolver);
+          last_figures = run_operation(model, op, op.parse(k.params), quiet, &resolver).figures;
           return double(items);
         };
-        c.check = [&k] { report_figure("expected_exponent", k.expected); };
+        c.check = [&k] {
+          report_figure("expected_exponent", k.expected);
+          // Iterative kernels: whether growth comes from each iteration or from more of them.
+          if (last_figures.contains("iterations") && last_figures["iterations"].is_number())
+            report_figure("iterations", last_figures["iterations"].get<double>());
+        };
         registry().push_back(std::move(c));
       }
   }

@@ -52,54 +52,50 @@ HalfedgeMesh dual_contouring(const ScalarGrid& grid, const DualContouringParams&
   // sheets passing through one cell get two vertices and the result stays a manifold.
   std::unordered_map<uint64_t, std::array<uint32_t, 12>> cell_vertices;
   PolygonSoup soup;
+  CrossedCells cells(grid, iso);
   for (int k = 0; k + 1 < nz; ++k) {
     progress.step(0.7 * k / (nz - 1), "placing cell vertices");
-    for (int j = 0; j + 1 < ny; ++j)
-      for (int i = 0; i + 1 < nx; ++i) {
-        float v[8];
-        int inside;
-        if (!cell_corners(grid, i, j, k, iso, v, inside) || inside == 0 || inside == 255) continue;
-        for (float& c : v) c -= iso;
-        const CubeContour& contour = cube_contour(v, inside);
-        std::array<uint32_t, 12> ids;
-        ids.fill(UINT32_MAX);
-        int start = 0;
-        for (int l = 0; l < contour.loops; ++l) {
-          Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-          Vec3 b = Vec3::Zero(), mass = Vec3::Zero();
-          const int m = contour.loop_size[l];
-          for (int n = start; n < start + m; ++n) {
-            const int c0 = kCubeEdge[contour.edges[n]][0], c1 = kCubeEdge[contour.edges[n]][1];
-            const Vec3 p0 = grid.node(i + (c0 & 1), j + ((c0 >> 1) & 1), k + ((c0 >> 2) & 1));
-            const Vec3 p1 = grid.node(i + (c1 & 1), j + ((c1 >> 1) & 1), k + ((c1 >> 2) & 1));
-            const double t = double(-v[c0]) / double(v[c1] - v[c0]);
-            const Vec3 p = p0 + t * (p1 - p0);
-            const Vec3 normal =
-                (1 - t) *
-                    node_gradient(grid, i + (c0 & 1), j + ((c0 >> 1) & 1), k + ((c0 >> 2) & 1)) +
-                t * node_gradient(grid, i + (c1 & 1), j + ((c1 >> 1) & 1), k + ((c1 >> 2) & 1));
-            mass += p;
-            if (normal.norm() > 0) {
-              const Vec3 u = normal.normalized();
-              A += u * u.transpose();
-              b += u * u.dot(p);
-            }
+    cells.each(k, [&](int i, int j, int inside, const float* v) {
+      const CubeContour& contour = cube_contour(v, inside);
+      std::array<uint32_t, 12> ids;
+      ids.fill(UINT32_MAX);
+      int start = 0;
+      for (int l = 0; l < contour.loops; ++l) {
+        Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+        Vec3 b = Vec3::Zero(), mass = Vec3::Zero();
+        const int m = contour.loop_size[l];
+        for (int n = start; n < start + m; ++n) {
+          const int c0 = kCubeEdge[contour.edges[n]][0], c1 = kCubeEdge[contour.edges[n]][1];
+          const Vec3 p0 = grid.node(i + (c0 & 1), j + ((c0 >> 1) & 1), k + ((c0 >> 2) & 1));
+          const Vec3 p1 = grid.node(i + (c1 & 1), j + ((c1 >> 1) & 1), k + ((c1 >> 2) & 1));
+          const double t = double(-v[c0]) / double(v[c1] - v[c0]);
+          const Vec3 p = p0 + t * (p1 - p0);
+          const Vec3 normal =
+              (1 - t) *
+                  node_gradient(grid, i + (c0 & 1), j + ((c0 >> 1) & 1), k + ((c0 >> 2) & 1)) +
+              t * node_gradient(grid, i + (c1 & 1), j + ((c1 >> 1) & 1), k + ((c1 >> 2) & 1));
+          mass += p;
+          if (normal.norm() > 0) {
+            const Vec3 u = normal.normalized();
+            A += u * u.transpose();
+            b += u * u.dot(p);
           }
-          mass /= m;
-          // Minimize |A x - b|^2 + r |x - mass|^2: the regularized QEF (the mass point wins
-          // where the planes do not pin the vertex down).
-          const double r = params.regularization * std::max(A.trace(), 1e-12);
-          Vec3 x = (A + r * Eigen::Matrix3d::Identity()).ldlt().solve(b + r * mass);
-          const Vec3 lo = grid.node(i, j, k), hi = grid.node(i + 1, j + 1, k + 1);
-          if (!x.allFinite() || (x.array() < lo.array()).any() || (x.array() > hi.array()).any())
-            x = mass;
-          for (int n = start; n < start + m; ++n)
-            ids[contour.edges[n]] = uint32_t(soup.positions.size());
-          soup.positions.push_back(x);
-          start += m;
         }
-        cell_vertices.emplace(cell_key(i, j, k), ids);
+        mass /= m;
+        // Minimize |A x - b|^2 + r |x - mass|^2: the regularized QEF (the mass point wins
+        // where the planes do not pin the vertex down).
+        const double r = params.regularization * std::max(A.trace(), 1e-12);
+        Vec3 x = (A + r * Eigen::Matrix3d::Identity()).ldlt().solve(b + r * mass);
+        const Vec3 lo = grid.node(i, j, k), hi = grid.node(i + 1, j + 1, k + 1);
+        if (!x.allFinite() || (x.array() < lo.array()).any() || (x.array() > hi.array()).any())
+          x = mass;
+        for (int n = start; n < start + m; ++n)
+          ids[contour.edges[n]] = uint32_t(soup.positions.size());
+        soup.positions.push_back(x);
+        start += m;
       }
+      cell_vertices.emplace(cell_key(i, j, k), ids);
+    });
   }
   // One quad per crossed edge, from the four cells around it, counter-clockwise seen from the
   // outside (the side of larger values).

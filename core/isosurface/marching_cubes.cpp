@@ -29,37 +29,33 @@ HalfedgeMesh marching_cubes(const ScalarGrid& grid, const MarchingCubesParams& p
   };
   std::fill(xy_low.begin(), xy_low.end(), kUnset);
   std::vector<std::array<int, 3>> crossed;  // for on_slab
+  CrossedCells cells(grid, iso);
   for (int k = 0; k + 1 < nz; ++k) {
     crossed.clear();
     progress.step(double(k) / (nz - 1), "marching cubes");
     std::fill(xy_high.begin(), xy_high.end(), kUnset);
     std::fill(z_edges.begin(), z_edges.end(), kUnset);
-    for (int j = 0; j + 1 < ny; ++j)
-      for (int i = 0; i + 1 < nx; ++i) {
-        float v[8];
-        int inside;
-        if (!cell_corners(grid, i, j, k, iso, v, inside) || inside == 0 || inside == 255) continue;
-        for (float& c : v) c -= iso;
-        if (params.on_slab) crossed.push_back({i, j, inside});
-        const CubeContour& contour = cube_contour(v, inside);
-        uint32_t id[12];
-        for (int n = 0; n < contour.count; ++n) {
-          const int e = contour.edges[n];
-          const int c0 = kCubeEdge[e][0], c1 = kCubeEdge[e][1];
-          const int i0 = i + (c0 & 1), j0 = j + ((c0 >> 1) & 1), k0 = (c0 >> 2) & 1;
-          const int i1 = i + (c1 & 1), j1 = j + ((c1 >> 1) & 1), k1 = (c1 >> 2) & 1;
-          uint32_t* slot;
-          if (k0 != k1)
-            slot = &z_edges[size_t(j0) * nx + i0];
-          else if (j0 != j1)
-            slot = &(k0 ? xy_high : xy_low)[slice + size_t(j0) * nx + i0];
-          else
-            slot = &(k0 ? xy_high : xy_low)[size_t(j0) * nx + i0];
-          if (*slot == kUnset) *slot = crossing(i0, j0, k + k0, i1, j1, k + k1);
-          id[n] = *slot;
-        }
-        add_contour_triangles(contour, id, soup);
+    cells.each(k, [&](int i, int j, int inside, const float* v) {
+      if (params.on_slab) crossed.push_back({i, j, inside});
+      const CubeContour& contour = cube_contour(v, inside);
+      uint32_t id[12];
+      for (int n = 0; n < contour.count; ++n) {
+        const int e = contour.edges[n];
+        const int c0 = kCubeEdge[e][0], c1 = kCubeEdge[e][1];
+        const int i0 = i + (c0 & 1), j0 = j + ((c0 >> 1) & 1), k0 = (c0 >> 2) & 1;
+        const int i1 = i + (c1 & 1), j1 = j + ((c1 >> 1) & 1), k1 = (c1 >> 2) & 1;
+        uint32_t* slot;
+        if (k0 != k1)
+          slot = &z_edges[size_t(j0) * nx + i0];
+        else if (j0 != j1)
+          slot = &(k0 ? xy_high : xy_low)[slice + size_t(j0) * nx + i0];
+        else
+          slot = &(k0 ? xy_high : xy_low)[size_t(j0) * nx + i0];
+        if (*slot == kUnset) *slot = crossing(i0, j0, k + k0, i1, j1, k + k1);
+        id[n] = *slot;
       }
+      add_contour_triangles(contour, id, soup);
+    });
     std::swap(xy_low, xy_high);
     if (params.on_slab) params.on_slab(k, crossed, soup.face_offsets.size() - 1);
   }

@@ -26,19 +26,57 @@ struct ScalarGrid {
   size_t size() const { return size_t(nx) * size_t(ny) * size_t(nz); }
 };
 
-/// The eight corner values of cell (i, j, k) (corner c at offset (c & 1, c >> 1 & 1, c >> 2 & 1))
-/// and the bits of the corners below `iso`; false if a corner is unknown (NaN).
-inline bool cell_corners(const ScalarGrid& g, int i, int j, int k, float iso, float v[8],
-                         int& inside) {
-  inside = 0;
-  bool known = true;
-  for (int c = 0; c < 8; ++c) {
-    v[c] = g.values[g.index(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1))];
-    known = known && !std::isnan(v[c]);
-    inside |= int(v[c] < iso) << c;
+/// The cells of a grid that the surface value = iso crosses, slab by slab: those whose corners
+/// are all known (not NaN) and not all on one side. Each node of the two slices of a slab gets a
+/// byte (bit 0: below iso; bit 1: unknown), and a cell's case is assembled from two columns of
+/// four such bytes, the first shared with the cell before it; only crossed cells read their
+/// floats. Corner c of cell (i, j, k) is at offset (c & 1, c >> 1 & 1, c >> 2 & 1).
+class CrossedCells {
+ public:
+  CrossedCells(const ScalarGrid& g, float iso)
+      : g_(g), iso_(iso), slice_(size_t(g.nx) * size_t(g.ny)), low_(slice_), high_(slice_) {}
+
+  /// Calls f(i, j, inside, v) for every crossed cell of slab k, in order of j then i: `inside`
+  /// has bit c set for each corner c below iso, and v[c] is corner c's value minus iso.
+  template <class F>
+  void each(int k, F&& f) {
+    classify(k, low_);
+    classify(k + 1, high_);
+    const int nx = g_.nx;
+    for (int j = 0; j + 1 < g_.ny; ++j) {
+      const uint8_t *a = &low_[size_t(j) * nx], *b = a + nx;
+      const uint8_t *c = &high_[size_t(j) * nx], *d = c + nx;
+      auto column = [&](int i) { return unsigned(a[i] | b[i] << 2 | c[i] << 4 | d[i] << 6); };
+      unsigned left = column(0);
+      for (int i = 0; i + 1 < nx; ++i) {
+        const unsigned right = column(i + 1);
+        const unsigned inside = (left & 0x55u) | (right & 0x55u) << 1;
+        const bool unknown = ((left | right) & 0xAAu) != 0;
+        left = right;
+        if (unknown || inside == 0 || inside == 255) continue;
+        float v[8];
+        for (int corner = 0; corner < 8; ++corner)
+          v[corner] = g_.values[g_.index(i + (corner & 1), j + ((corner >> 1) & 1),
+                                         k + ((corner >> 2) & 1))] -
+                      iso_;
+        f(i, j, int(inside), v);
+      }
+    }
   }
-  return known;
-}
+
+ private:
+  void classify(int k, std::vector<uint8_t>& flags) const {
+    const float* values = &g_.values[g_.index(0, 0, k)];
+    for (size_t n = 0; n < slice_; ++n) {
+      const float x = values[n];
+      flags[n] = x < iso_ ? 1 : x == x ? 0 : 2;
+    }
+  }
+  const ScalarGrid& g_;
+  const float iso_;
+  const size_t slice_;
+  std::vector<uint8_t> low_, high_;
+};
 
 /// A grid over `box` with `resolution` cells along its longest side and `margin` extra cells on
 /// every side, values NaN. InputError for an empty box or a resolution outside [2, 1024].
