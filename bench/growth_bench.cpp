@@ -146,8 +146,8 @@ struct GrowthCases {
         Case c;
         c.name = std::string("growth.") + k.name + "/" + size_text(n);
         c.items_unit = k.input == Input::Points ? "points" : "triangles";
-        c.repeats = s == 0 ? 5 : s == 1 ? 3 : 1;
-        c.cold = false;  // first runs are measured by the fixed-size cases
+        c.repeats = s == 0 ? 5 : s == 1 ? 3 : 2;  // the fit takes the fastest (below)
+        c.cold = false;                           // first runs are measured by the fixed-size cases
         c.setup = [&k, n] {
           current_size = n;
           model = input(k.input, n);

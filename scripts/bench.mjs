@@ -137,6 +137,8 @@ const rows = native.map((n) => {
     unit: n.unit,
     native_ms: n.ms,
     wasm_ms: w?.ms,
+    native_min_ms: n.min_ms,
+    wasm_min_ms: w?.min_ms,
     ratio: w ? w.ms / n.ms : undefined,
     figures: { native: n.figures, wasm: w?.figures },
   };
@@ -280,12 +282,14 @@ if (growth.size > 0) {
       if (p.length < 2) return undefined;
       return { all: growthExponent(p), last: growthExponent(p.slice(-2)) };
     };
-    const native = fit('native_ms'),
-      wasm = fit('wasm_ms');
+    // The fastest repeat: the first run at a size pays for growing the heap (wasm) or for
+    // fresh pages (native), which the fit is not about.
+    const native = fit('native_min_ms'),
+      wasm = fit('wasm_min_ms');
     const text = (f) => (f ? `${f.all.toFixed(2)} (${f.last.toFixed(2)})` : '–');
     const over = [native, wasm].some((f) => f && f.all > expected + 0.2);
     lines.push(
-      `| ${kernel} | ${rs.map((r) => r.case.slice(r.case.lastIndexOf('/') + 1)).join(', ')} ${rs[0].unit} | ${rs.map((r) => fmt(r.native_ms, 0)).join(', ')} | ${rs.map((r) => fmt(r.wasm_ms, 0)).join(', ')} | ${text(native)} | ${text(wasm)} | ${expected} | ${over ? 'above' : ''} |`,
+      `| ${kernel} | ${rs.map((r) => r.case.slice(r.case.lastIndexOf('/') + 1)).join(', ')} ${rs[0].unit} | ${rs.map((r) => fmt(r.native_min_ms, 0)).join(', ')} | ${rs.map((r) => fmt(r.wasm_min_ms, 0)).join(', ')} | ${text(native)} | ${text(wasm)} | ${expected} | ${over ? 'above' : ''} |`,
     );
   }
 }
