@@ -148,6 +148,9 @@ IcpParams icp_params(const ParamValues& p, double diagonal) {
                                ? p.number("reject_distance_ratio") * diagonal
                                : INFINITY;
   params.with_scale = p.boolean("scale");
+  // Neither a fraction nor a distance given: the median decides which pairs are outliers, so
+  // partial overlap (two scans) works with the defaults.
+  params.adaptive_rejection = params.trim_fraction == 0 && p.number("reject_distance_ratio") == 0;
   return params;
 }
 
@@ -168,9 +171,10 @@ void register_registration_operations(Registry& r) {
                           "for clouds without them)"),
         ParamSpec::integer("max_iterations", 50, 1, 1000, "Iterations at most"),
         ParamSpec::number("trim_fraction", 0.0, 0.0, 0.9,
-                          "Drop this fraction of the farthest pairs (about 1 - overlap)"),
+                          "Drop this fraction of the farthest pairs (about 1 - overlap; with "
+                          "both this and the distance 0, pairs beyond 3x the median are dropped)"),
         ParamSpec::number("reject_distance_ratio", 0.0, 0.0, 1.0,
-                          "Drop pairs farther apart than this (0: keep all)",
+                          "Drop pairs farther apart than this (0: by the median, or the fraction)",
                           "fraction of the bbox diagonal"),
         ParamSpec::boolean("scale", false, "Also fit a uniform scale (point-to-point)"),
         ParamSpec::choice("init", {"none", "coarse"}, "none",

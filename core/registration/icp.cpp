@@ -70,6 +70,7 @@ RigidTransform icp(const std::vector<Vec3>& source, const std::vector<Vec3>& sou
   stopping.max_iterations = params.max_iterations;
   stopping.exact = exact;
   StoppingRule rule(stopping);
+  double adaptive_limit2 = INFINITY;
   for (int it = 0;; ++it) {
     progress.step(double(it) / std::max(1, params.max_iterations), "closest points");
     // Correspondences from the current pose.
@@ -85,6 +86,20 @@ RigidTransform icp(const std::vector<Vec3>& source, const std::vector<Vec3>& sou
         continue;
       }
       pairs.push_back({uint32_t(i), j, d2});
+    }
+    if (params.adaptive_rejection && pairs.size() > 3) {
+      std::vector<double> d2(pairs.size());
+      for (size_t k = 0; k < pairs.size(); ++k) d2[k] = pairs[k].distance2;
+      std::nth_element(d2.begin(), d2.begin() + long(d2.size() / 2), d2.end());
+      // Never widened again: a limit that follows the median up and down lets pairs in and out
+      // every iteration, and the RMS wanders instead of settling.
+      adaptive_limit2 = std::min(adaptive_limit2, std::max(9 * d2[d2.size() / 2], exact * exact));
+      const double limit2 = adaptive_limit2;
+      auto far = [&](const Pair& p) { return p.distance2 > limit2; };
+      if (told)
+        for (const Pair& p : pairs)
+          if (far(p)) rejected.emplace_back(p.source, p.target);
+      pairs.erase(std::remove_if(pairs.begin(), pairs.end(), far), pairs.end());
     }
     if (params.trim_fraction > 0 && !pairs.empty()) {
       const size_t keep = std::max<size_t>(
@@ -172,6 +187,9 @@ RigidTransform coarse_alignment(const std::vector<Vec3>& source,
         "collinear or too small)");
   IcpParams refine = params;
   refine.max_iterations = std::min(params.max_iterations, 20);
+  // The flips are compared by their RMS over all pairs: with outliers dropped by the median, a
+  // wrong flip that fits a small part well would win.
+  refine.adaptive_rejection = false;
   RigidTransform best;
   double best_rms = INFINITY;
   const double signs[4][2] = {{1, 1}, {-1, 1}, {1, -1}, {-1, -1}};

@@ -35,7 +35,11 @@ struct IcpParams {
   /// Fraction of the pairs, the farthest, dropped each iteration (0: none; about 1 - overlap).
   double trim_fraction = 0;
   double reject_distance = INFINITY;  // pairs farther apart are dropped (model units)
-  double max_normal_angle = 60;       // degrees; pairs whose normals differ more are dropped
+  /// Drops the pairs farther apart than 3 times the median pair's distance, each iteration
+  /// (Zhang 1994's adaptive threshold, on the median for robustness): partial overlap with no
+  /// distance or fraction to guess. Where the models overlap fully it drops only the far tail.
+  bool adaptive_rejection = false;
+  double max_normal_angle = 60;  // degrees; pairs whose normals differ more are dropped
   /// When to stop, on the RMS (core/geometry/stopping_rule.h); max_iterations above is its
   /// cap, and an RMS below 1e-9 of the target's size is exact alignment.
   StoppingParams stopping;

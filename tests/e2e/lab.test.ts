@@ -358,20 +358,24 @@ describe('reconstruction from a scan', () => {
 describe('registration', () => {
   it('moves the bunny by clicked-style pairs, brings it back by ICP, plots the RMS and colours the residual', async () => {
     const page = await openPage(inject('baseUrl'));
-    await runFromPanel(page, 'register.pairs', { pairs: '0 0 0 > 1 2 3; 1 0 0 > 1 3 3; 0 1 0 > 0 2 3; 0 0 1 > 1 2 4' });
+    // 10 degrees about z and a shift: ICP from where the pairs put it iterates back (a coarse
+    // start would land on the original at once, leaving no series to plot).
+    await runFromPanel(page, 'register.pairs', {
+      pairs:
+        '0 0 0 > 0.1 0.2 0.3; 1 0 0 > 1.08480775 0.37364818 0.3; 0 1 0 > -0.07364818 1.18480775 0.3; 0 0 1 > 0.1 0.2 1.3',
+    });
     const figure = (name: string) => page.locator(`[data-testid="figures"] [data-figure="${name}"]`).textContent();
-    expect(Number(await figure('rotation_degrees'))).toBeCloseTo(90, 6);
+    expect(Number(await figure('rotation_degrees'))).toBeCloseTo(10, 4);
     const moved = await stat(page, 'bbox');
     await page.selectOption('[data-testid="op-select"]', 'register.icp');
     await page.selectOption('[data-testid="param-target"]', 'original');
-    await page.selectOption('[data-testid="param-init"]', 'coarse');
     const before = await runs(page);
     await page.click('[data-testid="op-run"]');
     await page.waitForFunction((n) => window.polylabApp.runs > n, before, { timeout: 60_000 });
     expect(Number(await figure('rms_ratio'))).toBeLessThan(1e-6);
     expect(await page.locator('[data-testid="figure-plot"]').isVisible()).toBe(true);
     expect(await page.locator('[data-testid="field-select"]').inputValue()).toBe('residual');
-    // Discard puts the model back where the pairs had moved it (rotated: x and y swapped).
+    // Discard puts the model back where the pairs had moved it.
     expect(await stat(page, 'bbox')).not.toBe(moved);
     await page.click('[data-testid="result-discard"]');
     await expect
@@ -390,7 +394,8 @@ describe('registration', () => {
     await page.selectOption('[data-testid="scene-add"]', 'points-bunny');
     await expect.poll(() => page.locator('[data-testid="scene-list"] li').count()).toBe(1);
     await page.click('[data-testid="scene-align"]');
-    await expect.poll(() => page.url()).toContain(';matrix:');
+    // The alignment takes about a second, more on a busy machine: longer than poll's default.
+    await expect.poll(() => page.url(), { timeout: 60_000 }).toContain(';matrix:');
     // The scene cloud now sits on the moved bunny: aligning the bunny to it barely moves it.
     const check = async (p: Page) => {
       await p.selectOption('[data-testid="op-select"]', 'register.icp');

@@ -208,6 +208,40 @@ TEST(Icp, CoarseAlignmentFindsALargeRotation) {
   EXPECT_LT(alignment_error(source.points, refined, motion.inverse()) / size, 1e-4);
 }
 
+// Two simulated range scans of the bunny (noise, dropout, normals estimated) from viewpoints
+// about 50 degrees apart, one moved: register.icp with its defaults must put it back. Without
+// a fraction or a distance to drop pairs by, the parts only one scan sees once dragged the
+// result from 2% of the diagonal off to 4%; the median rule drops them.
+TEST(RegistrationOperations, TheDefaultsAlignTwoPartiallyOverlappingScans) {
+  auto scan = [](const char* z, const char* seed) {
+    Model m{make_sample("bunny"), {}};
+    run_op(m, "points.scan", {{"viewpoint_x", "20"}, {"viewpoint_z", z}, {"seed", seed}});
+    run_op(m, "points.normals", {});
+    return m;
+  };
+  const Model target = scan("10", "1"), truth = scan("-10", "2");
+  Model moving = truth;
+  run_op(moving, "mesh.transform",
+         {{"matrix", "0.9950042 -0.0998334 0 0.3 0.0998334 0.9950042 0 -0.2 0 0 1 0.1"}});
+  const ModelResolver resolver = [&](const std::string&) -> const Model& { return target; };
+  auto error = [&](const Model& m) {
+    double sum = 0;
+    for (VertexId v : m.mesh.vertices())
+      sum += (m.mesh.position(v) - truth.mesh.position(v)).norm();
+    return sum / double(m.mesh.n_vertices()) / bounding_box(truth.mesh).diagonal();
+  };
+  const double before = error(moving);
+  Progress progress;
+  const Operation& op = registry().get("register.icp");
+  const OpResult r =
+      run_operation(moving, op, op.parse(nlohmann::json{{"target", "t"}}), progress, &resolver);
+  RecordProperty("error_before", std::to_string(before));
+  RecordProperty("error_after", std::to_string(error(moving)));
+  EXPECT_GT(before, 0.015);
+  EXPECT_LT(error(moving), 0.002);
+  EXPECT_EQ(r.figures["stopped"], "converged");
+}
+
 TEST(RegistrationOperations, AlignToATargetAndRefuseWhatCannotBeAligned) {
   Model target{make_sample("points-bunny"), {}};
   Model scan = target;
