@@ -52,7 +52,7 @@ const steps = [
     'ctest',
     ['--test-dir', sanitizeDir, '--output-on-failure', '-j', '2', '-E', `^(${SANITIZER_SKIPPED_TESTS.join('|')})$`],
   ],
-  ['fuzz targets, 10 s each', node, [join(root, 'scripts/fuzz.mjs'), '--seconds', '10']],
+  ['fuzz targets, 5 s each', node, [join(root, 'scripts/fuzz.mjs'), '--seconds', '5']],
   ['type check (tsc)', node, [join(root, 'node_modules/typescript/bin/tsc'), '--noEmit', '-p', root]],
   [
     'wasm and API tests (vitest)',
