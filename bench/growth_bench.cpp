@@ -2,6 +2,7 @@
 // run_operation), on inputs of three sizes a factor of about 10 and 4 apart. scripts/bench.mjs
 // fits the exponent of time against size, natively and in wasm, and flags a kernel that grows
 // faster than its method should: an exponent above 1.2 for an O(n log n) method is a bug.
+#include <array>
 #include <cmath>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -23,38 +24,32 @@ enum class Input {
   Disc,    // an open bumpy grid of about n triangles
 };
 
+// Sizes about 10 and 4 apart: up to 4M where the kernel is fast enough, else up to 1M.
+constexpr std::array<size_t, 3> kUpTo4M = {100000, 1000000, 4000000};
+constexpr std::array<size_t, 3> kUpTo1M = {25000, 250000, 1000000};
+
 struct Kernel {
   const char* name;
   const char* op;
   nlohmann::json params;
   Input input;
-  size_t sizes[3];
+  std::array<size_t, 3> sizes;
   /// The exponent the method has: 1 for O(n) and O(n log n) (whose log n adds a few hundredths
   /// over these sizes), 1.5 for sparse factorizations of surface meshes (nested dissection).
   double expected;
 };
 
 const Kernel kKernels[] = {
-    {"smooth.taubin_10",
-     "smooth.taubin",
-     {{"iterations", 10}},
-     Input::Mesh,
-     {100000, 1000000, 4000000},
-     1},
-    {"smooth.implicit_1", "smooth.implicit", {}, Input::Mesh, {100000, 1000000, 4000000}, 1.5},
-    {"curvature.principal", "curvature.principal", {}, Input::Mesh, {100000, 1000000, 4000000}, 1},
+    {"smooth.taubin_10", "smooth.taubin", {{"iterations", 10}}, Input::Mesh, kUpTo4M, 1},
+    {"smooth.implicit_1", "smooth.implicit", {}, Input::Mesh, kUpTo4M, 1.5},
+    {"curvature.principal", "curvature.principal", {}, Input::Mesh, kUpTo4M, 1},
     {"simplify.qem_10pct",
      "simplify.qem",
      {{"target_ratio", 0.1}, {"track_distance", "off"}},
      Input::Mesh,
-     {100000, 1000000, 4000000},
+     kUpTo4M,
      1},
-    {"measure.distance",
-     "measure.distance",
-     {{"reference", "original"}},
-     Input::Mesh,
-     {100000, 1000000, 4000000},
-     1},
+    {"measure.distance", "measure.distance", {{"reference", "original"}}, Input::Mesh, kUpTo4M, 1},
     {"remesh.isotropic_3",
      "remesh.isotropic",
      {{"iterations", 3}},
@@ -67,23 +62,18 @@ const Kernel kKernels[] = {
      Input::Mesh,
      {30000, 300000, 1000000},
      1},
-    {"points.normals", "points.normals", {}, Input::Points, {100000, 1000000, 4000000}, 1},
-    {"hull.convex", "hull.convex", {}, Input::Points, {100000, 1000000, 4000000}, 1},
-    {"delaunay.triangulate",
-     "delaunay.triangulate",
-     {},
-     Input::Points,
-     {100000, 1000000, 4000000},
-     1},
-    {"recon.alpha_shape", "recon.alpha_shape", {}, Input::Points, {25000, 250000, 1000000}, 1},
+    {"points.normals", "points.normals", {}, Input::Points, kUpTo4M, 1},
+    {"hull.convex", "hull.convex", {}, Input::Points, kUpTo4M, 1},
+    {"delaunay.triangulate", "delaunay.triangulate", {}, Input::Points, kUpTo4M, 1},
+    {"recon.alpha_shape", "recon.alpha_shape", {}, Input::Points, kUpTo1M, 1},
     {"register.icp",
      "register.icp",
      {{"target", "target"}, {"trim_fraction", 0.2}},
      Input::Points,
      {40000, 400000, 1600000},
      1},
-    {"param.harmonic", "param.harmonic", {}, Input::Disc, {25000, 250000, 1000000}, 1.5},
-    {"param.lscm", "param.lscm", {}, Input::Disc, {25000, 250000, 1000000}, 1.5},
+    {"param.harmonic", "param.harmonic", {}, Input::Disc, kUpTo1M, 1.5},
+    {"param.lscm", "param.lscm", {}, Input::Disc, kUpTo1M, 1.5},
 };
 
 // The input of one kind and size; one kept at a time (the largest take a gigabyte).

@@ -109,17 +109,14 @@ class Refiner {
     std::vector<std::array<uint32_t, 2>> edges;  // counter-clockwise in the triangle inside
     for (uint32_t t = 0; t < tri_.size(); ++t)
       if (tri_.alive(t) && tri_.ghost(t)) {
-        int i = 0;
-        while (tri_.vertex(t, i) != kInfinite) ++i;
+        const int i = tri_.corner(t, kInfinite);
         edges.push_back({tri_.vertex(t, (i + 2) % 3), tri_.vertex(t, (i + 1) % 3)});
       }
     while (!edges.empty()) {
       const auto [a, b] = edges.back();
       edges.pop_back();
       const uint32_t t = tri_.triangle_with_edge(a, b);
-      int k = 0;
-      while (tri_.vertex(t, k) != a) ++k;
-      const uint32_t c = tri_.vertex(t, (k + 2) % 3);
+      const uint32_t c = tri_.vertex(t, (tri_.corner(t, a) + 2) % 3);
       const double length = (p(b) - p(a)).norm();
       const double along = (p(c) - p(a)).dot(p(b) - p(a)) / (length * length);
       const double off = cross(p(b) - p(a), p(c) - p(a)) / length;
@@ -259,8 +256,7 @@ class Refiner {
     const uint32_t i = tri_.add_point(c);
     on_segment_.push_back(kNone);
     new_points_.push_back(i);
-    tri_.fill_cavity(i);
-    joined(i, tri_.triangles_at(i));
+    joined(i, tri_.fill_cavity(i));
   }
 
   // Checks the triangles around the new point i, and queues the segments facing it, which i
@@ -268,8 +264,7 @@ class Refiner {
   void joined(uint32_t i, const std::vector<uint32_t>& around) {
     for (uint32_t t : around) {
       check(t);
-      int k = 0;
-      while (tri_.vertex(t, k) != i) ++k;
+      const int k = tri_.corner(t, i);
       const uint32_t u = tri_.vertex(t, (k + 1) % 3), w = tri_.vertex(t, (k + 2) % 3);
       if (u != kInfinite && w != kInfinite && tri_.kept(u, w))
         split_queue_.push_back({std::min(u, w), std::max(u, w), false});

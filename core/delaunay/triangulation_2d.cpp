@@ -194,11 +194,6 @@ std::vector<uint32_t> Triangulation2d::split_edge(uint32_t a, uint32_t b, uint32
   // t1 = (a, b, c) and t2 = (b, a, d) become (a, i, c), (i, b, c), (b, i, d) and (i, a, d);
   // c or d may be the vertex at infinity, which splits a ghost in two ghosts.
   const uint32_t t1 = triangle_with_edge(a, b), t2 = triangle_with_edge(b, a);
-  auto corner = [&](uint32_t t, uint32_t v) {
-    int k = 0;
-    while (t_[t].v[k] != v) ++k;
-    return k;
-  };
   const int ka = corner(t1, a), kb = corner(t2, b);
   const uint32_t c = t_[t1].v[(ka + 2) % 3], d = t_[t2].v[(kb + 2) % 3];
   const uint32_t across_bc = t_[t1].n[ka], across_ca = t_[t1].n[(ka + 1) % 3];
@@ -219,8 +214,7 @@ std::vector<uint32_t> Triangulation2d::split_edge(uint32_t a, uint32_t b, uint32
 }
 
 void Triangulation2d::legalize(uint32_t t, uint32_t i) {
-  int k = 0;
-  while (t_[t].v[k] != i) ++k;
+  const int k = corner(t, i);
   const uint32_t u = t_[t].v[(k + 1) % 3], w = t_[t].v[(k + 2) % 3], nb = t_[t].n[k];
   if (u == kInfinite || w == kInfinite || ghost(nb) || kept(u, w)) return;
   int m = 0;
@@ -247,12 +241,10 @@ void Triangulation2d::legalize(uint32_t t, uint32_t i) {
 uint32_t Triangulation2d::peel(uint32_t a, uint32_t b) {
   // t = (a, b, c) and its ghost g = (b, a, inf) become the ghosts (c, a, inf) and (b, c, inf).
   const uint32_t t = triangle_with_edge(a, b), g = triangle_with_edge(b, a);
-  int k = 0;
-  while (t_[t].v[k] != a) ++k;
+  const int k = corner(t, a);
   const uint32_t c = t_[t].v[(k + 2) % 3];
   const uint32_t across_bc = t_[t].n[k], across_ca = t_[t].n[(k + 1) % 3];
-  int j = 0;
-  while (t_[g].v[j] != b) ++j;
+  const int j = corner(g, b);
   const uint32_t ghost_before = t_[g].n[j], ghost_after = t_[g].n[(j + 1) % 3];
   t_[g] = {{c, a, kInfinite}, {ghost_before, t, across_ca}};
   t_[t] = {{b, c, kInfinite}, {g, ghost_after, across_bc}};
@@ -270,9 +262,7 @@ std::vector<uint32_t> Triangulation2d::triangles_at(uint32_t v) const {
   uint32_t t = first;
   do {
     fan.push_back(t);
-    int i = 0;
-    while (t_[t].v[i] != v) ++i;
-    t = t_[t].n[(i + 2) % 3];
+    t = t_[t].n[(corner(t, v) + 2) % 3];
   } while (t != first && fan.size() <= t_.size());
   return fan;
 }

@@ -56,6 +56,12 @@ class Triangulation2d {
   }
   /// Counter-clockwise corners; neighbour(t, i) is across the edge opposite corner i.
   uint32_t vertex(uint32_t t, int i) const { return t_[t].v[i]; }
+  /// Where vertex v (or kInfinite) is among t's corners; t must have it.
+  int corner(uint32_t t, uint32_t v) const {
+    int k = 0;
+    while (t_[t].v[k] != v) ++k;
+    return k;
+  }
   uint32_t neighbour(uint32_t t, int i) const { return t_[t].n[i]; }
   /// The live triangle whose counter-clockwise boundary runs a -> b, or kNone (vertices
   /// tracked).

@@ -509,10 +509,6 @@ class PlyWriter {
   std::string out_;
 };
 
-}  // namespace
-
-namespace {
-
 // A field's property name: one word, and none the reader would take for something else (a
 // field named "blue" beside the colours, or "alpha", which it drops) or that the element
 // already has; such a name gets a numbered suffix. The name is added to `taken`.

@@ -71,6 +71,7 @@ RigidTransform icp(const std::vector<Vec3>& source, const std::vector<Vec3>& sou
   stopping.exact = exact;
   StoppingRule rule(stopping);
   double adaptive_limit2 = INFINITY;
+  std::vector<double> d2;  // the pairs' squared distances, for their median
   for (int it = 0;; ++it) {
     progress.step(double(it) / std::max(1, params.max_iterations), "closest points");
     // Correspondences from the current pose.
@@ -88,7 +89,7 @@ RigidTransform icp(const std::vector<Vec3>& source, const std::vector<Vec3>& sou
       pairs.push_back({uint32_t(i), j, d2});
     }
     if (params.adaptive_rejection && pairs.size() > 3) {
-      std::vector<double> d2(pairs.size());
+      d2.resize(pairs.size());
       for (size_t k = 0; k < pairs.size(); ++k) d2[k] = pairs[k].distance2;
       std::nth_element(d2.begin(), d2.begin() + long(d2.size() / 2), d2.end());
       // Never widened again: a limit that follows the median up and down lets pairs in and out
