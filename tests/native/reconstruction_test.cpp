@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 #include "core/isosurface/analytic_fields.h"
 #include "core/isosurface/dual_contouring.h"
@@ -120,6 +121,32 @@ TEST(MarchingCubes, SaddleFacesNeverCrack) {
   const HalfedgeMesh mesh = marching_cubes(grid, {}, progress);
   EXPECT_GT(mesh.n_faces(), 10000u);
   expect_closed_manifold(mesh, "random field");
+}
+
+// Unknown nodes (NaN, outside a narrow band) are never interpolated: cells touching one are
+// skipped by both extractors, so half a sphere's grid unknown gives an open hemisphere of
+// finite vertices on the known side.
+TEST(MarchingCubes, CellsTouchingUnknownNodesAreSkipped) {
+  const AnalyticField& f = analytic_field("sphere");
+  ScalarGrid grid = grid_over(f.box, 32, 1);
+  Progress progress;
+  sample_field(grid, f.value, progress);
+  const int known = grid.nx / 2;  // nodes with i > known are unknown
+  for (int k = 0; k < grid.nz; ++k)
+    for (int j = 0; j < grid.ny; ++j)
+      for (int i = known + 1; i < grid.nx; ++i)
+        grid.values[grid.index(i, j, k)] = std::numeric_limits<float>::quiet_NaN();
+  const double last_known_x = grid.node(known, 0, 0).x();
+  DualContouringReport report;
+  for (const HalfedgeMesh& mesh :
+       {marching_cubes(grid, {}, progress), dual_contouring(grid, {}, progress, &report)}) {
+    EXPECT_GT(mesh.n_faces(), 500u);
+    EXPECT_GE(boundary_loops(mesh).size(), 1u);
+    for (const Vec3& p : mesh.positions()) {
+      ASSERT_TRUE(p.allFinite());
+      EXPECT_LE(p.x(), last_known_x + 1e-12);
+    }
+  }
 }
 
 TEST(DualContouring, TwoSheetsInOneCellStayApart) {
