@@ -136,8 +136,9 @@ else()
   gtest_discover_tests(polylab_tests DISCOVERY_TIMEOUT 60)
 
   if(POLYLAB_SANITIZE)
-    # One libFuzzer binary per reader (NAME:FORMAT) and one for the CLI's arguments; their seed
-    # corpora and dictionaries are in tests/fuzz, and scripts/fuzz.mjs runs them.
+    # One libFuzzer binary per reader (NAME:FORMAT), one for the CLI's arguments and one for
+    # snapshots; their seed corpora and dictionaries are in tests/fuzz, and scripts/fuzz.mjs
+    # runs them.
     set(POLYLAB_FUZZ_READERS obj:Obj off:Off ply_ascii:Ply ply_binary:Ply stl:Stl gltf:Gltf
                              glb:Glb xyz:Xyz)
     foreach(entry ${POLYLAB_FUZZ_READERS})
@@ -151,6 +152,9 @@ else()
     add_executable(fuzz_run_args ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_run_args.cpp
                                  ${CMAKE_SOURCE_DIR}/cli/run_args.cpp)
     list(APPEND POLYLAB_FUZZ_TARGETS fuzz_run_args)
+    # Snapshots: the model images inside workspace files, which users open like any file.
+    add_executable(fuzz_snapshot ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_snapshot.cpp)
+    list(APPEND POLYLAB_FUZZ_TARGETS fuzz_snapshot)
     foreach(target ${POLYLAB_FUZZ_TARGETS})
       target_compile_options(${target} PRIVATE ${POLYLAB_WARNINGS})
       target_link_libraries(${target} PRIVATE polylab_core)

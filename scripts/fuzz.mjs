@@ -1,5 +1,5 @@
 // `npm run fuzz`: runs every libFuzzer target of tests/fuzz (one per reader, one for the CLI's
-// parameters) for a given time, from its seed corpus and dictionary, in the ASan + UBSan build.
+// parameters, one for snapshots) for a given time, from its seed corpus and dictionary, in the ASan + UBSan build.
 // Usage: node scripts/fuzz.mjs [--seconds N | --runs N] [--timeout S] [TARGET...]
 //        (TARGET: obj, ply_binary, ...; --timeout raises the 1 s limit for a long run on a busy
 //        machine, where the limit measures wall time; each run prints its slowest input's time).
@@ -12,7 +12,18 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { buildSanitize, root, sanitizeDir } from './build.mjs';
 
-export const FUZZ_TARGETS = ['obj', 'off', 'ply_ascii', 'ply_binary', 'stl', 'gltf', 'glb', 'xyz', 'run_args'];
+export const FUZZ_TARGETS = [
+  'obj',
+  'off',
+  'ply_ascii',
+  'ply_binary',
+  'stl',
+  'gltf',
+  'glb',
+  'xyz',
+  'run_args',
+  'snapshot',
+];
 const seeds = join(root, 'tests', 'fuzz', 'corpus');
 const work = join(sanitizeDir, 'fuzz');
 

@@ -22,7 +22,13 @@ void check_soup(const PolygonSoup& soup) {
                      " but there are " + std::to_string(soup.face_vertices.size()) +
                      " face vertex indices");
   for (size_t f = 0; f + 1 < soup.face_offsets.size(); ++f) {
-    if (soup.face_offsets[f + 1] < soup.face_offsets[f] + 3)
+    // Offsets that run past the indices, or back (a snapshot's are the file's), are refused
+    // before any index is read; in 64 bits, so that an offset near 2^32 cannot wrap.
+    if (soup.face_offsets[f + 1] > soup.face_vertices.size())
+      throw InputError("face " + std::to_string(f) + " ends at index " +
+                       std::to_string(soup.face_offsets[f + 1]) + " but there are " +
+                       std::to_string(soup.face_vertices.size()) + " face vertex indices");
+    if (uint64_t(soup.face_offsets[f + 1]) < uint64_t(soup.face_offsets[f]) + 3)
       throw InputError(
           "face " + std::to_string(f) + " has " +
           std::to_string(int64_t(soup.face_offsets[f + 1]) - int64_t(soup.face_offsets[f])) +

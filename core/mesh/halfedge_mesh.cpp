@@ -255,6 +255,21 @@ void HalfedgeMesh::delete_vertex(VertexId v) {
   mark_deleted(v);
 }
 
+void HalfedgeMesh::relabel_halfedges(const std::vector<uint32_t>& old_of_new) {
+  std::vector<uint32_t> new_of_old(old_of_new.size()), edge_old_of_new(old_of_new.size() / 2);
+  for (uint32_t h = 0; h < old_of_new.size(); ++h) new_of_old[old_of_new[h]] = h;
+  for (uint32_t e = 0; e < edge_old_of_new.size(); ++e) edge_old_of_new[e] = old_of_new[2 * e] >> 1;
+  hprops_.compact(old_of_new);
+  eprops_.compact(edge_old_of_new);
+  auto map_h = [&](HalfedgeId h) { return h.is_valid() ? HalfedgeId(new_of_old[h.idx()]) : h; };
+  for (auto& c : vconn_.vector()) c.halfedge = map_h(c.halfedge);
+  for (auto& c : fconn_.vector()) c.halfedge = map_h(c.halfedge);
+  for (auto& c : hconn_.vector()) {
+    c.next = map_h(c.next);
+    c.prev = map_h(c.prev);
+  }
+}
+
 void HalfedgeMesh::garbage_collection() {
   if (!has_garbage()) return;
   const uint32_t nv = uint32_t(vertices_size()), ne = uint32_t(edges_size()),

@@ -341,6 +341,10 @@ class HalfedgeMesh {
   void delete_vertex(VertexId v);
   /// Removes deleted elements and renumbers the rest, keeping their relative order.
   void garbage_collection();
+  /// Renumbers the halfedges: the new halfedge h is the old old_of_new[h]. A permutation that
+  /// keeps pairs (old_of_new[h ^ 1] == old_of_new[h] ^ 1), so edges are renumbered with them;
+  /// properties and connectivity follow. The caller checks it is one (read_snapshot does).
+  void relabel_halfedges(const std::vector<uint32_t>& old_of_new);
   /// Empties the mesh and keeps only the built-in properties.
   void clear();
 

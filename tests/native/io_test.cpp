@@ -10,6 +10,7 @@
 #include "core/geometry/random.h"
 #include "core/io/formats.h"
 #include "core/io/io.h"
+#include "core/io/snapshot.h"
 #include "core/io/text_scanner.h"
 #include "core/mesh/build.h"
 #include "core/mesh/measures.h"
@@ -765,4 +766,78 @@ TEST(Io, ValuesBeyondSinglePrecisionAreWrittenAsDoublesOrRefused) {
           << e.what();
     }
   }
+}
+
+namespace {
+
+// A mesh's halfedge numbering, all of it: what a restored model must have for operations that
+// visit edges in order to give it the results the model itself gives.
+std::vector<uint32_t> numbering(const HalfedgeMesh& mesh) {
+  std::vector<uint32_t> out;
+  for (const auto& c : mesh.halfedge_connectivity())
+    out.insert(out.end(), {c.to_vertex.idx(), c.next.idx(), c.prev.idx(), c.face.idx()});
+  for (VertexId v : mesh.vertices()) out.push_back(mesh.halfedge(v).idx());
+  for (FaceId f : mesh.faces()) out.push_back(mesh.halfedge(f).idx());
+  return out;
+}
+
+}  // namespace
+
+TEST(Io, SnapshotsKeepTheHalfedgeNumberingSoOperationsGiveTheSameResults) {
+  // Subdivision numbers edges otherwise than building from the faces does; remeshing visits
+  // edges in order. An open grid: boundary halfedges and per-corner texture coordinates too.
+  for (HalfedgeMesh start : {make_bunny(), make_grid(12, 9)}) {
+    Model model{std::move(start), {}};
+    run_op(model, "subdivide.loop", {{"levels", "2"}});
+    auto corners = model.mesh.halfedge_property<Vec2>("h:texcoord", Vec2::Zero());
+    for (HalfedgeId h : model.mesh.halfedges())
+      corners[h] = Vec2(h.idx(), model.mesh.to_vertex(h).idx());  // a value per corner
+    const std::vector<uint8_t> bytes = write_snapshot(model.mesh, model.repairs);
+    BuildResult read = read_snapshot(ByteView(bytes.data(), bytes.size()));
+    Model restored{std::move(read.mesh), read.report};
+    EXPECT_MESH_VALID(restored.mesh);
+    ASSERT_EQ(numbering(restored.mesh), numbering(model.mesh));
+    auto restored_corners = restored.mesh.get_halfedge_property<Vec2>("h:texcoord");
+    ASSERT_TRUE(restored_corners);
+    for (HalfedgeId h : model.mesh.halfedges())
+      if (model.mesh.face(h).is_valid()) {
+        ASSERT_EQ(restored_corners[h], corners[h]);
+      }
+    run_op(model, "remesh.isotropic", {{"iterations", "3"}});
+    run_op(restored, "remesh.isotropic", {{"iterations", "3"}});
+    EXPECT_EQ(restored.mesh.n_faces(), model.mesh.n_faces());
+    EXPECT_EQ(restored.mesh.positions(), model.mesh.positions());
+  }
+}
+
+TEST(Io, ASnapshotWithAWrongNumberingStillGivesItsModel) {
+  Model model{make_bunny(), {}};
+  run_op(model, "subdivide.loop", {{"levels", "1"}});
+  std::vector<uint8_t> bytes = write_snapshot(model.mesh, model.repairs);
+  // The last stored number is the last face's first halfedge: one of another face instead.
+  const uint32_t elsewhere = model.mesh.halfedge(FaceId(0)).idx();
+  std::memcpy(bytes.data() + bytes.size() - 4, &elsewhere, 4);
+  BuildResult read = read_snapshot(ByteView(bytes.data(), bytes.size()));
+  EXPECT_MESH_VALID(read.mesh);
+  EXPECT_NE(numbering(read.mesh), numbering(model.mesh));  // built afresh
+  EXPECT_EQ(read.mesh.n_faces(), model.mesh.n_faces());
+  for (FaceId f : model.mesh.faces()) {  // the same faces, corner by corner
+    std::vector<VertexId> a, b;
+    for (HalfedgeId h : model.mesh.halfedges(f)) a.push_back(model.mesh.to_vertex(h));
+    for (HalfedgeId h : read.mesh.halfedges(f)) b.push_back(read.mesh.to_vertex(h));
+    std::rotate(b.begin(), std::find(b.begin(), b.end(), a[0]), b.end());
+    ASSERT_EQ(a, b);
+  }
+}
+
+TEST(Io, FaceOffsetsThatRunPastTheIndicesAreRefusedBeforeAnyIsRead) {
+  // A snapshot's offsets are the file's: one past the end, with a last offset that matches.
+  PolygonSoup soup;
+  soup.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+  soup.face_vertices = {0, 1, 2};
+  soup.face_offsets = {0, 100, 3};
+  EXPECT_EQ(error_of([&] { build_mesh(soup); }),
+            "face 0 ends at index 100 but there are 3 face vertex indices");
+  soup.face_offsets = {0, 4294967295u, 3};  // would wrap in 32 bits
+  EXPECT_NE(error_of([&] { build_mesh(soup); }), "(no error)");
 }
