@@ -169,9 +169,11 @@ file(GLOB POLYLAB_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cp
 add_executable(polylab_bench EXCLUDE_FROM_ALL ${POLYLAB_BENCH_SOURCES})
 target_compile_options(polylab_bench PRIVATE ${POLYLAB_WARNINGS})
 target_link_libraries(polylab_bench PRIVATE polylab_core)
+# The suite cases read bench/suite.json from the source tree (in wasm through Node's own files).
+target_compile_definitions(polylab_bench PRIVATE POLYLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 if(EMSCRIPTEN)
   # .cjs: package.json declares ES modules, and this output is a CommonJS script.
   set_target_properties(polylab_bench PROPERTIES SUFFIX ".cjs")
-  target_link_options(polylab_bench PRIVATE -fwasm-exceptions -msimd128 -sENVIRONMENT=node
+  target_link_options(polylab_bench PRIVATE -fwasm-exceptions -msimd128 -sENVIRONMENT=node -sNODERAWFS=1
     -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB -sINITIAL_MEMORY=64MB)
 endif()

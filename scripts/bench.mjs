@@ -2,8 +2,8 @@
 // one run (the machine is shared and noisy: compare ratios), plus the browser: the time from
 // choosing a 1M-triangle binary PLY to its first frame on screen.
 import { spawnSync } from 'node:child_process';
-import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { cpus, tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { delaunatorSquare, meshoptimizerSimplify, quickhull3dBall } from './bench_peers.mjs';
 import { buildNative, buildWasm, nativeDir, root, wasmDir } from './build.mjs';
@@ -180,6 +180,31 @@ if ('delaunay.2d_1M_uniform'.includes(filter) || filter.startsWith('delaunay') |
   });
 rmSync(inputs, { recursive: true, force: true });
 
+// The reference figures of the browser benchmark (#bench divides its own times by them): the
+// suite's native and wasm-under-Node times from this run, merged into the committed file so that
+// a filtered run updates only its cases.
+function writeSuiteReference(suiteRows) {
+  if (suiteRows.length === 0) return;
+  const path = join(root, 'bench', 'suite_reference.json');
+  const reference = existsSync(path) ? JSON.parse(readFileSync(path, 'utf8')) : { cases: {} };
+  const commit = spawnSync('git', ['rev-parse', '--short', 'HEAD'], { cwd: root, encoding: 'utf8' }).stdout.trim();
+  for (const r of suiteRows)
+    reference.cases[r.case.slice('suite.'.length)] = {
+      native_ms: r.native_ms,
+      native_cold_ms: r.native_cold_ms,
+      wasm_node_ms: r.wasm_ms,
+      wasm_node_cold_ms: r.wasm_cold_ms,
+      faces: r.figures.native?.faces,
+      vertices: r.figures.native?.vertices,
+      date: new Date().toISOString().slice(0, 10),
+      commit,
+      machine: `${cpus()[0]?.model ?? 'unknown'}, ${cpus().length} cores`,
+    };
+  const about =
+    'Reference figures of the browser benchmark (bench/suite.json), written by npm run bench: warm is the median of the repeats, cold the first run in a fresh process; the app shows its own times over these.';
+  writeFileSync(path, JSON.stringify({ about, cases: reference.cases }, null, 2) + '\n');
+}
+
 // A case's reported figures, compactly: "flipped 0, angle_distortion_mean 0.0123".
 const figureText = (f) =>
   Object.entries(f ?? {})
@@ -303,6 +328,7 @@ if (browser !== undefined) {
   );
 }
 console.log('\n' + lines.join('\n'));
+writeSuiteReference(rows.filter((r) => r.case.startsWith('suite.')));
 mkdirSync(join(root, 'bench', 'results'), { recursive: true });
 writeFileSync(
   join(root, 'bench', 'results', 'latest.json'),

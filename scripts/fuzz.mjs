@@ -1,5 +1,6 @@
 // `npm run fuzz`: runs every libFuzzer target of tests/fuzz (one per reader, one for the CLI's
-// parameters, one for snapshots) for a given time, from its seed corpus and dictionary, in the ASan + UBSan build.
+// parameters, one for snapshots) for a given time, from its seed corpus and dictionary, in the
+// ASan + UBSan build.
 // Usage: node scripts/fuzz.mjs [--seconds N | --runs N] [--timeout S] [TARGET...]
 //        (TARGET: obj, ply_binary, ...; --timeout raises the 1 s limit for a long run on a busy
 //        machine, where the limit measures wall time; each run prints its slowest input's time).

@@ -28,6 +28,8 @@ import { HistoryPanel } from './history_panel';
 import { bindKeys, shortcuts } from './keys';
 import { Layout } from './layout';
 import { LevelsPanel } from './levels_panel';
+import { fetchReader, PolylabApi } from '../api/polylab';
+import { BenchPage } from './bench/bench_page';
 import { CourseMode } from './course/course_mode';
 import { PipelinePanel } from './pipeline_panel';
 import { TracePanel } from './trace_panel';
@@ -82,6 +84,7 @@ export class App {
   private levels: LevelsPanel;
   private trace: TracePanel;
   private course: CourseMode;
+  private bench: BenchPage;
   /** Public for scripts and tests that drag control points. */
   readonly netEditor: NetEditor;
   private scene: ScenePanel;
@@ -166,6 +169,8 @@ export class App {
       // Back to the lab: the link says the lab's state again.
       closed: () => this.changed(),
     });
+    // The benchmark runs its own models on the same worker, through the scripting API.
+    this.bench = new BenchPage(new PolylabApi(() => engine, fetchReader), { closed: () => this.changed() });
 
     this.view.changed.subscribe(() => this.changed());
     this.fields.changed.subscribe(() => this.refresh());
@@ -234,7 +239,9 @@ export class App {
     this.opening.links = this.links;
     window.addEventListener('hashchange', () => {
       const exercise = CourseMode.address(location.hash);
+      const bench = BenchPage.address(location.hash);
       if (exercise) void this.course.openAddress(exercise);
+      else if (bench) this.bench.show(bench);
       else if (!this.links.isCurrent(location.hash)) void this.links.open(location.hash);
     });
     // An exercise link opens the exercise over the lab, which starts as it would without it.
@@ -246,9 +253,13 @@ export class App {
       });
     }
 
+    // So does the benchmark's, whose link stays: it is no lab state.
+    const bench = BenchPage.address(location.hash);
+    if (bench) this.bench.show(bench);
+
     const saved = await this.persistence.load();
     const restored = saved ? await this.restoreWorkspace(saved) : false;
-    const hash = location.hash.length > 1 ? location.hash : '';
+    const hash = location.hash.length > 1 && !bench ? location.hash : '';
     if (hash && restored) {
       // A reload shows the workspace as it was; a different link opens after it (undo goes back).
       const linked = await this.links.decode(hash).catch(() => null);
@@ -442,7 +453,7 @@ export class App {
   private changed(): void {
     this.refresh();
     if (!this.links) return; // still starting
-    if (!this.course.open) this.links.write(this.state); // an open exercise keeps its link
+    if (!this.course.open && !this.bench.open) this.links.write(this.state); // an open page keeps its link
     this.persistence.schedule();
   }
 
