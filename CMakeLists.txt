@@ -112,8 +112,9 @@ else()
   find_package(Eigen3 3.3 REQUIRED NO_MODULE)
   find_package(nanoflann REQUIRED)
   find_package(nlohmann_json REQUIRED)
+  find_package(Threads REQUIRED)  # core/parallel (the wasm build without pthreads runs inline)
   target_link_libraries(polylab_core PUBLIC Eigen3::Eigen nanoflann::nanoflann
-                                            nlohmann_json::nlohmann_json)
+                                            nlohmann_json::nlohmann_json Threads::Threads)
 
   # The CLI fetches http(s) models with libcurl (the wasm build fetches through the browser).
   find_package(CURL REQUIRED)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <queue>
 
+#include "core/parallel/parallel_for.h"
 #include "core/pointcloud/point_cloud.h"
 #include "core/spatial/point_kdtree.h"
 
@@ -47,24 +48,36 @@ std::vector<Vec3> estimate_normals(const HalfedgeMesh& cloud, const NormalParams
     const double begin = progress.range_begin(), end = progress.range_end();
     progress.set_range(begin, begin + 0.3 * (end - begin));
     graph = self_knn(tree, k, &progress);
+    // Planes fitted in the tree's leaf order (neighbours after each other), chunks of it in
+    // parallel: each point's normal and flag are its own.
+    progress.set_range(begin + 0.3 * (end - begin), begin + 0.5 * (end - begin));
+    std::vector<uint8_t> fitted(n, 0);
+    parallel_for(
+        n, 2048,
+        [&](size_t first, size_t last) {
+          std::vector<uint32_t> index(k + 1), within;
+          for (size_t step = first; step < last; ++step) {
+            const size_t i = tree.leaf_order()[step];
+            bool ok;
+            if (params.radius > 0) {
+              tree.radius(points[i], params.radius, within);
+              ok =
+                  within.size() >= 3 && pca_normal(points, within.data(), within.size(), normal[i]);
+            } else {  // the point and its k neighbours
+              index[0] = uint32_t(i);
+              std::copy(graph.begin() + long(i * k), graph.begin() + long((i + 1) * k),
+                        index.begin() + 1);
+              ok = pca_normal(points, index.data(), k + 1, normal[i]);
+            }
+            fitted[i] = ok;
+          }
+        },
+        &progress, "fitting planes");
     progress.set_range(begin, end);
-    std::vector<uint32_t> index(k + 1), within;
     size_t degenerate = 0, first_degenerate = 0;
     for (size_t step = 0; step < n; ++step) {
-      const size_t i = tree.leaf_order()[step];  // neighbours after each other
-      if ((step & 0xFFF) == 0)
-        progress.step(0.3 + 0.2 * double(step) / double(n), "fitting planes");
-      bool ok;
-      if (params.radius > 0) {
-        tree.radius(points[i], params.radius, within);
-        ok = within.size() >= 3 && pca_normal(points, within.data(), within.size(), normal[i]);
-      } else {  // the point and its k neighbours
-        index[0] = uint32_t(i);
-        std::copy(graph.begin() + long(i * k), graph.begin() + long((i + 1) * k),
-                  index.begin() + 1);
-        ok = pca_normal(points, index.data(), k + 1, normal[i]);
-      }
-      if (!ok && degenerate++ == 0) first_degenerate = i;
+      const size_t i = tree.leaf_order()[step];
+      if (!fitted[i] && degenerate++ == 0) first_degenerate = i;
     }
     if (degenerate > 0)
       throw InputError(std::to_string(degenerate) + " points (the first is point " +

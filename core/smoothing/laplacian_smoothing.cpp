@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/parallel/parallel_for.h"
+
 namespace polylab {
 
 namespace {
@@ -10,6 +12,7 @@ namespace {
 // for all movable vertices at once (Jacobi style).
 class LaplacianStepper {
  public:
+  static constexpr size_t kVerticesPerChunk = 8192;
   LaplacianStepper(HalfedgeMesh& mesh, LaplacianWeights weights, const SmoothingScope& scope)
       : mesh_(mesh),
         weights_(weights),
@@ -22,25 +25,28 @@ class LaplacianStepper {
       edge_weight_ = cotangent_weights(mesh_);
       for (double& w : edge_weight_) w = std::clamp(w, 1e-3, 1e3);
     }
-    next_ = x;
-    const size_t n = x.size();
-    for (size_t i = 0; i < n; ++i) {
-      if (!movable_[i]) continue;
-      const uint32_t begin = adjacency_.offset[i], end = adjacency_.offset[i + 1];
-      Vec3 sum = Vec3::Zero();
-      double total = 0;
-      if (weights_ == LaplacianWeights::Uniform) {
-        for (uint32_t k = begin; k < end; ++k) sum += x[adjacency_.neighbor[k]];
-        total = double(end - begin);
-      } else {
-        for (uint32_t k = begin; k < end; ++k) {
-          const double w = edge_weight_[adjacency_.edge[k]];
-          sum += w * x[adjacency_.neighbor[k]];
-          total += w;
+    next_.resize(x.size());
+    // Each vertex's new position from the old ones only: vertices run in parallel.
+    parallel_for(x.size(), kVerticesPerChunk, [&](size_t first, size_t last) {
+      for (size_t i = first; i < last; ++i) {
+        next_[i] = x[i];
+        if (!movable_[i]) continue;
+        const uint32_t begin = adjacency_.offset[i], end = adjacency_.offset[i + 1];
+        Vec3 sum = Vec3::Zero();
+        double total = 0;
+        if (weights_ == LaplacianWeights::Uniform) {
+          for (uint32_t k = begin; k < end; ++k) sum += x[adjacency_.neighbor[k]];
+          total = double(end - begin);
+        } else {
+          for (uint32_t k = begin; k < end; ++k) {
+            const double w = edge_weight_[adjacency_.edge[k]];
+            sum += w * x[adjacency_.neighbor[k]];
+            total += w;
+          }
         }
+        if (total > 0) next_[i] = x[i] + factor * (sum / total - x[i]);
       }
-      if (total > 0) next_[i] = x[i] + factor * (sum / total - x[i]);
-    }
+    });
     x.swap(next_);
   }
 

@@ -1,5 +1,7 @@
 #include "core/spatial/point_kdtree.h"
 
+#include "core/parallel/parallel_for.h"
+
 #include <nanoflann.hpp>
 
 namespace polylab {
@@ -94,17 +96,23 @@ void PointKdTree::radius(const Vec3& q, double radius, std::vector<uint32_t>& in
 std::vector<uint32_t> self_knn(const PointKdTree& tree, size_t k, Progress* progress) {
   const size_t n = tree.size();
   std::vector<uint32_t> out(n * k);
-  std::vector<uint32_t> found(k + 1);
-  std::vector<double> d(k + 1);
-  size_t done = 0;
-  for (size_t i : tree.leaf_order()) {  // neighbouring queries after each other: cache friendly
-    if (progress && (done++ & 0xFFF) == 0) progress->step(double(done) / double(n), "neighbours");
-    const size_t m = tree.knn(tree.points()[i], k + 1, found.data(), d.data());
-    size_t w = 0;
-    for (size_t j = 0; j < m && w < k; ++j)
-      if (found[j] != i) out[i * k + w++] = found[j];
-    for (; w < k; ++w) out[i * k + w] = w > 0 ? out[i * k + w - 1] : uint32_t(i);
-  }
+  // Queries in the tree's leaf order (neighbouring queries after each other: cache friendly),
+  // chunks of it in parallel; each point's row is its own.
+  parallel_for(
+      n, 4096,
+      [&](size_t first, size_t last) {
+        std::vector<uint32_t> found(k + 1);
+        std::vector<double> d(k + 1);
+        for (size_t step = first; step < last; ++step) {
+          const size_t i = tree.leaf_order()[step];
+          const size_t m = tree.knn(tree.points()[i], k + 1, found.data(), d.data());
+          size_t w = 0;
+          for (size_t j = 0; j < m && w < k; ++j)
+            if (found[j] != i) out[i * k + w++] = found[j];
+          for (; w < k; ++w) out[i * k + w] = w > 0 ? out[i * k + w - 1] : uint32_t(i);
+        }
+      },
+      progress, "neighbours");
   return out;
 }
 

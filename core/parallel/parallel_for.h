@@ -1,0 +1,29 @@
+// Deterministic data parallelism for the kernels: a range cut into chunks of a fixed size, the
+// chunks shared out to threads. The chunks do not depend on the thread count, so a body whose
+// chunks write disjoint outputs, or whose per-chunk partial results the caller combines in
+// chunk order, gives bit-identical results on one thread or sixteen, natively and in wasm.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+
+#include "core/error.h"
+
+namespace polylab {
+
+/// The threads parallel_for uses: set_thread_count's, else the environment's POLYLAB_THREADS,
+/// else the hardware's. Always 1 in a wasm build without pthreads.
+size_t thread_count();
+
+/// Sets the thread count (0: back to the default). Tests and benchmarks compare counts.
+void set_thread_count(size_t threads);
+
+/// Calls body(begin, end) for the chunks [0, grain), [grain, 2 grain), ... of [0, n), on up to
+/// thread_count() threads (the caller's among them), and returns when all have run. With a
+/// progress, the calling thread reports the fraction of chunks started between its chunks; a
+/// cancel there stops the other threads from starting more, and Cancelled is rethrown after
+/// they finish. So is the first exception any chunk throws. A body must not call Progress.
+void parallel_for(size_t n, size_t grain, const std::function<void(size_t begin, size_t end)>& body,
+                  Progress* progress = nullptr, const char* stage = "");
+
+}  // namespace polylab
