@@ -16,8 +16,11 @@ function ninja(dir, target) {
   if (r.status !== 0) process.exit(1);
 }
 
-function runCases(command, args) {
-  const r = spawnSync(command, args, { encoding: 'utf8', maxBuffer: 1 << 26 });
+// Native runs on one thread unless told otherwise: the wasm build has one, and its ratios compare
+// like with like; the threads table below measures what a second thread gives.
+function runCases(command, args, threads = 1) {
+  const env = { ...process.env, POLYLAB_THREADS: String(threads) };
+  const r = spawnSync(command, args, { encoding: 'utf8', maxBuffer: 1 << 26, env });
   if (r.status !== 0) {
     console.error(r.stderr);
     process.exit(1);
@@ -148,6 +151,16 @@ const rows = native.map((n) => {
   }
   return row;
 });
+
+// Threads: the kernels that run chunks in parallel (core/parallel), natively on 2 threads
+// against 1, in the same session.
+const THREADED = /taubin|laplacian|points\.normals/;
+const threaded = rows
+  .filter((r) => THREADED.test(r.case) && !r.case.startsWith('growth.'))
+  .map((r) => {
+    const two = runCases(join(nativeDir, 'polylab_bench'), [r.case], 2).find((x) => x.case === r.case);
+    return { case: r.case, one_ms: r.native_ms, two_ms: two?.ms };
+  });
 
 let browser;
 let peers = [];
@@ -318,6 +331,19 @@ if (growth.size > 0) {
     );
   }
 }
+if (threaded.length > 0) {
+  lines.push(
+    '',
+    `Threads, natively (warm medians; this machine has ${cpus().length} cores):`,
+    '',
+    '| case | 1 thread ms | 2 threads ms | speed-up |',
+    '|---|---:|---:|---:|',
+    ...threaded.map(
+      (t) =>
+        `| ${t.case} | ${fmt(t.one_ms)} | ${fmt(t.two_ms)} | ${fmt(t.two_ms ? t.one_ms / t.two_ms : undefined, 2)} |`,
+    ),
+  );
+}
 if (browser !== undefined) {
   lines.push(
     '',
@@ -332,5 +358,5 @@ writeSuiteReference(rows.filter((r) => r.case.startsWith('suite.')));
 mkdirSync(join(root, 'bench', 'results'), { recursive: true });
 writeFileSync(
   join(root, 'bench', 'results', 'latest.json'),
-  JSON.stringify({ date: new Date().toISOString(), rows, peers, sideBySide, browser }, null, 2),
+  JSON.stringify({ date: new Date().toISOString(), rows, peers, sideBySide, threaded, browser }, null, 2),
 );

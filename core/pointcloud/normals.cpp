@@ -92,12 +92,21 @@ std::vector<Vec3> estimate_normals(const HalfedgeMesh& cloud, const NormalParams
   } else if (params.orient == NormalOrientation::Mst) {
     // Prim's algorithm over the symmetrized k-nearest graph, from the highest point of each
     // connected part; each normal is flipped to agree with its tree parent's.
-    std::vector<std::vector<uint32_t>> adjacency(n);
+    // The symmetric neighbour graph in compressed rows (one allocation, not one per point),
+    // each row in the order the pairs are met.
+    std::vector<uint32_t> offset(n + 1, 0);
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = 0; j < k; ++j) {
+        ++offset[i + 1];
+        ++offset[graph[i * k + j] + 1];
+      }
+    for (size_t i = 0; i < n; ++i) offset[i + 1] += offset[i];
+    std::vector<uint32_t> neighbor(offset[n]), fill(offset.begin(), offset.end() - 1);
     for (size_t i = 0; i < n; ++i)
       for (size_t j = 0; j < k; ++j) {
         const uint32_t o = graph[i * k + j];
-        adjacency[i].push_back(o);
-        adjacency[o].push_back(uint32_t(i));
+        neighbor[fill[i]++] = o;
+        neighbor[fill[o]++] = uint32_t(i);
       }
     std::vector<char> done(n, 0);
     std::vector<uint32_t> by_height(n);
@@ -121,7 +130,8 @@ std::vector<Vec3> estimate_normals(const HalfedgeMesh& cloud, const NormalParams
         if (normal[i].dot(normal[parent]) < 0) normal[i] = -normal[i];
         if ((++oriented & 0xFFF) == 0)
           progress.step(0.5 + 0.5 * double(oriented) / double(n), "orienting");
-        for (uint32_t j : adjacency[i]) {
+        for (uint32_t at = offset[i]; at < offset[i + 1]; ++at) {
+          const uint32_t j = neighbor[at];
           if (done[j]) continue;
           // Parallel normals make a cheap edge, unless the neighbour lies along them: across
           // a thin sheet (an ear, a wall) the normals are parallel too, and opposite.
