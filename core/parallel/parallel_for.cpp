@@ -7,7 +7,9 @@
 #include <mutex>
 
 #if !defined(__EMSCRIPTEN__) || defined(__EMSCRIPTEN_PTHREADS__)
+#include <condition_variable>
 #include <thread>
+#include <vector>
 #define POLYLAB_HAS_THREADS 1
 #endif
 
@@ -46,6 +48,74 @@ void set_thread_count(size_t threads) {
   chosen_threads.store(threads, std::memory_order_relaxed);
 }
 
+namespace {
+
+#ifdef POLYLAB_HAS_THREADS
+// Helper threads started once and kept: a kernel calls parallel_for hundreds of times (a pass
+// per smoothing step), and starting threads for each call cost more than a pass on small meshes.
+class Pool {
+ public:
+  ~Pool() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      quit_ = true;
+    }
+    wake_.notify_all();
+    for (std::thread& t : threads_) t.join();
+  }
+  /// Runs work(false) on `helpers` threads and work(true) on the caller's; returns when all
+  /// have returned. One job at a time: false (and nothing run) when another caller has the pool.
+  bool run(size_t helpers, const std::function<void(bool)>& work) {
+    std::unique_lock<std::mutex> busy(run_mutex_, std::try_to_lock);
+    if (!busy.owns_lock()) return false;
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      while (threads_.size() < helpers) {
+        const size_t id = threads_.size();
+        threads_.emplace_back([this, id] { loop(id); });
+      }
+      job_ = &work;
+      wanted_ = helpers;
+      checked_in_ = 0;
+      ++generation_;
+    }
+    wake_.notify_all();
+    work(true);
+    std::unique_lock<std::mutex> lock(mutex_);
+    finished_.wait(lock, [&] { return checked_in_ == wanted_; });
+    job_ = nullptr;
+    return true;
+  }
+
+ private:
+  void loop(size_t id) {
+    size_t seen = 0;
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      wake_.wait(lock, [&] { return quit_ || generation_ != seen; });
+      if (quit_) return;
+      seen = generation_;
+      if (id >= wanted_) continue;  // this job wants fewer helpers
+      const std::function<void(bool)>* job = job_;
+      lock.unlock();
+      (*job)(false);
+      lock.lock();
+      if (++checked_in_ == wanted_) finished_.notify_all();
+    }
+  }
+  std::mutex run_mutex_, mutex_;
+  std::condition_variable wake_, finished_;
+  std::vector<std::thread> threads_;
+  const std::function<void(bool)>* job_ = nullptr;
+  size_t generation_ = 0, wanted_ = 0, checked_in_ = 0;
+  bool quit_ = false;
+};
+
+thread_local bool inside_a_chunk = false;  // a nested parallel_for runs on its caller's thread
+#endif
+
+}  // namespace
+
 void parallel_for(size_t n, size_t grain, const std::function<void(size_t, size_t)>& body,
                   Progress* progress, const char* stage) {
   grain = std::max<size_t>(grain, 1);
@@ -55,7 +125,7 @@ void parallel_for(size_t n, size_t grain, const std::function<void(size_t, size_
   std::exception_ptr failure;
   std::mutex failure_mutex;
   // Claims chunks until none is left; the caller's thread also reports progress.
-  auto work = [&](bool caller) {
+  const std::function<void(bool)> work = [&](bool caller) {
     for (;;) {
       if (stop.load(std::memory_order_relaxed)) return;
       const size_t c = next.fetch_add(1, std::memory_order_relaxed);
@@ -71,15 +141,20 @@ void parallel_for(size_t n, size_t grain, const std::function<void(size_t, size_
       }
     }
   };
-  const size_t threads = std::min(thread_count(), chunks);
 #ifdef POLYLAB_HAS_THREADS
-  std::vector<std::thread> helpers;
-  helpers.reserve(threads > 0 ? threads - 1 : 0);
-  for (size_t t = 1; t < threads; ++t) helpers.emplace_back(work, false);
-  work(true);
-  for (std::thread& t : helpers) t.join();
+  static Pool pool;
+  const size_t threads = std::min(thread_count(), chunks);
+  bool ran = false;
+  if (threads > 1 && !inside_a_chunk) {
+    inside_a_chunk = true;
+    ran = pool.run(threads - 1, [&](bool caller) {
+      inside_a_chunk = true;
+      work(caller);
+    });
+    inside_a_chunk = false;
+  }
+  if (!ran) work(true);
 #else
-  (void)threads;
   work(true);
 #endif
   if (failure) std::rethrow_exception(failure);
