@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/mesh/measures.h"
+#include "core/parallel/parallel_for.h"
 #include "core/samples/samples.h"
 #include "core/spatial/triangle_bvh.h"
 
@@ -20,13 +21,22 @@ OneSidedDistance one_sided(const HalfedgeMesh& from, const TriangleBvh& to,
   const size_t sampled = points.size();
   for (VertexId v : from.vertices())
     if (!from.is_isolated(v)) points.push_back(from.position(v));
+  // The closest-point queries in parallel, each into its own slot; the sums after, in order.
+  std::vector<double> distance(points.size());
+  {
+    ProgressStages stage(progress);
+    stage(begin, end);
+    parallel_for(
+        points.size(), 4096,
+        [&](size_t first, size_t last) {
+          for (size_t i = first; i < last; ++i) distance[i] = to.closest(points[i]).distance;
+        },
+        &progress, "measuring distances");
+  }
   double local_sq = 0, local_sum = 0;
   size_t k = 0;
   for (size_t i = 0; i < points.size(); ++i) {
-    if ((i & 0x3FFF) == 0)
-      progress.step(begin + (end - begin) * double(i) / double(points.size()),
-                    "measuring distances");
-    const double dist = to.closest(points[i]).distance;
+    const double dist = distance[i];
     d.max = std::max(d.max, dist);
     // RMS and mean over the area-uniform samples only; the vertices add the max.
     if (i < sampled) {
@@ -35,10 +45,11 @@ OneSidedDistance one_sided(const HalfedgeMesh& from, const TriangleBvh& to,
       ++k;
     }
   }
-  if (vertex_distance) {
+  if (vertex_distance) {  // the vertices' distances follow the samples'
     vertex_distance->assign(from.vertices_size(), std::nan(""));
+    size_t i = sampled;
     for (VertexId v : from.vertices())
-      if (!from.is_isolated(v)) (*vertex_distance)[v.idx()] = to.closest(from.position(v)).distance;
+      if (!from.is_isolated(v)) (*vertex_distance)[v.idx()] = distance[i++];
   }
   if (k) {
     d.rms = std::sqrt(local_sq / double(k));

@@ -1,8 +1,8 @@
 #include "core/spatial/point_kdtree.h"
 
-#include "core/parallel/parallel_for.h"
-
 #include <nanoflann.hpp>
+
+#include "core/parallel/parallel_for.h"
 
 namespace polylab {
 

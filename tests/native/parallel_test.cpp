@@ -82,6 +82,9 @@ TEST(Parallel, KernelsGiveTheSameBitsOnOneTwoAndThreeThreads) {
     for (const Vec3& p : model.mesh.positions()) out.insert(out.end(), {p.x(), p.y(), p.z()});
     if (auto n = model.mesh.get_vertex_property<Vec3>("v:normal"))
       for (const Vec3& v : n.vector()) out.insert(out.end(), {v.x(), v.y(), v.z()});
+    for (const std::string& name : model.mesh.vertex_property_names())
+      if (auto f = model.mesh.get_vertex_property<double>(name))
+        out.insert(out.end(), f.vector().begin(), f.vector().end());
     return out;
   };
   const std::vector<std::pair<std::string, std::string>> taubin = {{"iterations", "5"}},
@@ -89,6 +92,8 @@ TEST(Parallel, KernelsGiveTheSameBitsOnOneTwoAndThreeThreads) {
   for (auto [sample, op, params] :
        {std::tuple{"noisy-bunny", "smooth.taubin", taubin},
         std::tuple{"noisy-bunny", "smooth.laplacian", cotangent},
+        std::tuple{"noisy-bunny", "curvature.principal",
+                   std::vector<std::pair<std::string, std::string>>{}},
         std::tuple{"scan-bunny", "points.normals",
                    std::vector<std::pair<std::string, std::string>>{}}}) {
     const std::vector<double> one = run(1, sample, op, params);
