@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/geometry/bbox.h"
+#include "core/parallel/parallel_for.h"
 
 namespace polylab {
 
@@ -64,6 +65,8 @@ RigidTransform icp(const std::vector<Vec3>& source, const std::vector<Vec3>& sou
   IcpReport r;
   std::vector<Pair> pairs;
   std::vector<Vec3> moved(source.size());
+  std::vector<uint32_t> nearest(source.size());
+  std::vector<double> nearest_d2(source.size());
   const bool told = bool(params.on_iteration);
   std::vector<std::pair<uint32_t, uint32_t>> kept, rejected;  // for on_iteration
   StoppingParams stopping = params.stopping;
@@ -77,10 +80,16 @@ RigidTransform icp(const std::vector<Vec3>& source, const std::vector<Vec3>& sou
     // Correspondences from the current pose.
     pairs.clear();
     rejected.clear();
+    // The nearest target points in parallel, each into its own slot; the pairs after, in order.
+    parallel_for(source.size(), 2048, [&](size_t first, size_t last) {
+      for (size_t i = first; i < last; ++i) {
+        moved[i] = t.apply(source[i]);
+        nearest[i] = target.tree.nearest(moved[i], &nearest_d2[i]);
+      }
+    });
     for (size_t i = 0; i < source.size(); ++i) {
-      moved[i] = t.apply(source[i]);
-      double d2;
-      const uint32_t j = target.tree.nearest(moved[i], &d2);
+      const uint32_t j = nearest[i];
+      const double d2 = nearest_d2[i];
       if (d2 > reject2 ||
           (check_normals && (t.rotation * source_normals[i]).dot(target.normals[j]) < min_cos)) {
         if (told) rejected.emplace_back(uint32_t(i), j);
