@@ -128,10 +128,12 @@ void parallel_for(size_t n, size_t grain, const std::function<void(size_t, size_
   const std::function<void(bool)> work = [&](bool caller) {
     for (;;) {
       if (stop.load(std::memory_order_relaxed)) return;
-      const size_t c = next.fetch_add(1, std::memory_order_relaxed);
-      if (c >= chunks) return;
       try {
-        if (caller && progress) progress->step(double(c) / double(chunks), stage);
+        // Before claiming: a cancel is seen even when the helpers took every chunk.
+        if (caller && progress)
+          progress->step(double(std::min(next.load(), chunks)) / double(chunks), stage);
+        const size_t c = next.fetch_add(1, std::memory_order_relaxed);
+        if (c >= chunks) return;
         body(c * grain, std::min(n, (c + 1) * grain));
       } catch (...) {
         const std::lock_guard<std::mutex> lock(failure_mutex);

@@ -65,10 +65,16 @@ TEST(Parallel, AFailureOrACancelReachesTheCaller) {
   Progress progress;
   progress.cancel();
   std::atomic<size_t> ran{0};
+  auto slow = [&](size_t, size_t) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    ran.fetch_add(1);
+  };
+  EXPECT_THROW(parallel_for(1000, 10, slow, &progress, "x"), Cancelled);
+  EXPECT_LT(ran.load(), 20u);  // the others stop claiming chunks
+  // Chunks too quick for the caller to claim one: the cancel is still seen.
   EXPECT_THROW(parallel_for(
-                   1000, 10, [&](size_t, size_t) { ran.fetch_add(1); }, &progress, "x"),
+                   4, 1, [](size_t, size_t) {}, &progress, "x"),
                Cancelled);
-  EXPECT_LT(ran.load(), 100u);  // the others stop claiming chunks
 }
 
 TEST(Parallel, KernelsGiveTheSameBitsOnOneTwoAndThreeThreads) {
