@@ -152,6 +152,10 @@ std::vector<uint8_t> write_snapshot(const HalfedgeMesh& mesh, const BuildReport&
   // The halfedges' numbering (see restore_numbering). Ids are the soup's only without garbage.
   if (!mesh.has_garbage()) {
     std::vector<uint32_t> to_vertex, next, vertex_anchor, face_anchor;
+    to_vertex.reserve(mesh.halfedges_size());
+    next.reserve(mesh.halfedges_size());
+    vertex_anchor.reserve(mesh.vertices_size());
+    face_anchor.reserve(mesh.faces_size());
     for (const auto& c : mesh.halfedge_connectivity()) {
       to_vertex.push_back(c.to_vertex.idx());
       next.push_back(c.next.idx());

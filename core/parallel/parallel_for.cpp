@@ -19,28 +19,22 @@ namespace {
 
 std::atomic<size_t> chosen_threads{0};
 
-size_t default_threads() {
-#ifdef POLYLAB_HAS_THREADS
-  if (const char* text = std::getenv("POLYLAB_THREADS")) {
-    const long n = std::strtol(text, nullptr, 10);
-    if (n > 0) return size_t(std::min(n, 256L));
-  }
-  return std::max(1u, std::thread::hardware_concurrency());
-#else
-  return 1;
-#endif
-}
-
 }  // namespace
 
 size_t thread_count() {
-  const size_t chosen = chosen_threads.load(std::memory_order_relaxed);
-  static const size_t fallback = default_threads();
 #ifdef POLYLAB_HAS_THREADS
-  return chosen > 0 ? chosen : fallback;
+  const size_t chosen = chosen_threads.load(std::memory_order_relaxed);
+  if (chosen > 0) return chosen;
+  static const size_t fallback = [] {
+    if (const char* text = std::getenv("POLYLAB_THREADS")) {
+      const long n = std::strtol(text, nullptr, 10);
+      if (n > 0) return size_t(std::min(n, 256L));
+    }
+    return size_t(std::max(1u, std::thread::hardware_concurrency()));
+  }();
+  return fallback;
 #else
-  (void)chosen;
-  return fallback;  // 1: a build without threads runs every chunk on the caller's
+  return 1;  // a build without threads runs every chunk on the caller's
 #endif
 }
 
