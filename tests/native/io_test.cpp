@@ -830,6 +830,43 @@ TEST(Io, ASnapshotWithAWrongNumberingStillGivesItsModel) {
   }
 }
 
+TEST(Io, AnyOneWordChangeToASnapshotsNumberingStillGivesItsModel) {
+  // An open mesh (boundary halfedges, anchors), each word of the stored numbering changed in
+  // turn: the model read is valid with the same faces, or the snapshot is refused.
+  Model model{make_grid(4, 3), {}};
+  run_op(model, "subdivide.loop", {{"levels", "1"}});
+  const HalfedgeMesh& m = model.mesh;
+  const std::vector<uint8_t> bytes = write_snapshot(m, model.repairs);
+  const size_t words = 2 * m.halfedges_size() + m.vertices_size() + m.faces_size() + 8;
+  size_t differing = 0;
+  for (size_t at = bytes.size() - 4 * words; at < bytes.size(); at += 4)
+    for (uint32_t change : {1u, 2u, 0x80000000u}) {
+      std::vector<uint8_t> changed = bytes;
+      uint32_t word;
+      std::memcpy(&word, changed.data() + at, 4);
+      word += change;
+      std::memcpy(changed.data() + at, &word, 4);
+      BuildResult read;
+      try {
+        read = read_snapshot(ByteView(changed.data(), changed.size()));
+      } catch (const IoError&) {
+        continue;  // a length that no longer fits the data
+      }
+      const ValidityReport validity = check_validity(read.mesh);
+      ASSERT_TRUE(validity.ok()) << "word at " << at << ": " << validity.summary();
+      ASSERT_EQ(read.mesh.n_faces(), m.n_faces());
+      for (FaceId f : m.faces()) {
+        std::vector<VertexId> a, b;
+        for (HalfedgeId h : m.halfedges(f)) a.push_back(m.to_vertex(h));
+        for (HalfedgeId h : read.mesh.halfedges(f)) b.push_back(read.mesh.to_vertex(h));
+        std::rotate(b.begin(), std::find(b.begin(), b.end(), a[0]), b.end());
+        ASSERT_EQ(a, b) << "word at " << at;
+      }
+      if (numbering(read.mesh) != numbering(m)) ++differing;
+    }
+  EXPECT_GT(differing, 0u);  // the changes reached the numbering
+}
+
 TEST(Io, FaceOffsetsThatRunPastTheIndicesAreRefusedBeforeAnyIsRead) {
   // A snapshot's offsets are the file's: one past the end, with a last offset that matches.
   PolygonSoup soup;
