@@ -83,31 +83,54 @@ if(EMSCRIPTEN)
   target_include_directories(polylab_core SYSTEM PUBLIC ${STAGING})
 
   set(WASM_COMPILE_FLAGS -fwasm-exceptions -msimd128)
+  # The second web build, for pages that are cross-origin isolated: the same core with pthreads
+  # (core/parallel), every object compiled for shared memory. It has its own build folder.
+  option(POLYLAB_WASM_THREADS "Build the wasm module with pthreads (polylab_threads.mjs)" OFF)
+  set(WASM_MODULE_NAME polylab)
+  set(WASM_THREAD_LINK_FLAGS)
+  if(POLYLAB_WASM_THREADS)
+    list(APPEND WASM_COMPILE_FLAGS -pthread)
+    set(WASM_MODULE_NAME polylab_threads)
+    # One worker per core, started with the module: parallel_for starts its helpers while a call
+    # runs, when no new worker could load, so an empty pool must fail (EAGAIN), never wait.
+    set(WASM_THREAD_LINK_FLAGS -pthread -sPTHREAD_POOL_SIZE=navigator.hardwareConcurrency
+                               -sPTHREAD_POOL_SIZE_STRICT=2)
+  endif()
   target_compile_options(polylab_core PUBLIC ${WASM_COMPILE_FLAGS})
 
   add_executable(polylab_wasm ${CMAKE_SOURCE_DIR}/wasm/bindings.cpp)
+  if(POLYLAB_WASM_THREADS)
+    # Emscripten 3.1.6's libunwind-mt and Debian's clang-14 disagree on where catch blocks meet
+    # the personality function: without this file no typed catch catches (see its comment).
+    target_sources(polylab_wasm PRIVATE ${CMAKE_SOURCE_DIR}/wasm/wasm_exceptions_threads.cpp)
+  endif()
   target_compile_options(polylab_wasm PRIVATE ${POLYLAB_WARNINGS})
   target_link_libraries(polylab_wasm PRIVATE polylab_core)
-  set_target_properties(polylab_wasm PROPERTIES OUTPUT_NAME polylab SUFFIX ".mjs")
+  set_target_properties(polylab_wasm PROPERTIES OUTPUT_NAME ${WASM_MODULE_NAME} SUFFIX ".mjs")
   target_link_options(polylab_wasm PRIVATE
-    --bind -fwasm-exceptions -msimd128
+    --bind -fwasm-exceptions -msimd128 ${WASM_THREAD_LINK_FLAGS}
     -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createPolylabModule
     -sENVIRONMENT=web,worker -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB
     -sFILESYSTEM=0 -sINITIAL_MEMORY=64MB
     -sEXPORTED_FUNCTIONS=_malloc,_free)
   # The web app imports the module from web/src/engine/generated (not in git).
   set(WEB_GENERATED ${CMAKE_SOURCE_DIR}/web/src/engine/generated)
+  set(WASM_MODULE_FILES $<TARGET_FILE_DIR:polylab_wasm>/${WASM_MODULE_NAME}.mjs
+                        $<TARGET_FILE_DIR:polylab_wasm>/${WASM_MODULE_NAME}.wasm)
+  if(POLYLAB_WASM_THREADS)
+    list(APPEND WASM_MODULE_FILES $<TARGET_FILE_DIR:polylab_wasm>/${WASM_MODULE_NAME}.worker.js)
+  endif()
   add_custom_command(TARGET polylab_wasm POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E make_directory ${WEB_GENERATED}
-    COMMAND ${CMAKE_COMMAND} -E copy_if_different $<TARGET_FILE_DIR:polylab_wasm>/polylab.mjs
-            $<TARGET_FILE_DIR:polylab_wasm>/polylab.wasm ${WEB_GENERATED}/
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${WASM_MODULE_FILES} ${WEB_GENERATED}/
     COMMENT "Copying the wasm module to web/src/engine/generated")
   # The module's hand-written types go next to it, copied whenever they change.
-  add_custom_command(OUTPUT ${WEB_GENERATED}/polylab.d.mts
+  add_custom_command(OUTPUT ${WEB_GENERATED}/${WASM_MODULE_NAME}.d.mts
     COMMAND ${CMAKE_COMMAND} -E make_directory ${WEB_GENERATED}
-    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_SOURCE_DIR}/wasm/polylab.d.mts ${WEB_GENERATED}/
+    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_SOURCE_DIR}/wasm/polylab.d.mts
+            ${WEB_GENERATED}/${WASM_MODULE_NAME}.d.mts
     DEPENDS ${CMAKE_SOURCE_DIR}/wasm/polylab.d.mts)
-  add_custom_target(polylab_wasm_types ALL DEPENDS ${WEB_GENERATED}/polylab.d.mts)
+  add_custom_target(polylab_wasm_types ALL DEPENDS ${WEB_GENERATED}/${WASM_MODULE_NAME}.d.mts)
 else()
   find_package(Eigen3 3.3 REQUIRED NO_MODULE)
   find_package(nanoflann REQUIRED)

@@ -10,6 +10,7 @@ import { writeBoundaryTypes } from './generate_types.mjs';
 export const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 export const nativeDir = join(root, 'build', 'native');
 export const wasmDir = join(root, 'build', 'wasm');
+export const wasmThreadsDir = join(root, 'build', 'wasm-threads');
 // clang with AddressSanitizer + UndefinedBehaviorSanitizer: the native tests and the fuzz targets.
 export const sanitizeDir = join(root, 'build', 'sanitize');
 
@@ -46,10 +47,10 @@ export function buildSanitize(targets = []) {
   run('ninja', ['-C', sanitizeDir, ...targets]);
 }
 
-export async function buildWasm() {
+function buildWasmIn(dir, options) {
   // Emscripten 3.1.6 on Debian needs acorn from Debian's node modules (TOOLCHAIN.md).
   const env = { ...process.env, NODE_PATH: '/usr/share/nodejs', EM_FROZEN_CACHE: '1' };
-  if (!existsSync(join(wasmDir, 'build.ninja'))) {
+  if (!existsSync(join(dir, 'build.ninja'))) {
     run(
       'emcmake',
       [
@@ -57,16 +58,24 @@ export async function buildWasm() {
         '-S',
         root,
         '-B',
-        wasmDir,
+        dir,
         '-G',
         'Ninja',
         '-DCMAKE_BUILD_TYPE=Release',
         '-DCMAKE_CROSSCOMPILING_EMULATOR=/usr/bin/node',
+        ...options,
       ],
       env,
     );
   }
-  run('ninja', ['-C', wasmDir], env);
+  run('ninja', ['-C', dir], env);
+}
+
+/** Both web builds: without threads (any page, Node, Vitest) and with pthreads (pages that are
+ * cross-origin isolated), then the boundary types generated from the first. */
+export async function buildWasm() {
+  buildWasmIn(wasmDir, []);
+  buildWasmIn(wasmThreadsDir, ['-DPOLYLAB_WASM_THREADS=ON']);
   await writeBoundaryTypes(join(root, 'web', 'src', 'engine', 'generated'));
 }
 

@@ -32,6 +32,7 @@
 #include "core/mesh/triangulate.h"
 #include "core/ops/boundary_schema.h"
 #include "core/ops/registry.h"
+#include "core/parallel/parallel_for.h"
 #include "core/parametrization/atlas.h"
 #include "core/samples/samples.h"
 #include "core/spatial/triangle_bvh.h"
@@ -499,6 +500,10 @@ EMSCRIPTEN_BINDINGS(polylab) {
       });
   function(
       "operationsJson", +[] { return operations_json().dump(); });
+  function(
+      "threadCount", +[] { return double(thread_count()); });
+  function(
+      "setThreadCount", +[](double count) { set_thread_count(count > 0 ? size_t(count) : 0); });
   function(
       "liveMeshCount", +[] { return live_meshes; });
   // Bytes malloc has handed out and not had back (the heap itself only grows): leak checks.

@@ -70,12 +70,18 @@ export interface PolylabWasmModule {
   heapBytesInUse(): number;
   /** For tests: the next Mesh.run throws std::bad_alloc, as a run out of memory does. */
   failNextRunForWantOfMemory(): void;
+  /** core/parallel's thread count: 1 in the build without pthreads. */
+  threadCount(): number;
+  /** Sets it (0: as many as the cores); the results do not depend on it. */
+  setThreadCount(count: number): void;
   HEAPU8: Uint8Array;
 }
 
 export interface ModuleOptions {
   wasmBinary?: ArrayBuffer | Uint8Array;
   locateFile?: (path: string, prefix: string) => string;
+  /** The threads build: where its pthread workers import this module from. */
+  mainScriptUrlOrBlob?: string;
 }
 
 export default function createPolylabModule(options?: ModuleOptions): Promise<PolylabWasmModule>;

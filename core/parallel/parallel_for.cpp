@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <exception>
 #include <mutex>
+#include <system_error>
 
 #if !defined(__EMSCRIPTEN__) || defined(__EMSCRIPTEN_PTHREADS__)
 #include <condition_variable>
@@ -64,10 +65,16 @@ class Pool {
     if (!busy.owns_lock()) return false;
     {
       const std::lock_guard<std::mutex> lock(mutex_);
-      while (threads_.size() < helpers) {
-        const size_t id = threads_.size();
-        threads_.emplace_back([this, id] { loop(id); });
+      try {
+        while (threads_.size() < helpers) {
+          const size_t id = threads_.size();
+          threads_.emplace_back([this, id] { loop(id); });
+        }
+      } catch (const std::system_error&) {
+        // No thread to be had (in wasm, an empty pthread pool): the ones there are do the job,
+        // with the same chunks, so the same bits.
       }
+      helpers = std::min(helpers, threads_.size());
       job_ = &work;
       wanted_ = helpers;
       checked_in_ = 0;

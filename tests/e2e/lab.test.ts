@@ -679,9 +679,18 @@ describe('cancel', () => {
     ['worker restart (static host, sub-path)', 'subpathUrl'],
   ] as const) {
     it(`stops a long operation and leaves the model unchanged: ${mode}`, async () => {
+      // The static host's isolating service worker is swapped for one that adds no headers (a
+      // browser that ignores them): the page reloads once, then runs without isolation.
+      const inert = 'self.addEventListener("activate", (e) => e.waitUntil(self.clients.claim()));';
+      if (url === 'subpathUrl')
+        await browser.context.route('**/isolation_sw.js', (r) =>
+          r.fulfill({ contentType: 'text/javascript', body: inert }),
+        );
       const page = await openPage(inject(url));
       const isolated = await page.evaluate(() => crossOriginIsolated);
       expect(isolated).toBe(url === 'baseUrl');
+      if (url === 'subpathUrl')
+        expect(await page.evaluate(() => navigator.serviceWorker.controller !== null)).toBe(true);
       await loadObj(page, 'wide-band.obj', bandObj(900, 3));
       const vertices = await stat(page, 'vertices');
       await page.selectOption('[data-testid="op-select"]', 'mesh.fill_holes');
@@ -703,6 +712,7 @@ describe('cancel', () => {
       await runFromPanel(page, 'mesh.normalize');
       expect(await stat(page, 'vertices')).toBe(vertices);
       await page.close();
+      await browser.context.unrouteAll();
     });
   }
 });

@@ -63,6 +63,9 @@ describe('Polylab API in Node', () => {
     await model.dispose();
     await model.dispose();
     expect(() => model.stats()).toThrow(/disposed/);
+    // Node runs the single-threaded build, whatever count is asked for.
+    expect(await Polylab.threads()).toBe(1);
+    expect(await Polylab.threads(4)).toBe(1);
   });
 
   it('loads files, bytes and bare sample names, with typed errors', async () => {

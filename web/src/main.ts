@@ -3,6 +3,10 @@ import { fetchReader, PolylabApi, type ModelLike } from './api/polylab';
 import { App } from './app/app';
 import { WorkspaceStore } from './app/workspace/store';
 import { WorkerEngine } from './engine/client';
+import { isolatePage } from './isolation';
+
+// Before the engine starts: it chooses its build by whether the page is isolated.
+await isolatePage();
 
 const engine = new WorkerEngine();
 

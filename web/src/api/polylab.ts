@@ -231,6 +231,12 @@ export class PolylabApi {
     return (await this.engineProvider()).operations();
   }
 
+  /** The threads the core's kernels use (1 where the page is not cross-origin isolated, and in
+   * Node); a count sets it first (0: one per core). Results do not depend on it. */
+  async threads(count?: number): Promise<number> {
+    return (await this.engineProvider()).threads(count);
+  }
+
   /** The built-in samples. */
   async samples(): Promise<SampleInfo[]> {
     if (!this.samplesCache) this.samplesCache = await (await this.engineProvider()).samples();

@@ -259,6 +259,10 @@ export class WorkerEngine implements Engine {
     return this.send<Uint8Array>({ kind: 'snapshot', model: await this.local(model) }, false);
   }
 
+  threads(count?: number): Promise<number> {
+    return this.call<number>({ kind: 'threads', count });
+  }
+
   async failNextRunForTests(): Promise<void> {
     await this.call({ kind: 'failNextRun' });
   }

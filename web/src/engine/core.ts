@@ -34,8 +34,12 @@ export type ProgressCallback = (fraction: number, stage: string) => boolean | vo
 export interface CoreOptions {
   /** The wasm bytes (Node, tests); in the browser use locateFile instead. */
   wasmBinary?: ArrayBuffer | Uint8Array;
-  /** Maps 'polylab.wasm' to its URL. */
+  /** Maps 'polylab.wasm' (and the threads build's worker script) to its URL. */
   locateFile?: (path: string, prefix: string) => string;
+  /** The module's factory: the single-threaded build's unless given (browser_core.ts). */
+  createModule?: typeof createPolylabModule;
+  /** The threads build: the URL its pthread workers import the module from. */
+  mainScriptUrlOrBlob?: string;
 }
 
 function call<T>(f: () => T): T {
@@ -246,6 +250,13 @@ export class Core {
     this.module.failNextRunForWantOfMemory();
   }
 
+  /** The threads the kernels use (1 in the single-threaded build); a count sets it first (0: as
+   * many as the cores). The results do not depend on it. */
+  threads(count?: number): number {
+    if (count !== undefined) this.module.setThreadCount(count);
+    return this.module.threadCount();
+  }
+
   /** Bytes of the wasm heap in use (allocated and not freed), for leak checks in tests. */
   heapBytesInUse(): number {
     return this.module.heapBytesInUse();
@@ -253,5 +264,6 @@ export class Core {
 }
 
 export async function loadCore(options: CoreOptions = {}): Promise<Core> {
-  return new Core(await createPolylabModule(options));
+  const { createModule = createPolylabModule, ...moduleOptions } = options;
+  return new Core(await createModule(moduleOptions));
 }

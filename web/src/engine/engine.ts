@@ -99,6 +99,9 @@ export interface Engine {
   snapshot(model: number): Promise<Uint8Array>;
   /** Frees the model's C++ object. Idempotent. */
   release(model: number): Promise<void>;
+  /** The threads the core's kernels use (1 in the single-threaded build); a count sets it
+   * first (0: as many as the cores). Results do not depend on it. */
+  threads(count?: number): Promise<number>;
   /** For tests: the next run fails as one out of memory does (std::bad_alloc in the core). */
   failNextRunForTests(): Promise<void>;
   /** Stops the engine and frees everything. */
@@ -226,6 +229,10 @@ export class LocalEngine implements Engine {
   /** An exact image of the model (see Core.meshFromSnapshot). */
   async snapshot(model: number): Promise<Uint8Array> {
     return this.get(model).snapshot();
+  }
+
+  async threads(count?: number): Promise<number> {
+    return this.core.threads(count);
   }
 
   async failNextRunForTests(): Promise<void> {

@@ -30,6 +30,7 @@ export type Request =
   | { kind: 'exportModel'; model: number; format: FileFormat; binary: boolean }
   | { kind: 'snapshot'; model: number }
   | { kind: 'release'; model: number }
+  | { kind: 'threads'; count?: number }
   | { kind: 'failNextRun' };
 
 export interface RequestMessage {

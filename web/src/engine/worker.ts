@@ -1,15 +1,12 @@
 // The Web Worker that owns the wasm module; worker_handler.ts answers its requests.
 /// <reference lib="webworker" />
-import wasmUrl from './generated/polylab.wasm?url';
-import { loadCore } from './core';
+import { loadBrowserCore } from './browser_core';
 import { LocalEngine } from './engine';
 import type { RequestMessage } from './protocol';
 import { answer } from './worker_handler';
 
 const scope = self as unknown as DedicatedWorkerGlobalScope;
-const ready = loadCore({ locateFile: (path) => (path.endsWith('.wasm') ? wasmUrl : path) }).then(
-  (core) => new LocalEngine(core),
-);
+const ready = loadBrowserCore().then((core) => new LocalEngine(core));
 
 scope.onmessage = async (event: MessageEvent<RequestMessage>) => {
   await answer(await ready, event.data, (message, transfer) => scope.postMessage(message, transfer));

@@ -53,6 +53,8 @@ function perform(engine: LocalEngine, id: number, request: Request, post: Post):
       return engine.exportModel(request.model, request.format, request.binary);
     case 'release':
       return engine.release(request.model);
+    case 'threads':
+      return engine.threads(request.count);
     case 'failNextRun':
       return engine.failNextRunForTests();
   }

@@ -1,11 +1,13 @@
 // The benchmark page (#bench, or #bench=PREFIX,PREFIX for some cases): a page over the lab that
 // runs the standard suite (suite.ts) in this browser, with progress and Stop, and shows each
 // case's cold and warm times beside this build's native reference, the environment (cores,
-// cross-origin isolation, threads) and a report to copy.
+// cross-origin isolation, threads), with threads each case's time on one thread and the
+// speed-up, and a report to copy.
 import type { PolylabApi } from '../../api/polylab';
 import { element, make } from '../dom';
 import {
   geometricMeanRatio,
+  geometricMeanSpeedup,
   REFERENCE,
   reportText,
   resultText,
@@ -29,6 +31,8 @@ export class BenchPage {
   private cases: SuiteCase[] = [];
   private results: CaseResult[] = [];
   private abort: AbortController | null = null;
+  /** The core's threads, asked once the page opens (1 until then). */
+  private threads = 1;
 
   constructor(
     private api: PolylabApi,
@@ -58,6 +62,11 @@ export class BenchPage {
     this.cases = selectCases(prefixes);
     this.results = [];
     element('bench-environment').textContent = this.environmentText();
+    void this.api.threads().then((threads) => {
+      this.threads = threads;
+      element('bench-environment').textContent = this.environmentText();
+      element('bench-table').dataset.threads = threads > 1 ? 'on' : 'off';
+    });
     this.table.replaceChildren(...this.cases.map((c) => this.row(c)));
     this.report.value = '';
     this.status.textContent =
@@ -80,13 +89,13 @@ export class BenchPage {
       userAgent: navigator.userAgent,
       cores: navigator.hardwareConcurrency ?? 1,
       crossOriginIsolated: globalThis.crossOriginIsolated === true,
-      threads: 1, // this build runs every kernel on the worker's one thread
+      threads: this.threads,
     };
   }
 
   private environmentText(): string {
     const e = this.environment();
-    return `${e.cores} cores · cross-origin isolated: ${e.crossOriginIsolated ? 'yes' : 'no'} · threads: ${e.threads === 1 ? 'off (one thread)' : e.threads}`;
+    return `${e.cores} cores · cross-origin isolated: ${e.crossOriginIsolated ? 'yes' : 'no'} · threads: ${e.threads === 1 ? 'off (one thread)' : `${e.threads}, each case also timed on one`}`;
   }
 
   private row(c: SuiteCase): HTMLTableRowElement {
@@ -98,6 +107,8 @@ export class BenchPage {
       cell('–', 'result'),
       cell('–', 'number cold'),
       cell('–'),
+      cell('–', 'number one-thread'),
+      cell('–', 'number speedup'),
       cell(native === undefined ? '–' : native.toFixed(1)),
       cell('–'),
     ]);
@@ -111,7 +122,11 @@ export class BenchPage {
     cells[2].textContent = resultText(r);
     cells[3].textContent = r.coldMs.toFixed(1);
     cells[4].textContent = r.warmMs.toFixed(1);
-    cells[6].textContent = r.ratio === undefined ? '–' : `${r.ratio.toFixed(2)}×`;
+    if (r.oneThreadMs !== undefined && r.speedup !== undefined) {
+      cells[5].textContent = r.oneThreadMs.toFixed(1);
+      cells[6].textContent = `${r.speedup.toFixed(2)}×`;
+    }
+    cells[8].textContent = r.ratio === undefined ? '–' : `${r.ratio.toFixed(2)}×`;
     row.setAttribute('data-status', r.sameAsNative === false ? 'differs' : 'done');
   }
 
@@ -134,9 +149,11 @@ export class BenchPage {
         },
       });
       const mean = geometricMeanRatio(this.results);
+      const speedup = geometricMeanSpeedup(this.results);
       this.status.textContent =
         `Done: ${this.results.length} cases.` +
-        (mean === undefined ? '' : ` This browser over native: ${mean.toFixed(2)}× (geometric mean).`);
+        (mean === undefined ? '' : ` This browser over native: ${mean.toFixed(2)}× (geometric mean).`) +
+        (speedup === undefined ? '' : ` Threads over one: ${speedup.toFixed(2)}×.`);
     } catch (error) {
       this.status.textContent = this.abort.signal.aborted
         ? `Stopped after ${this.results.length} cases.`

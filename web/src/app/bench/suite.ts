@@ -3,7 +3,9 @@
 // time set beside this build's reference (bench/suite_reference.json, written by npm run bench).
 // A case loads a sample, runs its prepare steps untimed, then times its operation on a fresh copy
 // of the prepared model: the first run (cold) and the median of the repeats (warm), both as the
-// core's own time (RunInfo.seconds), which is what the native reference measures too.
+// core's own time (RunInfo.seconds), which is what the native reference measures too. Where the
+// core runs on several threads, the repeats are timed again on one, for the threads' speed-up
+// (the native reference is one thread's).
 import type { Model, ParamValue, PolylabApi } from '../../api/polylab';
 import suiteFile from '../../../../bench/suite.json';
 import referenceFile from '../../../../bench/suite_reference.json';
@@ -48,6 +50,9 @@ export interface CaseResult {
   nativeMs?: number;
   /** Warm time here over the native reference's warm time. */
   ratio?: number;
+  /** With threads: the warm time on one thread, and that over the warm time on all. */
+  oneThreadMs?: number;
+  speedup?: number;
 }
 
 export const SUITE = suiteFile.cases as unknown as SuiteCase[];
@@ -83,7 +88,9 @@ export async function runSuite(
   options: { onProgress?: (p: SuiteProgress) => void; done?: (r: CaseResult) => void; signal?: AbortSignal } = {},
 ): Promise<CaseResult[]> {
   const results: CaseResult[] = [];
-  const units = cases.reduce((sum, c) => sum + 1 + c.repeats, 0);
+  const threads = await api.threads();
+  const passes = threads > 1 ? 2 : 1; // all threads, then one
+  const units = cases.reduce((sum, c) => sum + 1 + passes * c.repeats, 0);
   let unitsDone = 0;
   const report = (stage: string) => options.onProgress?.({ fraction: unitsDone / units, stage });
   const run = { signal: options.signal };
@@ -96,17 +103,31 @@ export async function runSuite(
       for (const [operation, params] of c.prepare) await prepared.run(operation, params, run);
       unitsDone += 1;
       const stats = prepared.stats();
-      const times: number[] = [];
       let output = stats;
-      for (let r = 0; r < c.repeats; ++r) {
-        report(`${c.name}: run ${r + 1} of ${c.repeats}`);
-        const copy = await prepared.clone();
-        models.push(copy);
-        const [operation, params] = c.operation;
-        times.push((await copy.run(operation, params, run)).seconds * 1000);
-        output = copy.stats();
-        await copy.dispose();
-        unitsDone += 1;
+      // The repeats' times on the threads the core has now.
+      const timeRepeats = async (on: string) => {
+        const times: number[] = [];
+        for (let r = 0; r < c.repeats; ++r) {
+          report(`${c.name}: run ${r + 1} of ${c.repeats}${on}`);
+          const copy = await prepared.clone();
+          models.push(copy);
+          const [operation, params] = c.operation;
+          times.push((await copy.run(operation, params, run)).seconds * 1000);
+          output = copy.stats();
+          await copy.dispose();
+          unitsDone += 1;
+        }
+        return times;
+      };
+      const times = await timeRepeats(passes > 1 ? ` on ${threads} threads` : '');
+      let oneThreadMs: number | undefined;
+      if (passes > 1) {
+        await api.threads(1);
+        try {
+          oneThreadMs = median(await timeRepeats(' on one thread'));
+        } finally {
+          await api.threads(threads);
+        }
       }
       await prepared.dispose();
       const native = reference[c.name];
@@ -122,6 +143,8 @@ export async function runSuite(
         warmMs: warm,
         nativeMs: native?.native_ms,
         ratio: native ? warm / native.native_ms : undefined,
+        oneThreadMs,
+        speedup: oneThreadMs === undefined ? undefined : oneThreadMs / warm,
       };
       results.push(result);
       options.done?.(result);
@@ -143,10 +166,19 @@ export interface BenchEnvironment {
 
 const fixed = (v: number | undefined, digits: number) => (v === undefined ? '–' : v.toFixed(digits));
 
+function geometricMean(values: (number | undefined)[]): number | undefined {
+  const known = values.filter((r): r is number => r !== undefined);
+  return known.length === 0 ? undefined : Math.exp(known.reduce((s, r) => s + Math.log(r), 0) / known.length);
+}
+
 /** The geometric mean of the browser/native ratios (undefined without any). */
 export function geometricMeanRatio(results: CaseResult[]): number | undefined {
-  const ratios = results.map((r) => r.ratio).filter((r): r is number => r !== undefined);
-  return ratios.length === 0 ? undefined : Math.exp(ratios.reduce((s, r) => s + Math.log(r), 0) / ratios.length);
+  return geometricMean(results.map((r) => r.ratio));
+}
+
+/** The geometric mean of the threads' speed-ups (undefined without threads). */
+export function geometricMeanSpeedup(results: CaseResult[]): number | undefined {
+  return geometricMean(results.map((r) => r.speedup));
 }
 
 /** A result's size, and whether native gave the same ("23514 faces, as native"). */
@@ -167,13 +199,13 @@ export function reportText(results: CaseResult[], environment: BenchEnvironment,
     `Browser: ${environment.userAgent}`,
     `Cores: ${environment.cores}; cross-origin isolated: ${environment.crossOriginIsolated ? 'yes' : 'no'}; threads: ${environment.threads}`,
     referenceLine,
-    "Times are the core's own (ms); warm: the median of the repeats; cold: the first run.",
+    "Times are the core's own (ms); warm: the median of the repeats; cold: the first run; 1 thread: the warm time on one thread, and the speed-up of all over it.",
     '',
-    '| case | elements | result | cold ms | warm ms | native ms | browser/native |',
-    '|---|---:|---|---:|---:|---:|---:|',
+    '| case | elements | result | cold ms | warm ms | 1 thread ms | speed-up | native ms | browser/native |',
+    '|---|---:|---|---:|---:|---:|---:|---:|---:|',
     ...results.map(
       (r) =>
-        `| ${r.name} | ${r.elements} | ${resultText(r)} | ${fixed(r.coldMs, 1)} | ${fixed(r.warmMs, 1)} | ${fixed(r.nativeMs, 1)} | ${fixed(r.ratio, 2)} |`,
+        `| ${r.name} | ${r.elements} | ${resultText(r)} | ${fixed(r.coldMs, 1)} | ${fixed(r.warmMs, 1)} | ${fixed(r.oneThreadMs, 1)} | ${fixed(r.speedup, 2)} | ${fixed(r.nativeMs, 1)} | ${fixed(r.ratio, 2)} |`,
     ),
   ];
   const mean = geometricMeanRatio(results);
@@ -182,5 +214,7 @@ export function reportText(results: CaseResult[], environment: BenchEnvironment,
       '',
       `Geometric mean of browser/native: ${mean.toFixed(2)} over ${results.filter((r) => r.ratio).length} cases.`,
     );
+  const speedup = geometricMeanSpeedup(results);
+  if (speedup !== undefined) lines.push(`Geometric mean of the threads' speed-up: ${speedup.toFixed(2)}.`);
   return lines.join('\n');
 }

@@ -3,9 +3,8 @@
 // its models go on). The storage the page keeps (other exercises' work, the workspace) is
 // taken out of reach before any cell runs. Messages: cell_protocol.ts.
 /// <reference lib="webworker" />
-import wasmUrl from '../../engine/generated/polylab.wasm?url';
 import { fetchReader, Model, PolylabApi } from '../../api/polylab';
-import { loadCore } from '../../engine/core';
+import { loadBrowserCore } from '../../engine/browser_core';
 import { LocalEngine } from '../../engine/engine';
 import type { CellValue, ModelValue } from './compare';
 import type { CellReply, CellRequest } from './cell_protocol';
@@ -15,9 +14,8 @@ const scope = self as unknown as DedicatedWorkerGlobalScope;
 for (const name of ['indexedDB', 'caches', 'localStorage', 'sessionStorage', 'cookieStore'])
   Object.defineProperty(scope, name, { value: undefined, configurable: false, writable: false });
 
-const engine = loadCore({ locateFile: (path) => (path.endsWith('.wasm') ? wasmUrl : path) }).then(
-  (core) => new LocalEngine(core),
-);
+// Single-threaded: exercises are small, and a second pool of workers would compete with the page's.
+const engine = loadBrowserCore(false).then((core) => new LocalEngine(core));
 const polylab = new PolylabApi(() => engine, fetchReader);
 
 function modelValue(m: Model): ModelValue {
