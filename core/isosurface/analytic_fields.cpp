@@ -20,8 +20,10 @@ const std::vector<AnalyticField>& fields() {
       {"sphere", [](const Vec3& p) { return p.norm() - 1; }, cube(1.3), 2},
       {"torus",
        [](const Vec3& p) {
-         const double q = std::hypot(p.x(), p.y()) - 1;
-         return std::hypot(q, p.z()) - 0.4;
+         // sqrt rather than hypot: IEEE rounds it the same in every libm (glibc's and the wasm
+         // build's musl hypot may differ in the last bit), and no coordinate here overflows.
+         const double q = std::sqrt(p.x() * p.x() + p.y() * p.y()) - 1;
+         return std::sqrt(q * q + p.z() * p.z()) - 0.4;
        },
        cube(1.6), 0},
       // The union of two unit balls whose surfaces touch at the origin: distance-like min.

@@ -23,8 +23,10 @@ struct MarchingCubesParams {
 };
 
 /// The welded, consistently oriented isosurface (normals toward increasing values). Cells with
-/// an unknown (NaN) corner are skipped. Memory: two slices of edge indices besides the output.
-/// Cost: O(cells) plus O(output).
+/// an unknown (NaN) corner are skipped. Bands of slabs run on all threads (core/parallel) and
+/// are welded in order, so the vertices and faces are those of one pass on any thread count.
+/// Memory: two slices of edge indices per band besides the output. Cost: O(cells) plus
+/// O(output).
 HalfedgeMesh marching_cubes(const ScalarGrid& grid, const MarchingCubesParams& params,
                             Progress& progress);
 

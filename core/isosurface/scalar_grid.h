@@ -84,7 +84,8 @@ ScalarGrid grid_over(const BoundingBox& box, int resolution, int margin = 2);
 /// The same cells (`resolution` along box's longest side), the grid grown to cover `cover` too.
 ScalarGrid grid_over(const BoundingBox& box, int resolution, int margin, const BoundingBox& cover);
 
-/// Fills every node with field(position). Progress per slice.
+/// Fills every node with field(position), slices in parallel: `field` must be safe to call from
+/// several threads at once. Progress per slice.
 void sample_field(ScalarGrid& grid, const std::function<double(const Vec3&)>& field,
                   Progress& progress);
 

@@ -12,9 +12,11 @@
 #include "core/isosurface/dual_marching_cubes.h"
 #include "core/isosurface/marching_cubes.h"
 #include "core/measures/distance.h"
+#include "core/mesh/build.h"
 #include "core/mesh/measures.h"
 #include "core/mesh/topology.h"
 #include "core/ops/registry.h"
+#include "core/parallel/parallel_for.h"
 #include "core/pointcloud/point_cloud.h"
 #include "core/reconstruction/level_set.h"
 #include "core/reconstruction/rbf_reconstruction.h"
@@ -121,6 +123,43 @@ TEST(MarchingCubes, SaddleFacesNeverCrack) {
   const HalfedgeMesh mesh = marching_cubes(grid, {}, progress);
   EXPECT_GT(mesh.n_faces(), 10000u);
   expect_closed_manifold(mesh, "random field");
+}
+
+// Marching cubes runs in bands of slabs on all threads and welds them in order: the result is
+// the one pass's (a trace runs as one band), vertex for vertex and face for face, on one, two or
+// three threads; also on a random field where cells are skipped at the bands' seams for an
+// unknown corner below (a seam vertex that only the band above makes).
+TEST(MarchingCubes, BandsOnAnyThreadsGiveTheOnePassResultExactly) {
+  BoundingBox unit;
+  unit.min = Vec3::Zero();
+  unit.max = Vec3::Ones();
+  ScalarGrid noisy = grid_over(unit, 40, 0);
+  uint64_t state = 777;
+  for (float& v : noisy.values) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    const double u = double(state >> 11) / double(1ull << 53);
+    v = u < 0.03 ? std::numeric_limits<float>::quiet_NaN() : float(u - 0.5);
+  }
+  const AnalyticField& gyroid = analytic_field("gyroid");
+  ScalarGrid smooth = grid_over(gyroid.box, 48, 0);
+  Progress progress;
+  sample_field(smooth, gyroid.value, progress);
+  MarchingCubesParams one_pass;
+  one_pass.on_slab = [](int, const std::vector<std::array<int, 3>>&, size_t) {};
+  for (const ScalarGrid* grid : {&noisy, &smooth}) {
+    const PolygonSoup want = to_soup(marching_cubes(*grid, one_pass, progress));
+    ASSERT_GT(want.num_faces(), 5000u);
+    for (size_t threads : {1, 2, 3}) {
+      set_thread_count(threads);
+      const PolygonSoup got = to_soup(marching_cubes(*grid, {}, progress));
+      ASSERT_EQ(got.positions.size(), want.positions.size()) << threads;
+      for (size_t v = 0; v < want.positions.size(); ++v)
+        ASSERT_EQ(got.positions[v], want.positions[v]) << "vertex " << v << ", " << threads;
+      EXPECT_EQ(got.face_offsets, want.face_offsets) << threads;
+      EXPECT_EQ(got.face_vertices, want.face_vertices) << threads;
+    }
+    set_thread_count(0);
+  }
 }
 
 // Unknown nodes (NaN, outside a narrow band) are never interpolated: cells touching one are
