@@ -69,7 +69,7 @@ async function browserLoad(file) {
         { timeout: 60_000 },
       );
     };
-    await page.waitForFunction(() => window.polylabApp.loads >= 1);
+    await page.waitForFunction(() => window.polylabApp?.loads >= 1);
     // Responsiveness: progress reports while a long operation runs, and how soon a cancel
     // gives the model back (the band has two holes of 900 edges: a long Liepa triangulation).
     const band = [];

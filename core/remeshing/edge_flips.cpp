@@ -213,10 +213,10 @@ FlipReport optimize_flips(HalfedgeMesh& mesh, const FlipParams& params, Progress
   if (params.locked_edges && params.locked_edges->size() < mesh.edges_size())
     throw InputError("the locked-edge mask must have one entry per edge");
   FlipReport report;
-  report.energy_before = flip_energy(mesh, params.energy);
+  if (params.measure_energy) report.energy_before = flip_energy(mesh, params.energy);
   FlipOptimizer optimizer(mesh, params);
   report.flips = optimizer.run(progress);
-  report.energy_after = flip_energy(mesh, params.energy);
+  if (params.measure_energy) report.energy_after = flip_energy(mesh, params.energy);
   return report;
 }
 

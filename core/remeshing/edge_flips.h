@@ -34,6 +34,9 @@ struct FlipParams {
   size_t max_flips = 0;  // 0: up to 50 flips per edge, a guard that is never reached in practice
   /// Told of every flip just before it is made (a trace).
   std::function<void(EdgeId)> on_flip;
+  /// Whether to report the energy before and after (two passes over the whole mesh, which a
+  /// caller flipping a few edges many times, as remeshing does, need not pay for).
+  bool measure_energy = true;
 };
 
 struct FlipReport {

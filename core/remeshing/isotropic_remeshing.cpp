@@ -9,6 +9,7 @@
 #include "core/memory_budget.h"
 #include "core/mesh/measures.h"
 #include "core/mesh/operators.h"
+#include "core/parallel/parallel_for.h"
 #include "core/remeshing/edge_flips.h"
 #include "core/spatial/triangle_bvh.h"
 
@@ -207,6 +208,13 @@ class Remesher {
   // Collapses (to the midpoint) edges whose removal lowers the valence energy: two valence-5
   // ends next to valence-7 apexes are a pair of dislocations that no flip can remove.
   void collapse_irregular_pairs() {
+    // Valences counted once and kept through the collapses: a walk around four vertices for
+    // every edge was most of this pass's time.
+    std::vector<int> valence(m_.vertices_size(), 0);
+    for (VertexId v : m_.vertices()) valence[v.idx()] = int(m_.valence(v));
+    auto deviation = [&](VertexId v, int change = 0) {
+      return std::abs(valence[v.idx()] + change - (m_.is_boundary(v) ? 4 : 6));
+    };
     size_t collapses = 0;
     for (size_t i = 0; i < m_.edges_size(); ++i) {
       const EdgeId e(static_cast<uint32_t>(i));
@@ -215,11 +223,10 @@ class Remesher {
       const VertexId a = m_.from_vertex(h), b = m_.to_vertex(h);
       if (vfeature_[a] || vfeature_[b] || m_.is_boundary(a) || m_.is_boundary(b)) continue;
       const VertexId c = m_.to_vertex(m_.next(h)), d = m_.to_vertex(m_.next(o));
-      const int before = valence_deviation(m_, a) + valence_deviation(m_, b) +
-                         valence_deviation(m_, c) + valence_deviation(m_, d);
+      const int before = deviation(a) + deviation(b) + deviation(c) + deviation(d);
       // The merged vertex keeps the neighbours of both ends but a, b, c, d counted once.
-      const int after = std::abs(int(m_.valence(a) + m_.valence(b)) - 4 - 6) +
-                        valence_deviation(m_, c, -1) + valence_deviation(m_, d, -1);
+      const int after = std::abs(valence[a.idx()] + valence[b.idx()] - 4 - 6) + deviation(c, -1) +
+                        deviation(d, -1);
       if (after >= before) continue;
       const Vec3 mid = 0.5 * (m_.position(a) + m_.position(b));
       const Vec3 old_b = m_.position(b);
@@ -231,6 +238,9 @@ class Remesher {
       }
       collapse(m_, h);
       ++collapses;
+      // b has the merged ring, c and d lost an edge: b and its ring are counted again.
+      valence[b.idx()] = int(m_.valence(b));
+      for (VertexId w : m_.vertices(b)) valence[w.idx()] = int(m_.valence(w));
     }
     r_.collapses += collapses;
   }
@@ -239,6 +249,7 @@ class Remesher {
     FlipParams flips;
     flips.energy = FlipEnergy::Valence;
     flips.locked_edges = &efeature_.vector();
+    flips.measure_energy = false;
     // Without garbage collection the mesh may hold deleted edges; flips skip them.
     r_.flips += optimize_flips(m_, flips, progress).flips;
   }
@@ -318,6 +329,7 @@ class Remesher {
     FlipParams flips;
     flips.energy = FlipEnergy::MinAngle;
     flips.locked_edges = &locked;
+    flips.measure_energy = false;
     flips.max_deviation = 0.05 * p_.target_edge_length;
     r_.flips += optimize_flips(m_, flips, progress).flips;
     tangential_relaxation(progress);
@@ -329,45 +341,56 @@ class Remesher {
   void tangential_relaxation(Progress& progress, bool project = true) {
     const std::vector<Vec3> normals = vertex_normals(m_, NormalWeighting::Area);
     std::vector<Vec3> moved(m_.vertices_size());
-    for (VertexId v : m_.vertices()) {
-      if ((v.idx() & 0x3FFF) == 0)
-        progress.step(double(v.idx()) / double(m_.vertices_size()), "relaxing and projecting");
-      const Vec3& p = m_.position(v);
-      moved[v.idx()] = p;
-      if (vlocked_[v] || m_.is_isolated(v)) continue;
-      Vec3 target = Vec3::Zero();
-      if (vfeature_[v]) {
-        // Toward the midpoint of its two feature neighbours, along the line through them.
-        Vec3 ends[2];
-        int count = 0;
-        for (HalfedgeId h : m_.halfedges(v))
-          if (efeature_[m_.edge(h)] && count < 2) ends[count++] = m_.position(m_.to_vertex(h));
-        if (count != 2) continue;
-        const Vec3 t = (ends[1] - ends[0]).normalized();
-        const Vec3 u = 0.5 * (ends[0] + ends[1]) - p;
-        target = p + t * t.dot(u);
-      } else {
-        double weight = 0;
-        for (VertexId w : m_.vertices(v)) {
-          target += m_.position(w);
-          weight += 1;
-        }
-        if (!(weight > 0)) continue;
-        const Vec3 u = target / weight - p;
-        const Vec3& n = normals[v.idx()];
-        target = p + u - n * n.dot(u);
-      }
-      if (p_.project && project) {
-        const TriangleBvh* onto = vfeature_[v] && features_ ? features_.get() : surface_.get();
-        // The surface is near (the move is tangential, from a point on it): a search within
-        // half an edge prunes most of the BVH, and the full search is the fallback.
-        TriangleBvh::Hit hit = onto->closest_within(target, 0.5 * p_.target_edge_length);
-        if (hit.triangle == UINT32_MAX) hit = onto->closest(target);
-        target = hit.point;
-      }
-      moved[v.idx()] = target;
-    }
+    // Each vertex's move reads the positions before any moves (Jacobi): vertices are
+    // independent, so they are shared out to the threads in chunks.
+    parallel_for(
+        m_.vertices_size(), 4096,
+        [&](size_t begin, size_t end) {
+          for (size_t i = begin; i < end; ++i) {
+            const VertexId v(static_cast<uint32_t>(i));
+            if (m_.is_deleted(v)) continue;
+            moved[i] = relaxed(v, normals[i], project);
+          }
+        },
+        &progress, "relaxing and projecting");
     for (VertexId v : m_.vertices()) m_.position(v) = moved[v.idx()];
+  }
+
+  // Where the relaxation takes v: toward its neighbours' centroid within the tangent plane
+  // (feature vertices along their feature line), projected onto the input.
+  Vec3 relaxed(VertexId v, const Vec3& normal, bool project) const {
+    const Vec3& p = m_.position(v);
+    if (vlocked_[v] || m_.is_isolated(v)) return p;
+    Vec3 target = Vec3::Zero();
+    if (vfeature_[v]) {
+      // Toward the midpoint of its two feature neighbours, along the line through them.
+      Vec3 ends[2];
+      int count = 0;
+      for (HalfedgeId h : m_.halfedges(v))
+        if (efeature_[m_.edge(h)] && count < 2) ends[count++] = m_.position(m_.to_vertex(h));
+      if (count != 2) return p;
+      const Vec3 t = (ends[1] - ends[0]).normalized();
+      const Vec3 u = 0.5 * (ends[0] + ends[1]) - p;
+      target = p + t * t.dot(u);
+    } else {
+      double weight = 0;
+      for (VertexId w : m_.vertices(v)) {
+        target += m_.position(w);
+        weight += 1;
+      }
+      if (!(weight > 0)) return p;
+      const Vec3 u = target / weight - p;
+      target = p + u - normal * normal.dot(u);
+    }
+    if (p_.project && project) {
+      const TriangleBvh* onto = vfeature_[v] && features_ ? features_.get() : surface_.get();
+      // The surface is near (the move is tangential, from a point on it): a search within
+      // half an edge prunes most of the BVH, and the full search is the fallback.
+      TriangleBvh::Hit hit = onto->closest_within(target, 0.5 * p_.target_edge_length);
+      if (hit.triangle == UINT32_MAX) hit = onto->closest(target);
+      target = hit.point;
+    }
+    return target;
   }
 
   HalfedgeMesh& m_;

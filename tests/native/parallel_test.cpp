@@ -101,7 +101,12 @@ TEST(Parallel, KernelsGiveTheSameBitsOnOneTwoAndThreeThreads) {
         std::tuple{"noisy-bunny", "curvature.principal",
                    std::vector<std::pair<std::string, std::string>>{}},
         std::tuple{"scan-bunny", "points.normals",
-                   std::vector<std::pair<std::string, std::string>>{}}}) {
+                   std::vector<std::pair<std::string, std::string>>{}},
+        std::tuple{"noisy-bunny", "remesh.isotropic",
+                   std::vector<std::pair<std::string, std::string>>{{"iterations", "2"}}},
+        std::tuple{"bunny", "iso.marching_cubes",
+                   std::vector<std::pair<std::string, std::string>>{{"field", "gyroid"},
+                                                                    {"resolution", "40"}}}}) {
     const std::vector<double> one = run(1, sample, op, params);
     EXPECT_EQ(run(2, sample, op, params), one) << op;
     EXPECT_EQ(run(3, sample, op, params), one) << op;
