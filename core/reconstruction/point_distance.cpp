@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/mesh/measures.h"
+#include "core/parallel/parallel_for.h"
 #include "core/pointcloud/point_cloud.h"
 #include "core/reconstruction/poisson_reconstruction.h"
 #include "core/spatial/mesh_signed_distance.h"
@@ -218,37 +219,44 @@ void close_with_surface(ScalarGrid& grid, const HalfedgeMesh& closing,
     }
     const std::vector<char> near = nodes_near_points(samples, closed, band);
     const MeshSignedDistance distance(closing);
-    for (int k = 0; k < closed.nz; ++k) {
-      progress.step(double(k) / closed.nz, "closing the field");
-      for (int j = 0; j < closed.ny; ++j)
-        for (int i = 0; i < closed.nx; ++i) {
-          const size_t n = closed.index(i, j, k);
-          closed.values[n] = near[n] ? float(distance(closed.node(i, j, k), band)) : NAN;
-        }
-    }
+    // Nodes are independent: slices are shared out to the threads.
+    parallel_for(
+        size_t(closed.nz), 1,
+        [&](size_t begin, size_t end) {
+          for (int k = int(begin); k < int(end); ++k)
+            for (int j = 0; j < closed.ny; ++j)
+              for (int i = 0; i < closed.nx; ++i) {
+                const size_t n = closed.index(i, j, k);
+                closed.values[n] = near[n] ? float(distance(closed.node(i, j, k), band)) : NAN;
+              }
+        },
+        &progress, "closing the field");
   }
   classify_unknown_nodes(closed, float(band));
   // The method's own value near the points, blended into the closing surface's over the outer
   // half of the band.
   stage(0.7, 1);
   const PointKdTree data(points);
-  for (int k = 0; k < grid.nz; ++k) {
-    progress.step(double(k) / grid.nz, "closing the field");
-    for (int j = 0; j < grid.ny; ++j)
-      for (int i = 0; i < grid.nx; ++i) {
-        const size_t n = grid.index(i, j, k);
-        float& value = grid.values[n];
-        if (std::isnan(value)) {
-          value = closed.values[n];
-          continue;
-        }
-        double to_data;
-        data.nearest(grid.node(i, j, k), &to_data);
-        const double w = std::clamp(2 * (band - std::sqrt(to_data)) / band, 0.0, 1.0);
-        value = float(w * value + (1 - w) * closed.values[n]);
-        if (own_share) (*own_share)[n] = float(w);
-      }
-  }
+  parallel_for(
+      size_t(grid.nz), 1,
+      [&](size_t begin, size_t end) {
+        for (int k = int(begin); k < int(end); ++k)
+          for (int j = 0; j < grid.ny; ++j)
+            for (int i = 0; i < grid.nx; ++i) {
+              const size_t n = grid.index(i, j, k);
+              float& value = grid.values[n];
+              if (std::isnan(value)) {
+                value = closed.values[n];
+                continue;
+              }
+              double to_data;
+              data.nearest(grid.node(i, j, k), &to_data);
+              const double w = std::clamp(2 * (band - std::sqrt(to_data)) / band, 0.0, 1.0);
+              value = float(w * value + (1 - w) * closed.values[n]);
+              if (own_share) (*own_share)[n] = float(w);
+            }
+      },
+      &progress, "closing the field");
 }
 
 ScalarGrid closed_signed_distance(const std::vector<Vec3>& points, const std::vector<Vec3>& normals,

@@ -9,6 +9,7 @@
 
 #include "core/geometry/random.h"
 #include "core/isosurface/marching_cubes.h"
+#include "core/parallel/parallel_for.h"
 #include "core/pointcloud/point_cloud.h"
 #include "core/reconstruction/point_distance.h"
 #include "core/spatial/point_kdtree.h"
@@ -101,25 +102,34 @@ Partition fit_partition(const std::vector<Vec3>& points, double spacing, const s
   }
   Partition partition;
   partition.fits.resize(centres.size());
-  std::vector<uint32_t> inside;
-  for (size_t c = 0; c < centres.size(); ++c) {
-    if ((c & 0x3F) == 0) progress.step(0.6 * double(c) / double(centres.size()), "local RBF fits");
-    // The cell's corners and the evaluation band beyond them: every node near a point is
-    // inside some ball.
-    double radius = 0.5 * std::sqrt(3.0) * cell + 1.05 * band;
-    for (int grow = 0; grow < 6; ++grow, radius *= 1.5) {
-      tree.radius(centres[c], radius, inside);
-      if (inside.size() >= kMinPoints) break;
-    }
-    // At most kMaxPoints points, evenly taken; each with its on- and off-surface constraints.
-    std::sort(inside.begin(), inside.end());
-    const size_t step = (inside.size() + kMaxPoints - 1) / kMaxPoints;
-    std::vector<uint32_t> chosen;
-    for (size_t i = 0; i < inside.size(); i += std::max<size_t>(1, step))
-      for (uint32_t k = 0; k < 3; ++k) chosen.push_back(3 * inside[i] + k);
-    partition.fits[c] = {centres[c], radius, solve(x, value, chosen, cubic)};
-    partition.largest_radius = std::max(partition.largest_radius, radius);
-  }
+  // The local fits are independent: each chunk of cells solves its own, into its own slots.
+  ProgressStages stage(progress);
+  stage(0, 0.6);
+  parallel_for(
+      centres.size(), 16,
+      [&](size_t begin, size_t end) {
+        std::vector<uint32_t> inside, chosen;
+        for (size_t c = begin; c < end; ++c) {
+          // The cell's corners and the evaluation band beyond them: every node near a point
+          // is inside some ball.
+          double radius = 0.5 * std::sqrt(3.0) * cell + 1.05 * band;
+          for (int grow = 0; grow < 6; ++grow, radius *= 1.5) {
+            tree.radius(centres[c], radius, inside);
+            if (inside.size() >= kMinPoints) break;
+          }
+          // At most kMaxPoints points, evenly taken; each with its on- and off-surface
+          // constraints.
+          std::sort(inside.begin(), inside.end());
+          const size_t step = (inside.size() + kMaxPoints - 1) / kMaxPoints;
+          chosen.clear();
+          for (size_t i = 0; i < inside.size(); i += std::max<size_t>(1, step))
+            for (uint32_t k = 0; k < 3; ++k) chosen.push_back(3 * inside[i] + k);
+          partition.fits[c] = {centres[c], radius, solve(x, value, chosen, cubic)};
+        }
+      },
+      &progress, "local RBF fits");
+  for (const LocalFit& fit : partition.fits)
+    partition.largest_radius = std::max(partition.largest_radius, fit.radius);
   partition.centres = std::make_unique<PointKdTree>(std::move(centres));
   return partition;
 }
@@ -169,16 +179,21 @@ HalfedgeMesh reconstruct_rbf(const std::vector<Vec3>& points, const std::vector<
   // The function near the points; elsewhere the signed distance to the Poisson surface,
   // blended in at the band's edge, so that the surface is closed and its sign consistent
   // wherever the band is open (a single scan, holes) or thinner than a cell.
-  auto fill_grid = [&](const std::function<double(const Vec3&)>& f) {
+  // f(position, scratch): each thread passes its own scratch.
+  auto fill_grid = [&](const std::function<double(const Vec3&, std::vector<uint32_t>&)>& f) {
     stage(0.6, 0.8);
-    for (int k = 0; k < grid.nz; ++k) {
-      progress.step(double(k) / grid.nz, "evaluating the RBF");
-      for (int j = 0; j < grid.ny; ++j)
-        for (int i = 0; i < grid.nx; ++i) {
-          const size_t n = grid.index(i, j, k);
-          grid.values[n] = near[n] ? float(f(grid.node(i, j, k))) : NAN;
-        }
-    }
+    parallel_for(
+        size_t(grid.nz), 1,
+        [&](size_t begin, size_t end) {
+          std::vector<uint32_t> scratch;
+          for (int k = int(begin); k < int(end); ++k)
+            for (int j = 0; j < grid.ny; ++j)
+              for (int i = 0; i < grid.nx; ++i) {
+                const size_t n = grid.index(i, j, k);
+                grid.values[n] = near[n] ? float(f(grid.node(i, j, k), scratch)) : NAN;
+              }
+        },
+        &progress, "evaluating the RBF");
     for (float& v : grid.values)  // a ball's edge may leave a node without a value
       if (!std::isfinite(v)) v = NAN;
     stage(0.8, 0.95);
@@ -197,7 +212,7 @@ HalfedgeMesh reconstruct_rbf(const std::vector<Vec3>& points, const std::vector<
       const double f = partition(x[i], scratch);
       if (!std::isnan(f)) r.max_residual = std::max(r.max_residual, std::abs(f - value[i]));
     }
-    fill_grid([&](const Vec3& q) { return partition(q, scratch); });
+    fill_grid([&](const Vec3& q, std::vector<uint32_t>& own) { return partition(q, own); });
     HalfedgeMesh mesh = marching_cubes(grid, MarchingCubesParams{}, progress);
     if (report) *report = r;
     return mesh;
@@ -242,7 +257,7 @@ HalfedgeMesh reconstruct_rbf(const std::vector<Vec3>& points, const std::vector<
   r.centres = chosen.size();
 
   // Evaluate near the points only, then extract.
-  fill_grid([&](const Vec3& q) { return fit(q); });
+  fill_grid([&](const Vec3& q, std::vector<uint32_t>&) { return fit(q); });
   HalfedgeMesh mesh = marching_cubes(grid, MarchingCubesParams{}, progress);
   if (report) *report = r;
   return mesh;

@@ -83,6 +83,9 @@ TEST(Parallel, KernelsGiveTheSameBitsOnOneTwoAndThreeThreads) {
     const Threads use(threads);
     Model model{make_sample(sample), {}};
     if (std::string(sample) == "noisy-bunny") run_op(model, "subdivide.loop", {{"levels", "2"}});
+    // 2.9k points: past RBF's global fit, so the local fits and their blend run.
+    if (std::string(op) == "recon.rbf")
+      run_op(model, "points.downsample", {{"voxel_ratio", "0.02"}});
     run_op(model, op, params);
     std::vector<double> out;
     for (const Vec3& p : model.mesh.positions()) out.insert(out.end(), {p.x(), p.y(), p.z()});
@@ -104,6 +107,8 @@ TEST(Parallel, KernelsGiveTheSameBitsOnOneTwoAndThreeThreads) {
                    std::vector<std::pair<std::string, std::string>>{}},
         std::tuple{"noisy-bunny", "remesh.isotropic",
                    std::vector<std::pair<std::string, std::string>>{{"iterations", "2"}}},
+        std::tuple{"points-torus", "recon.rbf",
+                   std::vector<std::pair<std::string, std::string>>{{"resolution", "24"}}},
         std::tuple{"bunny", "iso.marching_cubes",
                    std::vector<std::pair<std::string, std::string>>{{"field", "gyroid"},
                                                                     {"resolution", "40"}}}}) {
