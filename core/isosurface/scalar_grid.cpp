@@ -3,8 +3,6 @@
 #include <cmath>
 #include <string>
 
-#include "core/parallel/parallel_for.h"
-
 namespace polylab {
 
 ScalarGrid grid_over(const BoundingBox& box, int resolution, int margin) {
@@ -36,16 +34,9 @@ ScalarGrid grid_over(const BoundingBox& box, int resolution, int margin, const B
 
 void sample_field(ScalarGrid& grid, const std::function<double(const Vec3&)>& field,
                   Progress& progress) {
-  // Slices are independent: each chunk writes its own.
-  parallel_for(
-      size_t(grid.nz), 1,
-      [&](size_t begin, size_t end) {
-        for (int k = int(begin); k < int(end); ++k)
-          for (int j = 0; j < grid.ny; ++j)
-            for (int i = 0; i < grid.nx; ++i)
-              grid.values[grid.index(i, j, k)] = float(field(grid.node(i, j, k)));
-      },
-      &progress, "sampling the field");
+  for_each_node(grid, progress, "sampling the field", [&](int i, int j, int k, size_t n) {
+    grid.values[n] = float(field(grid.node(i, j, k)));
+  });
 }
 
 }  // namespace polylab

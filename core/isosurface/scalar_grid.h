@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/geometry/bbox.h"
 #include "core/mesh/halfedge_mesh.h"
+#include "core/parallel/parallel_for.h"
 
 namespace polylab {
 
@@ -25,6 +26,22 @@ struct ScalarGrid {
   Vec3 node(int i, int j, int k) const { return origin + cell * Vec3(i, j, k); }
   size_t size() const { return size_t(nx) * size_t(ny) * size_t(nz); }
 };
+
+/// Calls body(i, j, k, n) for every node, n = grid.index(i, j, k), with the slices shared out
+/// to the threads (core/parallel): body may write node n's own outputs only, and must be safe
+/// to call from several threads at once (scratch it needs is its own, e.g. thread_local).
+/// Progress per slice.
+template <class Body>
+void for_each_node(const ScalarGrid& grid, Progress& progress, const char* stage, Body&& body) {
+  parallel_for(
+      size_t(grid.nz), 1,
+      [&](size_t begin, size_t end) {
+        for (int k = int(begin); k < int(end); ++k)
+          for (int j = 0; j < grid.ny; ++j)
+            for (int i = 0; i < grid.nx; ++i) body(i, j, k, grid.index(i, j, k));
+      },
+      &progress, stage);
+}
 
 /// The cells of a grid that the surface value = iso crosses, slab by slab: those whose corners
 /// are all known (not NaN) and not all on one side. Each node of the two slices of a slab gets a

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "core/mesh/measures.h"
-#include "core/parallel/parallel_for.h"
 #include "core/pointcloud/point_cloud.h"
 #include "core/reconstruction/poisson_reconstruction.h"
 #include "core/spatial/mesh_signed_distance.h"
@@ -219,44 +218,27 @@ void close_with_surface(ScalarGrid& grid, const HalfedgeMesh& closing,
     }
     const std::vector<char> near = nodes_near_points(samples, closed, band);
     const MeshSignedDistance distance(closing);
-    // Nodes are independent: slices are shared out to the threads.
-    parallel_for(
-        size_t(closed.nz), 1,
-        [&](size_t begin, size_t end) {
-          for (int k = int(begin); k < int(end); ++k)
-            for (int j = 0; j < closed.ny; ++j)
-              for (int i = 0; i < closed.nx; ++i) {
-                const size_t n = closed.index(i, j, k);
-                closed.values[n] = near[n] ? float(distance(closed.node(i, j, k), band)) : NAN;
-              }
-        },
-        &progress, "closing the field");
+    for_each_node(closed, progress, "closing the field", [&](int i, int j, int k, size_t n) {
+      closed.values[n] = near[n] ? float(distance(closed.node(i, j, k), band)) : NAN;
+    });
   }
   classify_unknown_nodes(closed, float(band));
   // The method's own value near the points, blended into the closing surface's over the outer
   // half of the band.
   stage(0.7, 1);
   const PointKdTree data(points);
-  parallel_for(
-      size_t(grid.nz), 1,
-      [&](size_t begin, size_t end) {
-        for (int k = int(begin); k < int(end); ++k)
-          for (int j = 0; j < grid.ny; ++j)
-            for (int i = 0; i < grid.nx; ++i) {
-              const size_t n = grid.index(i, j, k);
-              float& value = grid.values[n];
-              if (std::isnan(value)) {
-                value = closed.values[n];
-                continue;
-              }
-              double to_data;
-              data.nearest(grid.node(i, j, k), &to_data);
-              const double w = std::clamp(2 * (band - std::sqrt(to_data)) / band, 0.0, 1.0);
-              value = float(w * value + (1 - w) * closed.values[n]);
-              if (own_share) (*own_share)[n] = float(w);
-            }
-      },
-      &progress, "closing the field");
+  for_each_node(grid, progress, "closing the field", [&](int i, int j, int k, size_t n) {
+    float& value = grid.values[n];
+    if (std::isnan(value)) {
+      value = closed.values[n];
+      return;
+    }
+    double to_data;
+    data.nearest(grid.node(i, j, k), &to_data);
+    const double w = std::clamp(2 * (band - std::sqrt(to_data)) / band, 0.0, 1.0);
+    value = float(w * value + (1 - w) * closed.values[n]);
+    if (own_share) (*own_share)[n] = float(w);
+  });
 }
 
 ScalarGrid closed_signed_distance(const std::vector<Vec3>& points, const std::vector<Vec3>& normals,

@@ -179,21 +179,11 @@ HalfedgeMesh reconstruct_rbf(const std::vector<Vec3>& points, const std::vector<
   // The function near the points; elsewhere the signed distance to the Poisson surface,
   // blended in at the band's edge, so that the surface is closed and its sign consistent
   // wherever the band is open (a single scan, holes) or thinner than a cell.
-  // f(position, scratch): each thread passes its own scratch.
-  auto fill_grid = [&](const std::function<double(const Vec3&, std::vector<uint32_t>&)>& f) {
+  auto fill_grid = [&](const std::function<double(const Vec3&)>& f) {
     stage(0.6, 0.8);
-    parallel_for(
-        size_t(grid.nz), 1,
-        [&](size_t begin, size_t end) {
-          std::vector<uint32_t> scratch;
-          for (int k = int(begin); k < int(end); ++k)
-            for (int j = 0; j < grid.ny; ++j)
-              for (int i = 0; i < grid.nx; ++i) {
-                const size_t n = grid.index(i, j, k);
-                grid.values[n] = near[n] ? float(f(grid.node(i, j, k), scratch)) : NAN;
-              }
-        },
-        &progress, "evaluating the RBF");
+    for_each_node(grid, progress, "evaluating the RBF", [&](int i, int j, int k, size_t n) {
+      grid.values[n] = near[n] ? float(f(grid.node(i, j, k))) : NAN;
+    });
     for (float& v : grid.values)  // a ball's edge may leave a node without a value
       if (!std::isfinite(v)) v = NAN;
     stage(0.8, 0.95);
@@ -212,7 +202,10 @@ HalfedgeMesh reconstruct_rbf(const std::vector<Vec3>& points, const std::vector<
       const double f = partition(x[i], scratch);
       if (!std::isnan(f)) r.max_residual = std::max(r.max_residual, std::abs(f - value[i]));
     }
-    fill_grid([&](const Vec3& q, std::vector<uint32_t>& own) { return partition(q, own); });
+    fill_grid([&](const Vec3& q) {
+      thread_local std::vector<uint32_t> own;  // the grid's slices run on several threads
+      return partition(q, own);
+    });
     HalfedgeMesh mesh = marching_cubes(grid, MarchingCubesParams{}, progress);
     if (report) *report = r;
     return mesh;
@@ -257,7 +250,7 @@ HalfedgeMesh reconstruct_rbf(const std::vector<Vec3>& points, const std::vector<
   r.centres = chosen.size();
 
   // Evaluate near the points only, then extract.
-  fill_grid([&](const Vec3& q, std::vector<uint32_t>&) { return fit(q); });
+  fill_grid([&](const Vec3& q) { return fit(q); });
   HalfedgeMesh mesh = marching_cubes(grid, MarchingCubesParams{}, progress);
   if (report) *report = r;
   return mesh;
