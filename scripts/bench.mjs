@@ -154,7 +154,8 @@ const rows = native.map((n) => {
 
 // Threads: the kernels that run chunks in parallel (core/parallel), natively on 2 threads
 // against 1, in the same session.
-const THREADED = /taubin|laplacian|points\.normals|curvature\.principal|distance|register\.icp/;
+const THREADED =
+  /taubin|laplacian|points\.normals|curvature\.principal|distance|register\.icp|marching_cubes|recon\.rbf|remesh/;
 const threaded = rows
   .filter((r) => THREADED.test(r.case) && !r.case.startsWith('growth.'))
   .map((r) => {
