@@ -48,6 +48,15 @@ target_include_directories(polylab_core PUBLIC ${CMAKE_SOURCE_DIR})
 # still vectorizes our own loops.
 target_compile_definitions(polylab_core PUBLIC EIGEN_MPL2_ONLY EIGEN_DONT_VECTORIZE)
 
+# The standard and third-party headers nearly every file parses (Eigen's above all), parsed once
+# per build: a fresh `npm test` compiles the core four times. Files with their own options
+# (fp-contract, tinygltf's implementation) parse their headers themselves.
+target_precompile_headers(polylab_core PRIVATE <algorithm> <cmath> <functional> <memory> <string>
+                          <unordered_map> <vector> <Eigen/Core> <Eigen/Geometry> <nlohmann/json.hpp>)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/core/geometry/predicates.cpp
+                            ${CMAKE_SOURCE_DIR}/core/io/gltf_impl.cpp
+                            PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+
 set(POLYLAB_WARNINGS -Wall -Wextra -Wpedantic)
 if(POLYLAB_WERROR)
   list(APPEND POLYLAB_WARNINGS -Werror)
@@ -67,6 +76,8 @@ if(POLYLAB_SANITIZE)
        ${CMAKE_SOURCE_DIR}/cli/run_args.cpp ${CMAKE_SOURCE_DIR}/tests/fuzz/*.cpp)
   set_property(SOURCE ${POLYLAB_FUZZED_SOURCES} APPEND PROPERTY COMPILE_OPTIONS
                -fsanitize=fuzzer-no-link)
+  # A precompiled header is only read by files compiled with its options.
+  set_property(SOURCE ${POLYLAB_FUZZED_SOURCES} PROPERTY SKIP_PRECOMPILE_HEADERS ON)
 endif()
 
 if(EMSCRIPTEN)
@@ -152,6 +163,8 @@ else()
   add_executable(polylab_tests ${POLYLAB_TEST_SOURCES})
   target_compile_options(polylab_tests PRIVATE ${POLYLAB_WARNINGS})
   target_link_libraries(polylab_tests PRIVATE polylab_core GTest::gtest GTest::gtest_main)
+  target_precompile_headers(polylab_tests PRIVATE <gtest/gtest.h> <algorithm> <cmath> <functional>
+                            <string> <vector> <Eigen/Core> <nlohmann/json.hpp>)
   target_compile_definitions(polylab_tests PRIVATE
     POLYLAB_CLI_PATH="$<TARGET_FILE:polylab>" POLYLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     POLYLAB_BINARY_DIR="${CMAKE_BINARY_DIR}")
