@@ -261,6 +261,31 @@ if (peers.length > 0) {
     lines.push(
       `| ${p.case} (npm, wasm) | ${p.faces} | ${fmt(p.ms)} | ${pct(p.hausdorff_ratio)} | ${pct(p.rms_ratio)} |`,
     );
+  // Issue 19's aims: Polylab's wasm time at or below meshoptimizer's, RMS at most 0.75 of its,
+  // Hausdorff no worse.
+  const pairs = [
+    ['simplify.qem_10pct_1.3M', '10pct'],
+    ['simplify.qem_1pct_1.3M', '1pct'],
+    ['simplify.qem_bunny_10pct_quadric', 'bunny_10pct'],
+  ];
+  lines.push(
+    '',
+    'Against meshoptimizer (npm, wasm), same run: Polylab wasm over each meshoptimizer method',
+    '',
+    '| case | meshoptimizer | time ratio | RMS ratio | Hausdorff ratio |',
+    '|---|---|---:|---:|---:|',
+  );
+  for (const [ours, label] of pairs) {
+    const r = rows.find((x) => x.case === ours);
+    const f = r?.figures.wasm;
+    for (const method of ['simplify', 'simplifyWithUpdate']) {
+      const p = peers.find((x) => x.case === `meshoptimizer.${method}_${label}`);
+      if (!p || !f || !r.wasm_ms) continue;
+      lines.push(
+        `| ${ours} | ${method} | ${fmt(r.wasm_ms / p.ms, 2)} | ${fmt(f.rms_ratio / p.rms_ratio, 2)} | ${fmt(f.hausdorff_ratio / p.hausdorff_ratio, 2)} |`,
+      );
+    }
+  }
 }
 for (const { ours: name, what, peer, name: peerName } of sideBySide) {
   const ours = rows.find((r) => r.case === name);

@@ -302,6 +302,42 @@ BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params) {
   return result;
 }
 
+namespace {
+
+// The scalar properties named prefix + name (prefix: "v:" or "f:") as fields over elements.
+template <class Element, class Get>
+void add_scalar_fields(const std::vector<std::string>& names, const char* prefix, Get get,
+                       const std::vector<Element>& elements, std::vector<ScalarField>& fields) {
+  for (const std::string& name : names) {
+    auto property = get(name);
+    if (!property || name.rfind(prefix, 0) != 0) continue;
+    ScalarField field{name.substr(2), {}};
+    field.values.reserve(elements.size());
+    for (Element e : elements) field.values.push_back(property[e]);
+    fields.push_back(std::move(field));
+  }
+}
+
+}  // namespace
+
+void add_soup_attributes(const HalfedgeMesh& mesh, const std::vector<VertexId>& vertices,
+                         const std::vector<FaceId>& faces, PolygonSoup& soup) {
+  if (auto p = mesh.get_vertex_property<Vec3>("v:normal"))
+    for (VertexId v : vertices) soup.normals.push_back(p[v]);
+  if (auto p = mesh.get_vertex_property<Eigen::Vector3f>("v:color"))
+    for (VertexId v : vertices) soup.colors.push_back(p[v]);
+  if (auto p = mesh.get_vertex_property<Vec2>("v:texcoord"))
+    for (VertexId v : vertices) soup.texcoords.push_back(p[v]);
+  add_scalar_fields(
+      mesh.vertex_property_names(),
+      "v:", [&](const std::string& name) { return mesh.get_vertex_property<double>(name); },
+      vertices, soup.vertex_scalars);
+  add_scalar_fields(
+      mesh.face_property_names(),
+      "f:", [&](const std::string& name) { return mesh.get_face_property<double>(name); }, faces,
+      soup.face_scalars);
+}
+
 PolygonSoup to_soup(const HalfedgeMesh& mesh) {
   PolygonSoup soup;
   std::vector<uint32_t> index(mesh.vertices_size(), kNone);
@@ -327,28 +363,7 @@ PolygonSoup to_soup(const HalfedgeMesh& mesh) {
     }
     soup.face_offsets.push_back(uint32_t(soup.face_vertices.size()));
   }
-  if (auto p = mesh.get_vertex_property<Vec3>("v:normal"))
-    for (VertexId v : live) soup.normals.push_back(p[v]);
-  if (auto p = mesh.get_vertex_property<Eigen::Vector3f>("v:color"))
-    for (VertexId v : live) soup.colors.push_back(p[v]);
-  if (auto p = mesh.get_vertex_property<Vec2>("v:texcoord"))
-    for (VertexId v : live) soup.texcoords.push_back(p[v]);
-  for (const std::string& name : mesh.vertex_property_names()) {
-    auto p = mesh.get_vertex_property<double>(name);
-    if (!p || name.rfind("v:", 0) != 0) continue;
-    ScalarField field{name.substr(2), {}};
-    field.values.reserve(live.size());
-    for (VertexId v : live) field.values.push_back(p[v]);
-    soup.vertex_scalars.push_back(std::move(field));
-  }
-  for (const std::string& name : mesh.face_property_names()) {
-    auto p = mesh.get_face_property<double>(name);
-    if (!p || name.rfind("f:", 0) != 0) continue;
-    ScalarField field{name.substr(2), {}};
-    field.values.reserve(live_faces.size());
-    for (FaceId f : live_faces) field.values.push_back(p[f]);
-    soup.face_scalars.push_back(std::move(field));
-  }
+  add_soup_attributes(mesh, live, live_faces, soup);
   return soup;
 }
 

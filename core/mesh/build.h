@@ -57,6 +57,11 @@ BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params = {});
 /// attributes named above.
 PolygonSoup to_soup(const HalfedgeMesh& mesh);
 
+/// Adds the mesh's attributes that PolygonSoup carries (above) to a soup whose vertices and
+/// faces came from these of the mesh, in this order (per-corner UVs excepted).
+void add_soup_attributes(const HalfedgeMesh& mesh, const std::vector<VertexId>& vertices,
+                         const std::vector<FaceId>& faces, PolygonSoup& soup);
+
 /// The mesh made of the faces where keep[f] is set (indexed by FaceId), with the vertices they
 /// use and the attributes PolygonSoup carries. Removing faces can leave two fans touching at a
 /// vertex; such vertices are split (the report counts them). O(corners).

@@ -30,7 +30,7 @@ namespace {
 // them kept as steps with the edge drawn, and the mesh at any step is the input with the
 // logged collapses replayed (from the last one shown when the slider moves on).
 void trace_collapses(HalfedgeMesh& mesh, QemParams& params, Trace& trace) {
-  mesh.garbage_collection();  // as simplify_qem does first: the log's halfedges number these
+  mesh.garbage_collection();  // as simplify_qem does first: the log's vertices number these
   struct Replay {
     HalfedgeMesh base, current;
     std::vector<QemCollapse> log;
@@ -41,8 +41,7 @@ void trace_collapses(HalfedgeMesh& mesh, QemParams& params, Trace& trace) {
   params.on_collapse = [&mesh, &trace, replay](const QemCollapse& c, size_t faces) {
     replay->log.push_back(c);
     trace.offer([&] {
-      const HalfedgeId h(c.halfedge);
-      const VertexId from = mesh.from_vertex(h), to = mesh.to_vertex(h);
+      const VertexId from(c.from), to(c.to);
       TraceStep step;
       step.note = "collapse vertex " + std::to_string(from.idx()) + " into " +
                   std::to_string(to.idx()) + ": " + std::to_string(faces) + " faces left";

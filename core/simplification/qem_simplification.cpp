@@ -4,69 +4,13 @@
 #include <cstring>
 #include <memory>
 
-#include "core/measures/quality.h"
-#include "core/mesh/measures.h"
 #include "core/mesh/operators.h"
 #include "core/simplification/distance_tracking.h"
+#include "core/simplification/quadric.h"
 
 namespace polylab {
 
 namespace {
-
-// A symmetric 4x4 quadric x^T A x + 2 b^T x + c: the sum of squared distances to planes.
-struct Quadric {
-  double a00 = 0, a01 = 0, a02 = 0, a11 = 0, a12 = 0, a22 = 0, b0 = 0, b1 = 0, b2 = 0, c = 0;
-
-  static Quadric plane(const Vec3& n, double d, double weight) {
-    Quadric q;
-    q.a00 = weight * n.x() * n.x();
-    q.a01 = weight * n.x() * n.y();
-    q.a02 = weight * n.x() * n.z();
-    q.a11 = weight * n.y() * n.y();
-    q.a12 = weight * n.y() * n.z();
-    q.a22 = weight * n.z() * n.z();
-    q.b0 = weight * n.x() * d;
-    q.b1 = weight * n.y() * d;
-    q.b2 = weight * n.z() * d;
-    q.c = weight * d * d;
-    return q;
-  }
-  Quadric& operator+=(const Quadric& o) {
-    a00 += o.a00, a01 += o.a01, a02 += o.a02, a11 += o.a11, a12 += o.a12, a22 += o.a22;
-    b0 += o.b0, b1 += o.b1, b2 += o.b2, c += o.c;
-    return *this;
-  }
-  Quadric operator+(const Quadric& o) const {
-    Quadric q = *this;
-    q += o;
-    return q;
-  }
-  double eval(const Vec3& x) const {
-    const double ax = a00 * x.x() + a01 * x.y() + a02 * x.z();
-    const double ay = a01 * x.x() + a11 * x.y() + a12 * x.z();
-    const double az = a02 * x.x() + a12 * x.y() + a22 * x.z();
-    return std::max(
-        0.0, x.x() * ax + x.y() * ay + x.z() * az + 2 * (b0 * x.x() + b1 * x.y() + b2 * x.z()) + c);
-  }
-  // The minimizer, regularized toward `near`: (A + e I) x = -b + e near with e = 1e-3 of A's
-  // trace. Where the quadric is well conditioned this is its optimum (to 1e-3); in directions
-  // where it is flat (nearly coplanar planes, valleys) the vertex stays at `near` instead of
-  // running off, like the truncated pseudo-inverse of Lindstrom (2000), at the cost of one
-  // 3x3 Cholesky solve. A is positive semidefinite, so A + e I is definite.
-  Vec3 minimizer(const Vec3& near) const {
-    const double e = 1e-3 * (a00 + a11 + a22) + 1e-300;
-    const double m00 = a00 + e, m11 = a11 + e, m22 = a22 + e;
-    const double r0 = -b0 + e * near.x(), r1 = -b1 + e * near.y(), r2 = -b2 + e * near.z();
-    const double l10 = a01 / m00, l20 = a02 / m00;
-    const double d1 = m11 - l10 * a01;
-    const double l21 = (a12 - l20 * a01) / d1;
-    const double d2 = m22 - l20 * a02 - l21 * l21 * d1;
-    const double y0 = r0, y1 = r1 - l10 * y0, y2 = r2 - l20 * y0 - l21 * y1;
-    const double x2 = y2 / d2, x1 = y1 / d1 - l21 * x2, x0 = y0 / m00 - l10 * x1 - l20 * x2;
-    const Vec3 x(x0, x1, x2);
-    return x.allFinite() ? x : near;
-  }
-};
 
 // A min-heap of edges with their positions tracked, so a key changes in place in O(log n) and
 // the heap never holds stale entries (a lazy queue grows several times larger and spends its
@@ -182,17 +126,15 @@ class EdgeHeap {
 
 class Simplifier {
  public:
-  Simplifier(HalfedgeMesh& mesh, const QemParams& params)
-      : m_(mesh), p_(params), heap_(mesh.edges_size()) {
-    quadric_.resize(m_.vertices_size());
-    normal_ = m_.get_vertex_property<Vec3>("v:normal");
-    color_ = m_.get_vertex_property<Eigen::Vector3f>("v:color");
-    vtex_ = m_.get_vertex_property<Vec2>("v:texcoord");
+  Simplifier(HalfedgeMesh& mesh, const QemParams& params, qem::InitialQuadrics& q, bool track)
+      : m_(mesh),
+        p_(params),
+        quadric_(q.quadric),
+        constrained_(q.constrained),
+        heap_(mesh.edges_size()),
+        blend_(mesh) {
+    has_refused_edge_.assign(m_.vertices_size(), 0);
     htex_ = m_.get_halfedge_property<Vec2>("h:texcoord");
-    initialize_quadrics();
-    const bool track =
-        p_.track_distance == DistanceTracking::On ||
-        (p_.track_distance == DistanceTracking::Auto && m_.n_faces() <= kAutoTrackingFaces);
     if (track) {
       tracker_ = std::make_unique<DistanceTracker>(m_);
       tracked_key_.assign(m_.edges_size(), 0.f);
@@ -227,13 +169,13 @@ class Simplifier {
       const HalfedgeId first = m_.halfedge(e, 0);
       HalfedgeId h = first;
       const VertexId a = m_.from_vertex(h), b = m_.to_vertex(h);
-      const Quadric q = quadric_[a.idx()] + quadric_[b.idx()];
+      const qem::Quadric q = quadric_[a.idx()] + quadric_[b.idx()];
       // The best position first; where it would fold or squeeze a face, the endpoints and the
       // midpoint (Garland and Heckbert's fallback). A fallback that costs more than the next
       // edge in the queue goes back into it with its real cost (and when it comes out again,
       // the best position fails again and the fallback is taken).
       double best_error;
-      const Vec3 options[4] = {best_position(q, m_.position(a), m_.position(b), best_error),
+      const Vec3 options[4] = {qem::best_position(q, m_.position(a), m_.position(b), best_error),
                                m_.position(b), m_.position(a),
                                0.5 * (m_.position(a) + m_.position(b))};
       int chosen = -1;
@@ -300,7 +242,8 @@ class Simplifier {
       }
       const size_t removed = (m_.is_boundary(h) || m_.is_boundary(m_.opposite(h))) ? 1 : 2;
       if (p_.on_collapse)
-        p_.on_collapse({uint32_t(h.idx()), options[chosen], chosen_error, error_bound},
+        p_.on_collapse({m_.from_vertex(h).idx(), m_.to_vertex(h).idx(), options[chosen],
+                        chosen_error, error_bound},
                        faces - removed);
       collapse_to(h, options[chosen], q);
       if (tracker_) tracker_->commit();
@@ -316,70 +259,13 @@ class Simplifier {
  private:
   bool locked(VertexId v) const { return constrained_[v.idx()] != 0; }
 
-  void initialize_quadrics() {
-    constrained_.assign(m_.vertices_size(), 0);
-    has_refused_edge_.assign(m_.vertices_size(), 0);
-    for (FaceId f : m_.faces()) {
-      if (m_.valence(f) != 3)
-        throw InputError("quadric simplification needs triangles; run mesh.triangulate first");
-      const HalfedgeId h = m_.halfedge(f);
-      const Vec3 &p0 = m_.position(m_.from_vertex(h)), &p1 = m_.position(m_.to_vertex(h)),
-                 &p2 = m_.position(m_.to_vertex(m_.next(h)));
-      const Vec3 cross = (p1 - p0).cross(p2 - p0);
-      const double area = 0.5 * cross.norm();
-      if (!(area > 0)) continue;
-      const Vec3 n = cross.normalized();
-      // Unweighted planes, as Garland and Heckbert: area weights let small protruding features
-      // (ear tips, noses) collapse early, which raised the Hausdorff error in our tests.
-      Quadric q = Quadric::plane(n, -n.dot(p0), 1.0);
-      for (VertexId v : m_.vertices(f)) quadric_[v.idx()] += q;
-    }
-    const double cos_feature = std::cos(p_.feature_angle * M_PI / 180);
-    for (EdgeId e : m_.edges()) {
-      const bool boundary = m_.is_boundary(e);
-      bool feature = false;
-      if (!boundary && p_.feature_angle > 0)
-        feature = face_normal(m_, m_.face(e, 0)).dot(face_normal(m_, m_.face(e, 1))) < cos_feature;
-      if (!(boundary ? p_.preserve_boundary : feature)) continue;
-      // A plane through the edge, perpendicular to each adjacent face, heavily weighted.
-      for (int side = 0; side < 2; ++side) {
-        const HalfedgeId h = m_.halfedge(e, side);
-        if (m_.is_boundary(h)) continue;
-        const Vec3 &p0 = m_.position(m_.from_vertex(h)), &p1 = m_.position(m_.to_vertex(h));
-        const Vec3 fn = face_normal(m_, m_.face(h));
-        Vec3 n = (p1 - p0).cross(fn);
-        if (!(n.norm() > 0)) continue;
-        n.normalize();
-        const double weight = 100;
-        const Quadric q = Quadric::plane(n, -n.dot(p0), weight);
-        quadric_[m_.from_vertex(h).idx()] += q;
-        quadric_[m_.to_vertex(h).idx()] += q;
-      }
-      constrained_[m_.vertex(e, 0).idx()] = constrained_[m_.vertex(e, 1).idx()] = 1;
-    }
-  }
-
-  // Where the merged quadric q of an edge (pa, pb) puts the new vertex, and its error. The
-  // regularized minimizer is pulled slightly toward the midpoint; where an endpoint is
-  // exactly right (a corner held by constraint planes) or better, that endpoint wins.
-  // Recomputed when the edge comes out of the queue rather than stored: a few dozen flops
-  // are cheaper than a cache miss into a per-edge array.
-  static Vec3 best_position(const Quadric& q, const Vec3& pa, const Vec3& pb, double& error) {
-    const Vec3 mid = 0.5 * (pa + pb);
-    Vec3 best = q.minimizer(mid);
-    error = q.eval(best);
-    for (const Vec3& x : {pa, pb, mid}) {
-      const double e = q.eval(x);
-      if (e < error) best = x, error = e;
-    }
-    return best;
-  }
   // The heap key of edge e: its error (single precision is plenty to order collapses).
   float key(EdgeId e) const {
     const HalfedgeId h = m_.halfedge(e, 0);
     const VertexId a = m_.from_vertex(h), b = m_.to_vertex(h);
     double error;
-    best_position(quadric_[a.idx()] + quadric_[b.idx()], m_.position(a), m_.position(b), error);
+    qem::best_position(quadric_[a.idx()] + quadric_[b.idx()], m_.position(a), m_.position(b),
+                       error);
     return float(error);
   }
   void update(EdgeId e) { heap_.set(e.idx(), tracker_ ? key(e) + tracked_key_[e.idx()] : key(e)); }
@@ -394,17 +280,9 @@ class Simplifier {
       for (HalfedgeId g : m_.halfedges(v)) {
         const FaceId f = m_.face(g);
         if (!f.is_valid() || f == fl || f == fr) continue;
-        // The face's corners other than v, with v0 or v1 at x.
-        const Vec3 &p1 = m_.position(m_.to_vertex(g)), &p2 = m_.position(m_.to_vertex(m_.next(g)));
-        const Vec3& p0 = m_.position(v);
-        const Vec3 q1 = m_.to_vertex(g) == v0 || m_.to_vertex(g) == v1 ? x : p1;
-        const Vec3 q2 = m_.to_vertex(m_.next(g)) == v0 || m_.to_vertex(m_.next(g)) == v1 ? x : p2;
-        const Vec3 before = (p1 - p0).cross(p2 - p0), after = (q1 - x).cross(q2 - x);
-        const double la = after.norm(), lb = before.norm();
-        if (!(la > 1e-12 * (q1 - x).squaredNorm())) return false;  // degenerate
-        if (lb > 0 && before.dot(after) < 0.5 * la * lb)
-          return false;  // flips or turns > 60 degrees
-        if (p_.max_aspect_ratio > 0 && triangle_aspect_ratio(x, q1, q2) > p_.max_aspect_ratio)
+        // The face's other corners are neither v0 nor v1 (only fl and fr hold both).
+        if (!qem::moved_face_ok(m_.position(v), m_.position(m_.to_vertex(g)),
+                                m_.position(m_.to_vertex(m_.next(g))), x, p_.max_aspect_ratio))
           return false;
       }
     }
@@ -435,18 +313,9 @@ class Simplifier {
     return true;
   }
 
-  void collapse_to(HalfedgeId h, const Vec3& x, const Quadric& q) {
+  void collapse_to(HalfedgeId h, const Vec3& x, const qem::Quadric& q) {
     const VertexId v0 = m_.from_vertex(h), v1 = m_.to_vertex(h);
-    const Vec3 p0 = m_.position(v0), p1 = m_.position(v1);
-    const Vec3 d = p1 - p0;
-    const double t =
-        d.squaredNorm() > 0 ? std::clamp((x - p0).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.5;
-    if (normal_) {
-      const Vec3 n = (1 - t) * normal_[v0] + t * normal_[v1];
-      normal_[v1] = n.norm() > 0 ? Vec3(n.normalized()) : normal_[v1];
-    }
-    if (color_) color_[v1] = float(1 - t) * color_[v0] + float(t) * color_[v1];
-    if (vtex_) vtex_[v1] = (1 - t) * vtex_[v0] + t * vtex_[v1];
+    const double t = blend_.merge(v0, v1, x);
     // Corner UVs: remember every surviving face's corners, then write them back after the
     // collapse (which may move corners between halfedges), with the merged wedges blended.
     corners_.clear();
@@ -503,13 +372,11 @@ class Simplifier {
 
   HalfedgeMesh& m_;
   const QemParams& p_;
-  std::vector<Quadric> quadric_;
-  std::vector<uint8_t> constrained_;
+  std::vector<qem::Quadric>& quadric_;
+  std::vector<uint8_t>& constrained_;
   std::vector<uint8_t> has_refused_edge_;  // per vertex: an edge at it was refused, left the heap
   EdgeHeap heap_;
-  VertexProperty<Vec3> normal_;
-  VertexProperty<Eigen::Vector3f> color_;
-  VertexProperty<Vec2> vtex_;
+  qem::VertexBlend blend_;
   HalfedgeProperty<Vec2> htex_;
   std::vector<Corner> corners_;
   // With tracking: the distance tracker, and per edge the weighted squared distance last
@@ -528,10 +395,8 @@ class Simplifier {
 void replay_collapses(HalfedgeMesh& mesh, const std::vector<QemCollapse>& log, size_t begin,
                       size_t end) {
   for (size_t i = begin; i < end && i < log.size(); ++i) {
-    const HalfedgeId h(log[i].halfedge);
-    const VertexId kept = mesh.to_vertex(h);
-    collapse(mesh, h);
-    mesh.position(kept) = log[i].position;
+    collapse(mesh, mesh.find_halfedge(VertexId(log[i].from), VertexId(log[i].to)));
+    mesh.position(VertexId(log[i].to)) = log[i].position;
   }
 }
 
@@ -543,7 +408,15 @@ QemReport simplify_qem(HalfedgeMesh& mesh, const QemParams& params, Progress& pr
     throw InputError("the aspect ratio cap must be at least 1");
   mesh.garbage_collection();
   if (mesh.n_faces() == 0) throw InputError("simplification needs a mesh with faces");
-  Simplifier s(mesh, params);
+  qem::InitialQuadrics quadrics = qem::initial_quadrics(mesh, params);
+  const bool track =
+      params.track_distance == DistanceTracking::On ||
+      (params.track_distance == DistanceTracking::Auto && mesh.n_faces() <= kAutoTrackingFaces);
+  // The distance tracker and the corner UVs' seams need the halfedge mesh; the rest runs on
+  // compact arrays in batches.
+  if (!track && !mesh.has_halfedge_property("h:texcoord"))
+    return qem::batched_collapses(mesh, params, quadrics, progress);
+  Simplifier s(mesh, params, quadrics, track);
   return s.run(progress);
 }
 

@@ -18,10 +18,11 @@ enum class DistanceTracking {
 };
 constexpr size_t kAutoTrackingFaces = 25000;
 
-/// One collapse as simplify_qem made it: the halfedge whose from vertex merges into its to
-/// vertex, the merged vertex's position, its quadric error and the error bound reported.
+/// One collapse as simplify_qem made it: vertex `from` merges into vertex `to` (indices of the
+/// mesh after simplify_qem's garbage collection) at `position`, with its quadric error and the
+/// error bound reported.
 struct QemCollapse {
-  uint32_t halfedge = 0;
+  uint32_t from = 0, to = 0;
   Vec3 position = Vec3::Zero();
   double quadric_error = 0, error_bound = 0;
 };
@@ -77,8 +78,13 @@ struct QemReport {
 /// 3x3 system regularized toward the edge midpoint, so singular quadrics (flat regions,
 /// straight creases) place the vertex near the edge instead of far away. Vertex
 /// normals, colours and texture coordinates (per vertex, or per corner with seams kept) are
-/// interpolated along each collapsed edge. An indexed heap (keys updated in place) makes it
-/// O(n log n). Leaves deleted elements for garbage_collection().
+/// interpolated along each collapsed edge; other per-vertex and per-face scalars stay with
+/// the elements that remain.
+/// Without distance tracking or corner UVs, the collapses run in passes on compact arrays
+/// (batched_collapses, quadric.h): each pass ranks all edges once and collapses them in that
+/// order, each vertex at most once, and the mesh is built again from the arrays at the end.
+/// Otherwise they run one at a time on the halfedge mesh from an indexed heap (keys updated
+/// in place), which leaves deleted elements for garbage_collection(). Both are O(n log n).
 QemReport simplify_qem(HalfedgeMesh& mesh, const QemParams& params, Progress& progress);
 
 }  // namespace polylab

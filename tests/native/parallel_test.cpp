@@ -105,6 +105,9 @@ TEST(Parallel, KernelsGiveTheSameBitsOnOneTwoAndThreeThreads) {
                    std::vector<std::pair<std::string, std::string>>{}},
         std::tuple{"scan-bunny", "points.normals",
                    std::vector<std::pair<std::string, std::string>>{}},
+        // 59k faces: past distance tracking, so the batched loop ranks edges in chunks.
+        std::tuple{"noisy-bunny", "simplify.qem",
+                   std::vector<std::pair<std::string, std::string>>{{"target_ratio", "0.1"}}},
         std::tuple{"noisy-bunny", "remesh.isotropic",
                    std::vector<std::pair<std::string, std::string>>{{"iterations", "2"}}},
         std::tuple{"points-torus", "recon.rbf",

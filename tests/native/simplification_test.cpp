@@ -18,10 +18,14 @@ namespace {
 
 Progress quiet;
 
-QemReport simplify(HalfedgeMesh& m, size_t target_faces, double max_error = INFINITY) {
+// Off runs the batched loop on compact arrays; Auto tracks the distance on these small inputs
+// and runs the halfedge loop.
+QemReport simplify(HalfedgeMesh& m, size_t target_faces, double max_error = INFINITY,
+                   DistanceTracking tracking = DistanceTracking::Auto) {
   QemParams p;
   p.target_faces = target_faces;
   p.max_error = max_error;
+  p.track_distance = tracking;
   const QemReport r = simplify_qem(m, p, quiet);
   m.garbage_collection();
   return r;
@@ -123,18 +127,21 @@ TEST(Qem, TrackedErrorBoundHolds) {
   EXPECT_LT(d.hausdorff, 1.2 * 0.005 * diagonal);
 }
 
+constexpr DistanceTracking kBothLoops[] = {DistanceTracking::Auto, DistanceTracking::Off};
+
 TEST(Qem, ClosedMeshesKeepTopologyAtOnePercent) {
-  for (const HalfedgeMesh& input : {make_icosphere(1.0, 5), make_torus(1.0, 0.4, 96, 48)}) {
-    HalfedgeMesh m = input;
-    const size_t target = input.n_faces() / 100;
-    simplify(m, target);
-    EXPECT_LE(m.n_faces(), target + 1);
-    EXPECT_MESH_VALID(m);
-    EXPECT_TRUE(boundary_loops(m).empty());
-    EXPECT_EQ(genus(m), genus(input));
-    EXPECT_EQ(connected_components(m).count, 1u);
-    EXPECT_EQ(mesh_quality(m).degenerate_faces, 0u);
-  }
+  for (const DistanceTracking tracking : kBothLoops)
+    for (const HalfedgeMesh& input : {make_icosphere(1.0, 5), make_torus(1.0, 0.4, 96, 48)}) {
+      HalfedgeMesh m = input;
+      const size_t target = input.n_faces() / 100;
+      simplify(m, target, INFINITY, tracking);
+      EXPECT_LE(m.n_faces(), target + 1);
+      EXPECT_MESH_VALID(m);
+      EXPECT_TRUE(boundary_loops(m).empty());
+      EXPECT_EQ(genus(m), genus(input));
+      EXPECT_EQ(connected_components(m).count, 1u);
+      EXPECT_EQ(mesh_quality(m).degenerate_faces, 0u);
+    }
 }
 
 // An open height field: with an error bound, the boundary may lose vertices but every point of
@@ -142,55 +149,71 @@ TEST(Qem, ClosedMeshesKeepTopologyAtOnePercent) {
 TEST(Qem, BoundaryPreservedWithinErrorBound) {
   HalfedgeMesh input = make_grid(40, 40);
   for (Vec3& p : input.positions()) p.z() = 0.1 * std::sin(3 * p.x()) * std::cos(2 * p.y());
-  HalfedgeMesh m = input;
-  const double bound = 0.002;
-  const QemReport r = simplify(m, 0, bound);
-  EXPECT_TRUE(r.stopped_by_error);
-  EXPECT_LT(m.n_faces(), input.n_faces() / 5);
-  EXPECT_MESH_VALID(m);
-  ASSERT_EQ(boundary_loops(m).size(), 1u);
-  EXPECT_LT(boundary_distance(input, m), bound);
-  EXPECT_LT(boundary_distance(m, input), bound);
-  const DistanceReport d = mesh_distance(m, input, {100000, 1}, quiet);
-  EXPECT_LT(d.hausdorff, 2 * bound);
+  for (const DistanceTracking tracking : kBothLoops) {
+    HalfedgeMesh m = input;
+    const double bound = 0.002;
+    const QemReport r = simplify(m, 0, bound, tracking);
+    EXPECT_TRUE(r.stopped_by_error);
+    EXPECT_LT(m.n_faces(), input.n_faces() / 5);
+    EXPECT_MESH_VALID(m);
+    ASSERT_EQ(boundary_loops(m).size(), 1u);
+    EXPECT_LT(boundary_distance(input, m), bound);
+    EXPECT_LT(boundary_distance(m, input), bound);
+    const DistanceReport d = mesh_distance(m, input, {100000, 1}, quiet);
+    EXPECT_LT(d.hausdorff, 2 * bound);
+  }
 }
 
 TEST(Qem, PlanarRegionsBecomeTwoTrianglesEach) {
-  HalfedgeMesh grid = make_grid(20, 20, 2.0, 1.0);
-  simplify(grid, 0, 1e-6);
-  EXPECT_EQ(grid.n_faces(), 2u);
-  EXPECT_EQ(grid.n_vertices(), 4u);
-  EXPECT_NEAR(surface_area(grid), 2.0, 1e-12);
+  for (const DistanceTracking tracking : kBothLoops) {
+    HalfedgeMesh grid = make_grid(20, 20, 2.0, 1.0);
+    simplify(grid, 0, 1e-6, tracking);
+    EXPECT_EQ(grid.n_faces(), 2u);
+    EXPECT_EQ(grid.n_vertices(), 4u);
+    EXPECT_NEAR(surface_area(grid), 2.0, 1e-12);
 
-  HalfedgeMesh cube = make_cube(2.0, 16);
-  simplify(cube, 0, 1e-6);
-  EXPECT_EQ(cube.n_faces(), 12u);
-  EXPECT_EQ(cube.n_vertices(), 8u);
-  EXPECT_NEAR(enclosed_volume(cube), 8.0, 1e-9);
-  EXPECT_MESH_VALID(cube);
+    HalfedgeMesh cube = make_cube(2.0, 16);
+    simplify(cube, 0, 1e-6, tracking);
+    EXPECT_EQ(cube.n_faces(), 12u);
+    EXPECT_EQ(cube.n_vertices(), 8u);
+    EXPECT_NEAR(enclosed_volume(cube), 8.0, 1e-9);
+    EXPECT_MESH_VALID(cube);
+  }
 }
 
 // Normals and colours follow the surface; corner UVs across a seam stay on their side of it.
 TEST(Qem, AttributesAreCarriedAlong) {
-  HalfedgeMesh m = make_icosphere(1.0, 5);
-  auto normal = m.vertex_property<Vec3>("v:normal");
-  auto color = m.vertex_property<Eigen::Vector3f>("v:color");
-  for (VertexId v : m.vertices()) {
-    normal[v] = m.position(v).normalized();
-    color[v] = (0.5 * (m.position(v) + Vec3::Ones())).cast<float>();
+  for (const DistanceTracking tracking : kBothLoops) {
+    HalfedgeMesh m = make_icosphere(1.0, 5);
+    auto normal = m.vertex_property<Vec3>("v:normal");
+    auto color = m.vertex_property<Eigen::Vector3f>("v:color");
+    for (VertexId v : m.vertices()) {
+      normal[v] = m.position(v).normalized();
+      color[v] = (0.5 * (m.position(v) + Vec3::Ones())).cast<float>();
+    }
+    auto field = m.vertex_property<double>("v:height");
+    for (VertexId v : m.vertices()) field[v] = m.position(v).z();
+    simplify(m, m.n_faces() / 20, INFINITY, tracking);
+    normal = m.get_vertex_property<Vec3>("v:normal");
+    color = m.get_vertex_property<Eigen::Vector3f>("v:color");
+    double worst_normal = 0, worst_color = 0;
+    for (VertexId v : m.vertices()) {
+      const Vec3 p = m.position(v).normalized();
+      worst_normal =
+          std::max(worst_normal, std::acos(std::min(1.0, normal[v].dot(p))) * 180 / M_PI);
+      worst_color =
+          std::max(worst_color, (color[v].cast<double>() - 0.5 * (p + Vec3::Ones())).norm());
+    }
+    EXPECT_LT(worst_normal, 3.0);
+    EXPECT_LT(worst_color, 0.03);
+    // A scalar field stays with the vertices it was on (not blended): near their new places.
+    field = m.get_vertex_property<double>("v:height");
+    ASSERT_TRUE(field);
+    double worst_field = 0;
+    for (VertexId v : m.vertices())
+      worst_field = std::max(worst_field, std::abs(field[v] - m.position(v).normalized().z()));
+    EXPECT_LT(worst_field, 0.2);
   }
-  simplify(m, m.n_faces() / 20);
-  normal = m.get_vertex_property<Vec3>("v:normal");
-  color = m.get_vertex_property<Eigen::Vector3f>("v:color");
-  double worst_normal = 0, worst_color = 0;
-  for (VertexId v : m.vertices()) {
-    const Vec3 p = m.position(v).normalized();
-    worst_normal = std::max(worst_normal, std::acos(std::min(1.0, normal[v].dot(p))) * 180 / M_PI);
-    worst_color =
-        std::max(worst_color, (color[v].cast<double>() - 0.5 * (p + Vec3::Ones())).norm());
-  }
-  EXPECT_LT(worst_normal, 3.0);
-  EXPECT_LT(worst_color, 0.03);
 
   // A cylinder unrolled: u = angle / 2 pi, cut along angle 0 (u is 0 on one side, 1 on the other).
   HalfedgeMesh tube = make_cylinder(1.0, 2.0, 64, 32);
@@ -218,13 +241,87 @@ TEST(Qem, AttributesAreCarriedAlong) {
 TEST(Qem, AspectRatioCapKeepsSliversOut) {
   HalfedgeMesh input = make_icosphere(1.0, 5);
   for (Vec3& p : input.positions()) p *= 1 + 0.2 * std::sin(5 * p.x()) * std::sin(4 * p.y());
-  HalfedgeMesh capped = input;
-  QemParams p;
-  p.target_faces = input.n_faces() / 20;
-  p.max_aspect_ratio = 8;
-  simplify_qem(capped, p, quiet);
-  capped.garbage_collection();
-  EXPECT_LE(mesh_quality(capped).max_aspect_ratio, 8.0);
+  for (const DistanceTracking tracking : kBothLoops) {
+    HalfedgeMesh capped = input, free = input;
+    QemParams p;
+    p.target_faces = input.n_faces() / 20;
+    p.track_distance = tracking;
+    simplify_qem(free, p, quiet);
+    p.max_aspect_ratio = 8;
+    simplify_qem(capped, p, quiet);
+    capped.garbage_collection();
+    free.garbage_collection();
+    EXPECT_GT(mesh_quality(free).max_aspect_ratio, 8.0);  // the cap has work to do
+    EXPECT_LE(mesh_quality(capped).max_aspect_ratio, 8.0);
+  }
+}
+
+// A simulated range scan as the batched loop meets it: open (holes cut), noisy, unevenly
+// dense. Down to 10% and 2%, it keeps its boundaries, genus and parts, makes no degenerate
+// face, and stays about as close as the halfedge loop does, its holes' rims too.
+TEST(Qem, BatchedLoopKeepsTopologyOnAnOpenNoisyScan) {
+  HalfedgeMesh scan = make_sample("noisy-bunny");
+  std::vector<FaceId> cut;
+  const size_t n = scan.n_vertices();
+  for (const size_t seed : {size_t(0), n / 3, 2 * n / 3})
+    for (FaceId f : scan.faces())
+      for (VertexId v : scan.vertices(f))
+        if ((scan.position(v) - scan.position(VertexId(uint32_t(seed)))).norm() < 0.5) {
+          cut.push_back(f);
+          break;
+        }
+  for (FaceId f : cut)
+    if (!scan.is_deleted(f)) scan.delete_face(f);
+  scan.garbage_collection();
+  const size_t loops = boundary_loops(scan).size();
+  ASSERT_GE(loops, 2u);
+  for (const double ratio : {0.1, 0.02}) {
+    SCOPED_TRACE(ratio);
+    HalfedgeMesh m = scan;
+    const size_t target = size_t(ratio * double(scan.n_faces()));
+    const QemReport r = simplify(m, target, INFINITY, DistanceTracking::Off);
+    EXPECT_FALSE(r.tracked);
+    EXPECT_LE(m.n_faces(), target + 1);
+    EXPECT_EQ(r.faces_after, m.n_faces());
+    EXPECT_MESH_VALID(m);
+    EXPECT_EQ(boundary_loops(m).size(), loops);
+    EXPECT_EQ(genus(m), genus(scan));
+    EXPECT_EQ(connected_components(m).count, connected_components(scan).count);
+    EXPECT_EQ(mesh_quality(m).degenerate_faces, 0u);
+    const DistanceReport d = mesh_distance(m, scan, {100000, 1}, quiet);
+    // Measured (fractions of the diagonal) at 10% and 2%: Hausdorff 3.8% and 7.0%, RMS 0.55%
+    // and 1.7%, the rims 2.5% and 3.9%; the halfedge loop untracked gave 3.1% and 8.0%, 0.52%
+    // and 1.5%, 2.6% and 4.5%.
+    const bool fine = ratio > 0.05;
+    EXPECT_LT(d.hausdorff / d.diagonal, fine ? 0.045 : 0.09);
+    EXPECT_LT(d.rms / d.diagonal, fine ? 0.007 : 0.02);
+    EXPECT_LT(boundary_distance(scan, m) / d.diagonal, fine ? 0.03 : 0.045);
+  }
+}
+
+// Without the boundary's constraint planes, edges inside that join two rim vertices become
+// cheap; collapsing one would pinch the surface at a vertex. The topology still holds.
+TEST(Qem, FreeBoundariesStillKeepTheTopology) {
+  // A wavy grid, and a strip one quad wide, all of whose vertices are on the rim.
+  HalfedgeMesh grid = make_grid(30, 30), strip = make_grid(40, 1, 4.0, 0.1);
+  for (HalfedgeMesh* input : {&grid, &strip})
+    for (Vec3& p : input->positions()) p.z() = 0.05 * std::sin(7 * p.x()) * std::cos(5 * p.y());
+  for (const DistanceTracking tracking : kBothLoops)
+    for (const HalfedgeMesh* input : {&grid, &strip}) {
+      HalfedgeMesh m = *input;
+      QemParams p;
+      p.target_faces = 20;
+      p.preserve_boundary = false;
+      p.track_distance = tracking;
+      simplify_qem(m, p, quiet);
+      m.garbage_collection();
+      // The strip's rim edges can go (some, before faces turn too far); the grid gets there.
+      EXPECT_LE(m.n_faces(), input == &grid ? 21u : input->n_faces() - 4);
+      EXPECT_MESH_VALID(m);
+      EXPECT_EQ(boundary_loops(m).size(), 1u);
+      EXPECT_EQ(genus(m), 0);
+      EXPECT_EQ(mesh_quality(m).degenerate_faces, 0u);
+    }
 }
 
 TEST(Qem, BadInputIsRefusedAndLeavesTheMesh) {

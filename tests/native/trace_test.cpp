@@ -2,6 +2,8 @@
 // gives the model its untraced run gives.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <numeric>
 
 #include "core/geometry/random.h"
@@ -20,10 +22,13 @@ void expect_same_mesh(const HalfedgeMesh& a, const HalfedgeMesh& b) {
   ASSERT_EQ(a.n_vertices(), b.n_vertices());
   ASSERT_EQ(a.n_faces(), b.n_faces());
   for (VertexId v : a.vertices()) ASSERT_EQ(a.position(v), b.position(v)) << v.idx();
+  // The same cycle of vertices, from whichever corner each mesh starts it.
   for (FaceId f : a.faces()) {
     std::vector<int> fa, fb;
     for (VertexId v : a.vertices(f)) fa.push_back(v.idx());
     for (VertexId v : b.vertices(f)) fb.push_back(v.idx());
+    std::rotate(fa.begin(), std::min_element(fa.begin(), fa.end()), fa.end());
+    std::rotate(fb.begin(), std::min_element(fb.begin(), fb.end()), fb.end());
     ASSERT_EQ(fa, fb) << f.idx();
   }
 }
