@@ -55,12 +55,14 @@ struct Quadric {
     const double e = 1e-3 * (a00 + a11 + a22) + 1e-300;
     const double m00 = a00 + e, m11 = a11 + e, m22 = a22 + e;
     const double r0 = -b0 + e * near.x(), r1 = -b1 + e * near.y(), r2 = -b2 + e * near.z();
-    const double l10 = a01 / m00, l20 = a02 / m00;
-    const double d1 = m11 - l10 * a01;
-    const double l21 = (a12 - l20 * a01) / d1;
-    const double d2 = m22 - l20 * a02 - l21 * l21 * d1;
+    // Three reciprocals instead of six divisions: this runs once per edge and pass.
+    const double i0 = 1 / m00;
+    const double l10 = a01 * i0, l20 = a02 * i0;
+    const double d1 = m11 - l10 * a01, i1 = 1 / d1;
+    const double l21 = (a12 - l20 * a01) * i1;
+    const double d2 = m22 - l20 * a02 - l21 * l21 * d1, i2 = 1 / d2;
     const double y0 = r0, y1 = r1 - l10 * y0, y2 = r2 - l20 * y0 - l21 * y1;
-    const double x2 = y2 / d2, x1 = y1 / d1 - l21 * x2, x0 = y0 / m00 - l10 * x1 - l20 * x2;
+    const double x2 = y2 * i2, x1 = y1 * i1 - l21 * x2, x0 = y0 * i0 - l10 * x1 - l20 * x2;
     const Vec3 x(x0, x1, x2);
     return x.allFinite() ? x : near;
   }
@@ -68,13 +70,15 @@ struct Quadric {
 
 /// Where the merged quadric q of an edge (pa, pb) puts the new vertex, and its error. The
 /// regularized minimizer is pulled slightly toward the midpoint; where an endpoint is exactly
-/// right (a corner held by constraint planes) or better, that endpoint wins. Recomputed when
-/// needed rather than stored: a few dozen flops are cheaper than a cache miss into an array.
+/// right (a corner held by constraint planes) or better, that endpoint wins. The midpoint
+/// itself never does: the minimizer minimizes q(x) + e |x - mid|^2, so q there is at most
+/// q(mid). Recomputed when needed rather than stored: a few dozen flops are cheaper than a
+/// cache miss into an array.
 inline Vec3 best_position(const Quadric& q, const Vec3& pa, const Vec3& pb, double& error) {
   const Vec3 mid = 0.5 * (pa + pb);
   Vec3 best = q.minimizer(mid);
   error = q.eval(best);
-  for (const Vec3& x : {pa, pb, mid}) {
+  for (const Vec3& x : {pa, pb}) {
     const double e = q.eval(x);
     if (e < error) best = x, error = e;
   }
