@@ -150,7 +150,9 @@ void trace_passes(IsotropicRemeshParams& params, Trace& trace) {
 void register_simplification_operations(Registry& r) {
   r.add({"simplify.qem",
          "Quadric edge collapse (Garland-Heckbert) to a face count or an error bound",
-         "Garland and Heckbert 1997, \"Surface simplification using quadric error metrics\"",
+         "Garland and Heckbert 1997, \"Surface simplification using quadric error metrics\"; "
+         "untracked, in passes of independent collapses on compact arrays, as Kapoulkine's "
+         "meshoptimizer",
          Effect::Rebuilds,
          InputKind::Mesh,
          {ParamSpec::integer("target_faces", 0, 0, 100000000, "Faces to keep (0: use target_ratio)",

@@ -91,11 +91,10 @@ class BatchedSimplifier {
         // for the next, when their neighbours' errors are known (meshoptimizer's pass limit).
         const size_t edge_goal = (faces_ - target) / 2;
         const float error_limit =
-            edge_goal < order_.size() ? 1.5f * candidates_[order_[edge_goal]].error : INFINITY;
+            edge_goal < ranked_.size() ? 1.5f * ranked_[edge_goal].error : INFINITY;
         const size_t before = log_.size();
-        for (uint32_t i : order_) {
+        for (const Candidate& c : ranked_) {
           if (faces_ <= target) break;
-          const Candidate& c = candidates_[i];
           if (c.error > error_limit) break;
           if (touched_[c.a] || touched_[c.b]) continue;
           if (collapse_if_ok(c.a, c.b, max_squared_error, error_limit) &&
@@ -201,9 +200,9 @@ class BatchedSimplifier {
     std::vector<uint32_t> count(kBuckets + 1, 0);
     for (const Candidate& c : candidates_) ++count[bucket(c.error) + 1];
     for (uint32_t i = 0; i < kBuckets; ++i) count[i + 1] += count[i];
-    order_.resize(candidates_.size());
+    ranked_.resize(candidates_.size());
     for (uint32_t i = 0; i < candidates_.size(); ++i)
-      order_[count[bucket(candidates_[i].error)]++] = i;
+      ranked_[count[bucket(candidates_[i].error)]++] = candidates_[i];
   }
 
   // The link condition (Dey et al.; the topology stays): the two vertices' only common
@@ -359,7 +358,7 @@ class BatchedSimplifier {
   std::vector<uint8_t> boundary_, touched_;
   std::vector<Candidate> candidates_;
   std::vector<std::vector<Candidate>> chunk_candidates_;  // rank_edges' per chunk
-  std::vector<uint32_t> order_;
+  std::vector<Candidate> ranked_;                         // the candidates in rank order
   std::vector<uint32_t> mark_;  // link_ok's stamps of a vertex's neighbours
   uint32_t stamp_ = 0;
   std::vector<FanEntry> far_edges_;  // link_ok's
