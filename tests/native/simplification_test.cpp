@@ -324,6 +324,24 @@ TEST(Qem, FreeBoundariesStillKeepTheTopology) {
     }
 }
 
+// A cancel in the middle of the batched loop leaves a valid mesh with the collapses made so
+// far: fewer faces than the input, more than the target.
+TEST(Qem, ACancelledBatchedRunLeavesAValidMesh) {
+  HalfedgeMesh m = make_icosphere(1.0, 6);  // 81,920 faces: past tracking
+  const size_t faces = m.n_faces();
+  int steps = 0;
+  Progress cancel_soon([&](double, const std::string&) { ++steps; }, [&] { return steps >= 3; },
+                       std::chrono::milliseconds(0));
+  QemParams p;
+  p.target_faces = faces / 100;
+  EXPECT_THROW(simplify_qem(m, p, cancel_soon), Cancelled);
+  m.garbage_collection();
+  EXPECT_MESH_VALID(m);
+  EXPECT_LT(m.n_faces(), faces);
+  EXPECT_GT(m.n_faces(), p.target_faces);
+  EXPECT_EQ(genus(m), 0);
+}
+
 TEST(Qem, BadInputIsRefusedAndLeavesTheMesh) {
   HalfedgeMesh quads = make_grid(4, 4, 1.0, 1.0, true);
   const size_t faces = quads.n_faces();
