@@ -24,6 +24,9 @@ const SANITIZER_SKIPPED_TESTS = [
   'ScanReconstruction.OneScanGivesOneComponentWithEachMethod',
   'Qem.DistanceTrackingLowersTheErrorAndReportsIt',
   'Pipelines.GiveTheSameFiguresEveryRunAndSayWhyTheyStopped',
+  // Runs eight kernels three times each to compare thread counts; each kernel's own tests run
+  // under the sanitizers, and threads are TSan's (build/tsan).
+  'Parallel.KernelsGiveTheSameBitsOnOneTwoAndThreeThreads',
 ];
 
 // The project's own C++ (third-party code comes from packages and is not in the tree).

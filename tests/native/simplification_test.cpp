@@ -241,17 +241,19 @@ TEST(Qem, AttributesAreCarriedAlong) {
 TEST(Qem, AspectRatioCapKeepsSliversOut) {
   HalfedgeMesh input = make_icosphere(1.0, 5);
   for (Vec3& p : input.positions()) p *= 1 + 0.2 * std::sin(5 * p.x()) * std::sin(4 * p.y());
+  {  // Without the cap (the batched loop, the faster), the cap has work to do.
+    HalfedgeMesh free = input;
+    simplify(free, input.n_faces() / 20, INFINITY, DistanceTracking::Off);
+    EXPECT_GT(mesh_quality(free).max_aspect_ratio, 8.0);
+  }
   for (const DistanceTracking tracking : kBothLoops) {
-    HalfedgeMesh capped = input, free = input;
+    HalfedgeMesh capped = input;
     QemParams p;
     p.target_faces = input.n_faces() / 20;
     p.track_distance = tracking;
-    simplify_qem(free, p, quiet);
     p.max_aspect_ratio = 8;
     simplify_qem(capped, p, quiet);
     capped.garbage_collection();
-    free.garbage_collection();
-    EXPECT_GT(mesh_quality(free).max_aspect_ratio, 8.0);  // the cap has work to do
     EXPECT_LE(mesh_quality(capped).max_aspect_ratio, 8.0);
   }
 }
