@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <functional>
 #include <vector>
 
@@ -47,7 +49,9 @@ void for_each_node(const ScalarGrid& grid, Progress& progress, const char* stage
 /// are all known (not NaN) and not all on one side. Each node of the two slices of a slab gets a
 /// byte (bit 0: below iso; bit 1: unknown), and a cell's case is assembled from two columns of
 /// four such bytes, the first shared with the cell before it; only crossed cells read their
-/// floats. Corner c of cell (i, j, k) is at offset (c & 1, c >> 1 & 1, c >> 2 & 1).
+/// floats. Runs of eight cells with all 36 bytes alike are skipped a word at a time, and slabs
+/// asked for in order classify each slice once. Corner c of cell (i, j, k) is at offset
+/// (c & 1, c >> 1 & 1, c >> 2 & 1).
 class CrossedCells {
  public:
   CrossedCells(const ScalarGrid& g, float iso)
@@ -57,31 +61,53 @@ class CrossedCells {
   /// has bit c set for each corner c below iso, and v[c] is corner c's value minus iso.
   template <class F>
   void each(int k, F&& f) {
-    classify(k, low_);
+    if (high_slice_ == k) {
+      std::swap(low_, high_);
+    } else {
+      classify(k, low_);
+    }
     classify(k + 1, high_);
+    high_slice_ = k + 1;
     const int nx = g_.nx;
     for (int j = 0; j + 1 < g_.ny; ++j) {
       const uint8_t *a = &low_[size_t(j) * nx], *b = a + nx;
       const uint8_t *c = &high_[size_t(j) * nx], *d = c + nx;
       auto column = [&](int i) { return unsigned(a[i] | b[i] << 2 | c[i] << 4 | d[i] << 6); };
       unsigned left = column(0);
-      for (int i = 0; i + 1 < nx; ++i) {
+      for (int i = 0; i + 1 < nx;) {
+        // Cells i .. i + 7 read the columns i .. i + 8: skip them when those are all outside
+        // or all inside.
+        if (i + 9 <= nx && (left == 0 || left == 0x55u)) {
+          const uint64_t same = left == 0 ? 0 : 0x0101010101010101ull;
+          if (((word(a + i + 1) ^ same) | (word(b + i + 1) ^ same) | (word(c + i + 1) ^ same) |
+               (word(d + i + 1) ^ same)) == 0) {
+            i += 8;
+            continue;  // `left`, column i, is unchanged
+          }
+        }
         const unsigned right = column(i + 1);
         const unsigned inside = (left & 0x55u) | (right & 0x55u) << 1;
         const bool unknown = ((left | right) & 0xAAu) != 0;
         left = right;
-        if (unknown || inside == 0 || inside == 255) continue;
-        float v[8];
-        for (int corner = 0; corner < 8; ++corner)
-          v[corner] = g_.values[g_.index(i + (corner & 1), j + ((corner >> 1) & 1),
-                                         k + ((corner >> 2) & 1))] -
-                      iso_;
-        f(i, j, int(inside), v);
+        if (!unknown && inside != 0 && inside != 255) {
+          float v[8];
+          for (int corner = 0; corner < 8; ++corner)
+            v[corner] = g_.values[g_.index(i + (corner & 1), j + ((corner >> 1) & 1),
+                                           k + ((corner >> 2) & 1))] -
+                        iso_;
+          f(i, j, int(inside), v);
+        }
+        ++i;
       }
     }
   }
 
  private:
+  static uint64_t word(const uint8_t* bytes) {
+    uint64_t w;
+    std::memcpy(&w, bytes, sizeof w);
+    return w;
+  }
   void classify(int k, std::vector<uint8_t>& flags) const {
     const float* values = &g_.values[g_.index(0, 0, k)];
     for (size_t n = 0; n < slice_; ++n) {
@@ -93,6 +119,7 @@ class CrossedCells {
   const float iso_;
   const size_t slice_;
   std::vector<uint8_t> low_, high_;
+  int high_slice_ = -1;  // the slice classified in high_
 };
 
 /// A grid over `box` with `resolution` cells along its longest side and `margin` extra cells on

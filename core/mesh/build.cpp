@@ -5,7 +5,6 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "core/geometry/disjoint_sets.h"
 
 namespace polylab {
 
@@ -82,17 +81,24 @@ BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params) {
   report.warnings = soup.warnings;
 
   // 1. Keep the faces that use each vertex once. Corner arrays cover kept faces only.
+  // Corners are numbered in 31 bits: the pairing below packs one with a direction bit.
+  if (soup.face_vertices.size() >= (size_t(1) << 31))
+    throw InputError("the mesh has more than 2^31 face corners; split it into parts");
   std::vector<uint32_t>& kept_faces = result.face_origin;
-  std::vector<uint32_t> offsets{0};  // per kept face
-  std::vector<uint32_t> cv;          // corner -> vertex (input numbering, later split)
-  std::vector<uint32_t> corner_src;  // corner -> index in soup.face_vertices
-  kept_faces.reserve(soup.num_faces());
-  offsets.reserve(soup.num_faces() + 1);
-  cv.reserve(soup.face_vertices.size());
-  corner_src.reserve(soup.face_vertices.size());
+  std::vector<uint32_t> offsets(soup.num_faces() + 1, 0);  // per kept face
+  // Corner -> vertex, in the input's numbering until the fans split it.
+  std::vector<uint32_t> cv(soup.face_vertices.size());
+  std::vector<uint32_t> corner_src;  // corner -> index in soup.face_vertices, for corner UVs
+  const bool corner_uvs = !soup.corner_texcoords.empty();
+  if (corner_uvs) corner_src.resize(soup.face_vertices.size());
+  kept_faces.resize(soup.num_faces());
+  // Written in place rather than pushed: this loop runs once per face of every mesh built.
+  uint32_t nf = 0, nc = 0;
+  bool triangles = true;
   for (uint32_t f = 0; f < soup.num_faces(); ++f) {
     const uint32_t b = soup.face_offsets[f], e = soup.face_offsets[f + 1];
-    if (uses_a_vertex_twice(&soup.face_vertices[b], e - b)) {
+    const uint32_t* v = &soup.face_vertices[b];
+    if (e - b == 3 ? v[0] == v[1] || v[1] == v[2] || v[0] == v[2] : uses_a_vertex_twice(v, e - b)) {
       if (reject)
         throw InputError("face " + std::to_string(f) +
                          " uses the same vertex twice (a degenerate face)");
@@ -100,29 +106,43 @@ BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params) {
       report.dropped_faces.push_back(f);
       continue;
     }
-    kept_faces.push_back(f);
-    for (uint32_t c = b; c < e; ++c) {
-      cv.push_back(soup.face_vertices[c]);
-      corner_src.push_back(c);
+    triangles = triangles && e - b == 3;
+    kept_faces[nf++] = f;
+    for (uint32_t c = b; c < e; ++c, ++nc) {
+      cv[nc] = soup.face_vertices[c];
+      if (corner_uvs) corner_src[nc] = c;
     }
-    offsets.push_back(uint32_t(cv.size()));
+    offsets[nf] = nc;
   }
-  const uint32_t nf = uint32_t(kept_faces.size());
-  const uint32_t nc = uint32_t(cv.size());
-  std::vector<uint32_t> corner_face(nc);
-  for (uint32_t f = 0; f < nf; ++f)
-    for (uint32_t c = offsets[f]; c < offsets[f + 1]; ++c) corner_face[c] = f;
-  // Successor and predecessor of every corner within its face, computed once.
-  std::vector<uint32_t> next_of(nc), prev_of(nc);
-  for (uint32_t f = 0; f < nf; ++f) {
-    const uint32_t b = offsets[f], e = offsets[f + 1];
-    for (uint32_t c = b; c < e; ++c) {
-      next_of[c] = c + 1 == e ? b : c + 1;
-      prev_of[c] = c == b ? e - 1 : c - 1;
+  kept_faces.resize(nf);
+  offsets.resize(nf + 1);
+  cv.resize(nc);
+  // Successor and predecessor of a corner within its face: arithmetic when every face is a
+  // triangle (the common case, and the arrays' memory traffic is much of the cost), else
+  // tabled once.
+  std::vector<uint32_t> next_of, prev_of;
+  if (!triangles) {
+    next_of.resize(nc);
+    prev_of.resize(nc);
+    for (uint32_t f = 0; f < nf; ++f) {
+      const uint32_t b = offsets[f], e = offsets[f + 1];
+      for (uint32_t c = b; c < e; ++c) {
+        next_of[c] = c + 1 == e ? b : c + 1;
+        prev_of[c] = c == b ? e - 1 : c - 1;
+      }
     }
   }
-  auto next_corner = [&](uint32_t c) { return next_of[c]; };
-  auto prev_corner = [&](uint32_t c) { return prev_of[c]; };
+  auto next_corner = [&](uint32_t c) {
+    return triangles ? (c % 3 == 2 ? c - 2 : c + 1) : next_of[c];
+  };
+  auto prev_corner = [&](uint32_t c) {
+    return triangles ? (c % 3 == 0 ? c + 2 : c - 1) : prev_of[c];
+  };
+  auto input_face_of = [&](uint32_t c) {  // for messages
+    return kept_faces[size_t(std::upper_bound(offsets.begin(), offsets.end(), c) -
+                             offsets.begin()) -
+                      1];
+  };
 
   // 2. Pair corner edges (corner c's edge runs from cv[c] to cv[next(c)]) into manifold edges.
   // Buckets by lower endpoint, then grouped by the upper one: O(corners).
@@ -132,29 +152,36 @@ BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params) {
     for (uint32_t c = 0; c < nc; ++c) ++bucket_start[std::min(cv[c], cv[next_corner(c)]) + 1];
     for (uint32_t v = 0; v < nv_in; ++v) bucket_start[v + 1] += bucket_start[v];
     std::vector<uint32_t> fill(bucket_start.begin(), bucket_start.end() - 1);
-    // Each entry packs (upper endpoint, corner) so a plain integer sort groups the edges.
+    // Each entry packs (upper endpoint, corner, whether the corner runs from the lower
+    // endpoint) so that a plain integer sort groups the edges, uses in corner order, and the
+    // groups read no other array.
     std::vector<uint64_t> keyed(nc);
     for (uint32_t c = 0; c < nc; ++c) {
       const uint32_t a = cv[c], b = cv[next_corner(c)];
-      keyed[fill[std::min(a, b)]++] = (uint64_t(std::max(a, b)) << 32) | c;
+      keyed[fill[std::min(a, b)]++] =
+          (uint64_t(std::max(a, b)) << 32) | (uint64_t(c) << 1) | uint64_t(a < b);
     }
-    std::vector<uint32_t> bucket(nc);
-    auto upper = [&](uint32_t c) { return std::max(cv[c], cv[next_corner(c)]); };
+    auto upper = [](uint64_t key) { return uint32_t(key >> 32); };
+    auto corner = [](uint64_t key) { return uint32_t(key) >> 1; };
+    auto forward = [](uint64_t key) { return (key & 1) != 0; };
     for (uint32_t v = 0; v < nv_in; ++v) {
-      std::sort(keyed.begin() + bucket_start[v], keyed.begin() + bucket_start[v + 1]);
-      for (uint32_t i = bucket_start[v]; i < bucket_start[v + 1]; ++i)
-        bucket[i] = uint32_t(keyed[i]);
-      auto begin = bucket.begin() + bucket_start[v], end = bucket.begin() + bucket_start[v + 1];
+      const auto begin = keyed.begin() + bucket_start[v], end = keyed.begin() + bucket_start[v + 1];
+      // A bucket holds a vertex's few edges: insertion sort, without std::sort's set-up.
+      if (end - begin <= 16) {
+        for (auto i = begin + (begin != end); i < end; ++i)
+          for (auto j = i; j != begin && *(j - 1) > *j; --j) std::iter_swap(j - 1, j);
+      } else {
+        std::sort(begin, end);
+      }
       for (auto g = begin; g != end;) {
         auto g_end = g + 1;
         while (g_end != end && upper(*g_end) == upper(*g)) ++g_end;
         const size_t uses = size_t(g_end - g);
-        auto forward = [&](uint32_t c) { return cv[c] == v; };
         if (uses == 2 && forward(g[0]) != forward(g[1])) {
-          mate[g[0]] = g[1];
-          mate[g[1]] = g[0];
+          mate[corner(g[0])] = corner(g[1]);
+          mate[corner(g[1])] = corner(g[0]);
         } else if (uses >= 2) {
-          const uint32_t a = cv[g[0]], b = cv[next_corner(g[0])];
+          const uint32_t a = forward(g[0]) ? v : upper(g[0]), b = forward(g[0]) ? upper(g[0]) : v;
           if (uses > 2) {
             ++report.non_manifold_edges;
             if (reject) {
@@ -162,15 +189,15 @@ BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params) {
               msg << "edge (" << std::min(a, b) << ", " << std::max(a, b) << ") is shared by "
                   << uses << " faces (";
               for (auto it = g; it != g_end; ++it)
-                msg << (it == g ? "" : ", ") << kept_faces[corner_face[*it]];
+                msg << (it == g ? "" : ", ") << input_face_of(corner(*it));
               msg << "); a manifold edge belongs to at most 2 faces";
               throw InputError(msg.str());
             }
           } else {
             ++report.inconsistent_edges;
             if (reject)
-              throw InputError("faces " + std::to_string(kept_faces[corner_face[g[0]]]) + " and " +
-                               std::to_string(kept_faces[corner_face[g[1]]]) +
+              throw InputError("faces " + std::to_string(input_face_of(corner(g[0]))) + " and " +
+                               std::to_string(input_face_of(corner(g[1]))) +
                                " both run along edge " + std::to_string(a) + " -> " +
                                std::to_string(b) +
                                " in the same direction: their orientations are inconsistent");
@@ -179,8 +206,8 @@ BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params) {
           // become boundary edges.
           for (auto it = g + 1; it != g_end; ++it)
             if (forward(*it) != forward(*g)) {
-              mate[*g] = *it;
-              mate[*it] = *g;
+              mate[corner(*g)] = corner(*it);
+              mate[corner(*it)] = corner(*g);
               break;
             }
         }
@@ -189,39 +216,47 @@ BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params) {
     }
   }
 
-  // 3. Fans: corners around a vertex joined across glued edges. A vertex with more than one
-  // fan is non-manifold; each further fan gets its own copy of the vertex.
+  // 3. Fans: the corners around a vertex joined across glued edges. Corner c's successor in
+  // its fan is next(mate(c)) and its predecessor mate(prev(c)), so a fan is a path or a cycle,
+  // walked both ways from its first corner. A vertex with more than one fan is non-manifold;
+  // each further fan, in the order of its first corner, gets its own copy of the vertex.
   std::vector<uint32_t>& origin = result.vertex_origin;
   origin.resize(nv_in);
   std::iota(origin.begin(), origin.end(), 0u);
   {
-    DisjointSets fans(nc);
-    for (uint32_t c = 0; c < nc; ++c)
-      if (mate[c] != kNone) fans.unite(c, next_corner(mate[c]));
-    std::vector<uint32_t> vertex_of_root(nc, kNone);
+    std::vector<uint32_t> fan_vertex(nc, kNone);
     std::vector<uint8_t> used(nv_in, 0), non_manifold(nv_in, 0);
     for (uint32_t c = 0; c < nc; ++c) {
-      const uint32_t r = fans.find(c);
-      if (vertex_of_root[r] == kNone) {
-        const uint32_t v = cv[c];
-        if (!used[v]) {
-          used[v] = 1;
-          vertex_of_root[r] = v;
-        } else {
-          if (reject)
-            throw InputError("vertex " + std::to_string(v) +
-                             " is non-manifold: its faces form several fans that meet only at "
-                             "this vertex");
-          if (!non_manifold[v]) {
-            non_manifold[v] = 1;
-            ++report.non_manifold_vertices;
-          }
-          vertex_of_root[r] = uint32_t(origin.size());
-          origin.push_back(v);
+      if (fan_vertex[c] != kNone) continue;
+      const uint32_t v = cv[c];
+      uint32_t w = v;
+      if (!used[v]) {
+        used[v] = 1;
+      } else {
+        if (reject)
+          throw InputError("vertex " + std::to_string(v) +
+                           " is non-manifold: its faces form several fans that meet only at "
+                           "this vertex");
+        if (!non_manifold[v]) {
+          non_manifold[v] = 1;
+          ++report.non_manifold_vertices;
         }
+        w = uint32_t(origin.size());
+        origin.push_back(v);
       }
-      cv[c] = vertex_of_root[r];
+      fan_vertex[c] = w;
+      for (uint32_t d = c; mate[d] != kNone;) {
+        d = next_corner(mate[d]);
+        if (fan_vertex[d] != kNone) break;  // back at c: a closed fan
+        fan_vertex[d] = w;
+      }
+      for (uint32_t d = c; mate[prev_corner(d)] != kNone;) {
+        d = mate[prev_corner(d)];
+        if (fan_vertex[d] != kNone) break;
+        fan_vertex[d] = w;
+      }
     }
+    cv.swap(fan_vertex);
     report.added_vertices = origin.size() - nv_in;
   }
   const uint32_t nv = uint32_t(origin.size());
@@ -244,19 +279,23 @@ BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params) {
   auto& vconn = mesh.vertex_connectivity();
   auto& fconn = mesh.face_connectivity();
   std::vector<HalfedgeId> boundary_out(nv);
-  for (uint32_t c = 0; c < nc; ++c) {
-    const uint32_t n = next_corner(c), p = prev_corner(c);
-    auto& h = hconn[he[c]];
-    h.to_vertex = VertexId(cv[n]);
-    h.next = HalfedgeId(he[n]);
-    h.prev = HalfedgeId(he[p]);
-    h.face = FaceId(corner_face[c]);
-    if (!vconn[cv[c]].halfedge.is_valid()) vconn[cv[c]].halfedge = HalfedgeId(he[c]);
-    if (mate[c] == kNone) {
-      const uint32_t b = he[c] ^ 1u;
-      hconn[b].to_vertex = VertexId(cv[c]);
-      hconn[b].face = FaceId();
-      boundary_out[cv[n]] = HalfedgeId(b);
+  for (uint32_t f = 0; f < nf; ++f) {
+    const uint32_t b = offsets[f], e = offsets[f + 1];
+    fconn[f].halfedge = HalfedgeId(he[b]);
+    for (uint32_t c = b; c < e; ++c) {
+      const uint32_t n = c + 1 == e ? b : c + 1, p = c == b ? e - 1 : c - 1;
+      auto& h = hconn[he[c]];
+      h.to_vertex = VertexId(cv[n]);
+      h.next = HalfedgeId(he[n]);
+      h.prev = HalfedgeId(he[p]);
+      h.face = FaceId(f);
+      if (!vconn[cv[c]].halfedge.is_valid()) vconn[cv[c]].halfedge = HalfedgeId(he[c]);
+      if (mate[c] == kNone) {
+        const uint32_t o = he[c] ^ 1u;
+        hconn[o].to_vertex = VertexId(cv[c]);
+        hconn[o].face = FaceId();
+        boundary_out[cv[n]] = HalfedgeId(o);
+      }
     }
   }
   for (uint32_t c = 0; c < nc; ++c) {
@@ -267,7 +306,6 @@ BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params) {
   }
   for (uint32_t v = 0; v < nv; ++v)
     if (boundary_out[v].is_valid()) vconn[v].halfedge = boundary_out[v];
-  for (uint32_t f = 0; f < nf; ++f) fconn[f].halfedge = HalfedgeId(he[offsets[f]]);
 
   // 5. Geometry and attributes.
   auto& points = mesh.positions();
