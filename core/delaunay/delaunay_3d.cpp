@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "core/delaunay/insertion_order.h"
+#include "core/geometry/morton.h"
 #include "core/geometry/predicates.h"
 #include "core/geometry/random.h"
 
@@ -14,27 +15,9 @@ namespace {
 constexpr uint32_t kNone = UINT32_MAX;
 constexpr uint32_t kInfinite = UINT32_MAX - 1;
 
-uint64_t spread_bits(uint64_t x) {  // 21 bits to every third of 63
-  x &= 0x1fffff;
-  x = (x | x << 32) & 0x1f00000000ffffull;
-  x = (x | x << 16) & 0x1f0000ff0000ffull;
-  x = (x | x << 8) & 0x100f00f00f00f00full;
-  x = (x | x << 4) & 0x10c30c30c30c30c3ull;
-  x = (x | x << 2) & 0x1249249249249249ull;
-  return x;
-}
-
 // Biased randomized insertion order, rounds sorted along a Morton curve.
 std::vector<uint32_t> insertion_order(const std::vector<Vec3>& p) {
-  Vec3 lo = p[0], hi = p[0];
-  for (const Vec3& q : p) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
-  const Vec3 size = (hi - lo).cwiseMax(Vec3::Constant(1e-300));
-  std::vector<uint64_t> keys(p.size());
-  for (uint32_t i = 0; i < p.size(); ++i) {
-    const Vec3 t = (p[i] - lo).cwiseQuotient(size) * 2097151.0;
-    keys[i] = spread_bits(uint64_t(t.x())) | spread_bits(uint64_t(t.y())) << 1 |
-              spread_bits(uint64_t(t.z())) << 2;
-  }
+  const std::vector<uint64_t> keys = morton_keys(p);
   return biased_randomized_order(keys, 54321);
 }
 

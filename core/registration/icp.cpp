@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/geometry/bbox.h"
+#include "core/geometry/morton.h"
 #include "core/parallel/parallel_for.h"
 
 namespace polylab {
@@ -75,6 +76,10 @@ RigidTransform icp(const std::vector<Vec3>& source, const std::vector<Vec3>& sou
   StoppingRule rule(stopping);
   double adaptive_limit2 = INFINITY;
   std::vector<double> d2;  // the pairs' squared distances, for their median
+  // The queries along a Morton curve over the source, so that consecutive searches walk the
+  // same part of the target's tree (a rigid motion keeps neighbours together). Each result
+  // goes to its own slot: the order changes no bit of the outcome.
+  const std::vector<uint32_t> order = morton_order(source);
   for (int it = 0;; ++it) {
     progress.step(double(it) / std::max(1, params.max_iterations), "closest points");
     // Correspondences from the current pose.
@@ -82,9 +87,12 @@ RigidTransform icp(const std::vector<Vec3>& source, const std::vector<Vec3>& sou
     rejected.clear();
     // The nearest target points in parallel, each into its own slot; the pairs after, in order.
     parallel_for(source.size(), 2048, [&](size_t first, size_t last) {
-      for (size_t i = first; i < last; ++i) {
+      for (size_t n = first; n < last; ++n) {
+        const uint32_t i = order[n];
         moved[i] = t.apply(source[i]);
-        nearest[i] = target.tree.nearest(moved[i], &nearest_d2[i]);
+        // From the second iteration on, last iteration's nearest point bounds the search.
+        nearest[i] = it == 0 ? target.tree.nearest(moved[i], &nearest_d2[i])
+                             : target.tree.nearest(moved[i], nearest[i], &nearest_d2[i]);
       }
     });
     for (size_t i = 0; i < source.size(); ++i) {

@@ -80,6 +80,33 @@ uint32_t PointKdTree::nearest(const Vec3& q, double* squared_distance) const {
   return index;
 }
 
+namespace {
+// nanoflann's result-set interface for one nearest point below a starting bound.
+struct NearestBelow {
+  double bound;
+  uint32_t index = UINT32_MAX;  // in the tree's leaf order; none found below the bound
+  bool full() const { return true; }
+  double worstDist() const { return bound; }
+  bool addPoint(double distance, uint32_t i) {
+    if (distance < bound) {
+      bound = distance;
+      index = i;
+    }
+    return true;
+  }
+};
+}  // namespace
+
+uint32_t PointKdTree::nearest(const Vec3& q, uint32_t hint, double* squared_distance) const {
+  const Vec3& p = impl_->original[hint];
+  // Summed as the tree's metric sums, so the hint is never found again below its own value.
+  const double dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
+  NearestBelow result{dx * dx + dy * dy + dz * dz};
+  impl_->tree.findNeighbors(result, q.data(), nanoflann::SearchParams());
+  *squared_distance = result.bound;
+  return result.index == UINT32_MAX ? hint : impl_->to_original[result.index];
+}
+
 void PointKdTree::radius(const Vec3& q, double radius, std::vector<uint32_t>& indices,
                          std::vector<double>* squared_distances) const {
   std::vector<std::pair<uint32_t, double>> matches;

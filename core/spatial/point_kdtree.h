@@ -34,6 +34,11 @@ class PointKdTree {
   std::vector<uint32_t> knn(const Vec3& q, size_t k) const;
   /// The nearest point's index and squared distance (the set must not be empty).
   uint32_t nearest(const Vec3& q, double* squared_distance = nullptr) const;
+  /// The same, with point `hint`'s distance as the bound from the start: only closer points
+  /// are looked for, so a hint at or near the answer (last iteration's, in ICP) prunes most of
+  /// the search. The answer is nearest()'s, but for a tie between equally near points, where
+  /// the hint wins.
+  uint32_t nearest(const Vec3& q, uint32_t hint, double* squared_distance) const;
   /// Every point within `radius` of q (unsorted), as indices; squared distances appended to
   /// `squared_distances` when given.
   void radius(const Vec3& q, double radius, std::vector<uint32_t>& indices,

@@ -76,6 +76,23 @@ TEST(PointKdTree, AgreesWithBruteForce) {
     for (size_t j = 0; j < 4; ++j) EXPECT_NE(self[4 * i + j], i);
 }
 
+TEST(PointKdTree, AHintedSearchFindsTheNearestPointFromAnyHint) {
+  const std::vector<Vec3> points = random_points(2000, 3);
+  const PointKdTree tree(points);
+  const std::vector<Vec3> queries = random_points(200, 9);
+  for (size_t n = 0; n < queries.size(); ++n) {
+    double expected = 0;
+    const uint32_t nearest = tree.nearest(queries[n], &expected);
+    // Hints: the answer itself, a neighbour of it, and points far away.
+    for (uint32_t hint :
+         {nearest, tree.knn(points[nearest], 5)[4], uint32_t(n * 7 % 2000), uint32_t(1999 - n)}) {
+      double d2 = -1;
+      EXPECT_EQ(tree.nearest(queries[n], hint, &d2), nearest) << "query " << n << " hint " << hint;
+      EXPECT_EQ(d2, expected);
+    }
+  }
+}
+
 TEST(Normals, PcaWithMstOrientationMatchesTheSurface) {
   struct Case {
     const char* name;
