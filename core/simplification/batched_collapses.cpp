@@ -59,6 +59,7 @@ class BatchedSimplifier {
       corners_.push_back(m_.to_vertex(h).idx());
       corners_.push_back(m_.to_vertex(m_.next(h)).idx());
     }
+    corner_error_.assign(corners_.size(), NAN);
     const size_t n = m_.vertices_size();
     boundary_.assign(n, 0);
     for (VertexId v : m_.vertices()) boundary_[v.idx()] = m_.is_boundary(v);
@@ -81,18 +82,22 @@ class BatchedSimplifier {
     };
     // On a cancel, the collapses made so far still reach the halfedge mesh: it stays valid.
     // (Its positions and attributes already change collapse by collapse.)
+    size_t last_pass_begin = 0;  // the collapses of the last pass: log_[last_pass_begin ..)
     try {
       while (faces_ > target) {
         step();
         rebuild_fans();
         bool over_bound = false;
-        rank_edges(max_squared_error, over_bound);
+        rank_edges(max_squared_error, over_bound);  // reads touched_: the last pass's
+        for (size_t i = last_pass_begin; i < log_.size(); ++i)
+          touched_[log_[i].first] = touched_[log_[i].second] = 0;
         // Most collapses remove two faces; edges ranked far beyond what this pass needs wait
         // for the next, when their neighbours' errors are known (meshoptimizer's pass limit).
         const size_t edge_goal = (faces_ - target) / 2;
         const float error_limit =
             edge_goal < ranked_.size() ? 1.5f * ranked_[edge_goal].error : INFINITY;
         const size_t before = log_.size();
+        last_pass_begin = before;
         for (const Candidate& c : ranked_) {
           if (faces_ <= target) break;
           if (c.error > error_limit) break;
@@ -101,8 +106,6 @@ class BatchedSimplifier {
               (log_.size() & 0x3FF) == 0)
             step();
         }
-        for (size_t i = before; i < log_.size(); ++i)
-          touched_[log_[i].first] = touched_[log_[i].second] = 0;
         if (log_.size() == before) {
           report.stopped_by_error = over_bound;
           break;
@@ -130,10 +133,12 @@ class BatchedSimplifier {
                      z = merged_into_[corners_[t + 2]];
       if (x == y || y == z || z == x) continue;
       corners_[live] = x, corners_[live + 1] = y, corners_[live + 2] = z;
+      for (int k = 0; k < 3; ++k) corner_error_[live + k] = corner_error_[t + k];
       face_[live / 3] = face_[t / 3];
       live += 3;
     }
     corners_.resize(live);
+    corner_error_.resize(live);
     face_.resize(live / 3);
   }
 
@@ -182,13 +187,23 @@ class BatchedSimplifier {
         for (int k = 0; k < 3; ++k) {
           const uint32_t a = corners_[t + k], b = corners_[t + (k + 1) % 3];
           // An inner edge is met twice, once each way; a boundary edge once.
-          if (a > b && !(boundary_[a] && boundary_[b] && edge_triangles(a, b) == 1)) continue;
-          double error;
-          best_position(quadric_[a] + quadric_[b], pos_[a], pos_[b], error);
-          if (error > max_squared_error)
+          // An edge neither of whose vertices took part in a collapse last pass has the
+          // quadrics and positions it had then: its rank is the one kept at its corner when
+          // it was ranked there last pass.
+          float& rank = corner_error_[t + k];
+          if (a > b && !(boundary_[a] && boundary_[b] && edge_triangles(a, b) == 1)) {
+            rank = NAN;
+            continue;
+          }
+          if (std::isnan(rank) || touched_[a] || touched_[b]) {
+            double error;
+            best_position(quadric_[a] + quadric_[b], pos_[a], pos_[b], error);
+            rank = error > max_squared_error ? kOverBound : float(error);
+          }
+          if (rank == kOverBound)
             chunk_over_bound[begin / kGrain] = 1;
           else
-            out.push_back({a, b, float(error)});
+            out.push_back({a, b, rank});
         }
     });
     candidates_.clear();
@@ -350,10 +365,14 @@ class BatchedSimplifier {
   VertexBlend blend_;
   std::vector<uint32_t> corners_;  // the index buffer, as of the last apply_merges
   std::vector<uint32_t> face_;     // per triangle, the face of the input it was
+  // Per corner, the rank of the edge to the next corner when it was last ranked there (NaN:
+  // never; kOverBound: beyond the error bound).
+  std::vector<float> corner_error_;
+  static constexpr float kOverBound = -1;
   std::vector<uint32_t> first_, fill_;
   std::vector<FanEntry> fan_;  // vertex v's: fan_[first_[v] .. first_[v + 1])
   // Per vertex: the vertex it merged into (itself if none), whether it is on a boundary and
-  // whether it merged or was merged into this pass.
+  // whether it merged or was merged into this pass (until the next pass has ranked its edges).
   std::vector<uint32_t> merged_into_;
   std::vector<uint8_t> boundary_, touched_;
   std::vector<Candidate> candidates_;
