@@ -7,8 +7,9 @@
 // Limits, as the hardening issue sets them: no input may take over 1 s (-timeout), allocate over
 // 1 GB at once (-malloc_limit_mb) or hold 2 GB in all (-rss_limit_mb). A finding is saved under
 // build/sanitize/fuzz/artifacts/ and printed with the command that replays it; the exit status is 1.
-import { spawnSync } from 'node:child_process';
+import { spawn, spawnSync } from 'node:child_process';
 import { mkdirSync, readdirSync, writeFileSync } from 'node:fs';
+import { cpus } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { buildSanitize, root, sanitizeDir } from './build.mjs';
@@ -47,7 +48,17 @@ function writeRunArgsDictionary(path) {
   writeFileSync(path, `# written by scripts/fuzz.mjs from polylab ops --json\n${quoted.join('\n')}\n`);
 }
 
-function fuzzOne(name, budget) {
+// Runs a target to its end, its stderr collected (libFuzzer reports there).
+function runTarget(command, args, env) {
+  return new Promise((resolve) => {
+    const child = spawn(command, args, { env, stdio: ['ignore', 'ignore', 'pipe'] });
+    const chunks = [];
+    child.stderr.on('data', (c) => chunks.push(c));
+    child.on('close', (status) => resolve({ status, stderr: Buffer.concat(chunks).toString('utf8') }));
+  });
+}
+
+async function fuzzOne(name, budget) {
   const corpus = join(work, 'corpus', name);
   const artifacts = join(work, 'artifacts');
   mkdirSync(corpus, { recursive: true });
@@ -72,7 +83,7 @@ function fuzzOne(name, budget) {
     UBSAN_OPTIONS: 'print_stacktrace=1',
     ASAN_SYMBOLIZER_PATH: '/usr/bin/llvm-symbolizer-14',
   };
-  const r = spawnSync(join(sanitizeDir, `fuzz_${name}`), args, { encoding: 'utf8', env, maxBuffer: 1 << 28 });
+  const r = await runTarget(join(sanitizeDir, `fuzz_${name}`), args, env);
   const log = r.stderr ?? '';
   const stat = (key) => Number((log.match(new RegExp(`stat::${key}:\\s+(\\d+)`)) ?? [])[1] ?? NaN);
   const result = {
@@ -93,21 +104,27 @@ function fuzzOne(name, budget) {
   return result;
 }
 
-export function fuzz(targets, budget) {
+// One target per core at a time: each is one process on one thread, so a wall-time budget
+// (and the 1 s limit per input) still measures one core's work.
+export async function fuzz(targets, budget) {
   buildSanitize(['polylab', ...targets.map((t) => `fuzz_${t}`)]);
   mkdirSync(work, { recursive: true });
   writeRunArgsDictionary(join(work, 'run_args.dict'));
   const results = [];
-  for (const name of targets) {
-    const r = fuzzOne(name, budget);
-    console.log(
-      `[fuzz] ${name.padEnd(10)} ${r.ok ? 'clean' : 'FINDING'}  ${String(r.runs).padStart(11)} runs  ` +
-        `${String(r.execPerSecond).padStart(7)}/s  slowest ${r.slowestSeconds} s  peak ${r.peakMb} MB  ` +
-        `corpus ${r.corpus}  ${r.seconds.toFixed(0)} s`,
-    );
-    if (r.replay) console.log(`[fuzz] replay: ${r.replay}`);
-    results.push(r);
-  }
+  let next = 0;
+  const lane = async () => {
+    while (next < targets.length) {
+      const r = await fuzzOne(targets[next++], budget);
+      console.log(
+        `[fuzz] ${r.name.padEnd(10)} ${r.ok ? 'clean' : 'FINDING'}  ${String(r.runs).padStart(11)} runs  ` +
+          `${String(r.execPerSecond).padStart(7)}/s  slowest ${r.slowestSeconds} s  peak ${r.peakMb} MB  ` +
+          `corpus ${r.corpus}  ${r.seconds.toFixed(0)} s`,
+      );
+      if (r.replay) console.log(`[fuzz] replay: ${r.replay}`);
+      results.push(r);
+    }
+  };
+  await Promise.all(Array.from({ length: Math.max(1, Math.min(cpus().length, targets.length)) }, lane));
   return results;
 }
 
@@ -125,6 +142,6 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
       process.exit(2);
     }
   }
-  const results = fuzz(targets.length ? targets : FUZZ_TARGETS, budget);
+  const results = await fuzz(targets.length ? targets : FUZZ_TARGETS, budget);
   process.exit(results.every((r) => r.ok) ? 0 : 1);
 }

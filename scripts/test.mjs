@@ -22,11 +22,15 @@ const SANITIZER_SKIPPED_TESTS = [
   'Reconstruction.RbfAndLevelSetRebuildSampledSurfaces',
   'ScanReconstruction.ScansMergedAroundAnObjectGiveItsSurfaceWithinHalfAPercent',
   'ScanReconstruction.OneScanGivesOneComponentWithEachMethod',
+  'Remesh.ClosedSurfacesReachTargetValenceAndAngles',
   'Qem.DistanceTrackingLowersTheErrorAndReportsIt',
   'Pipelines.GiveTheSameFiguresEveryRunAndSayWhyTheyStopped',
   // Runs eight kernels three times each to compare thread counts; each kernel's own tests run
   // under the sanitizers, and threads are TSan's (build/tsan).
   'Parallel.KernelsGiveTheSameBitsOnOneTwoAndThreeThreads',
+  // Runs nine operations to completion at their small settings after each refusal (80 s there);
+  // the refusal itself is arithmetic, and the operations run in RunOperation and AwkwardInputs.
+  'MemoryBudget.OperationsThatWouldNotFitAreRefusedWithTheEstimateBeforeTheyStart',
 ];
 
 // The project's own C++ (third-party code comes from packages and is not in the tree).
