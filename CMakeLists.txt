@@ -206,6 +206,9 @@ file(GLOB POLYLAB_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cp
 add_executable(polylab_bench EXCLUDE_FROM_ALL ${POLYLAB_BENCH_SOURCES})
 target_compile_options(polylab_bench PRIVATE ${POLYLAB_WARNINGS})
 target_link_libraries(polylab_bench PRIVATE polylab_core)
+# Each benchmark file keeps its own file-local inputs and result sinks under the same few names:
+# compiled one by one even where the rest is a unity build (it is not part of `npm test`).
+set_target_properties(polylab_bench PROPERTIES UNITY_BUILD OFF)
 # The suite cases read bench/suite.json from the source tree (in wasm through Node's own files).
 target_compile_definitions(polylab_bench PRIVATE POLYLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 if(EMSCRIPTEN)

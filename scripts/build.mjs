@@ -13,6 +13,11 @@ export const wasmDir = join(root, 'build', 'wasm');
 export const wasmThreadsDir = join(root, 'build', 'wasm-threads');
 // clang with AddressSanitizer + UndefinedBehaviorSanitizer: the native tests and the fuzz targets.
 export const sanitizeDir = join(root, 'build', 'sanitize');
+// Unity builds (CMake's UNITY_BUILD, batches of files compiled as one) for the native, sanitized
+// and threaded builds: the core's files share Eigen's templates, parsed and instantiated once per
+// batch instead of once per file. The plain wasm build compiles each file alone, so a file that
+// leans on another's includes or names still fails somewhere.
+const unity = '-DCMAKE_UNITY_BUILD=ON';
 
 function run(command, args, env = process.env) {
   console.log(`[build] ${command} ${args.join(' ')}`);
@@ -25,7 +30,7 @@ function run(command, args, env = process.env) {
 
 export function buildNative() {
   if (!existsSync(join(nativeDir, 'build.ninja'))) {
-    run('cmake', ['-S', root, '-B', nativeDir, '-G', 'Ninja', '-DCMAKE_BUILD_TYPE=Release']);
+    run('cmake', ['-S', root, '-B', nativeDir, '-G', 'Ninja', '-DCMAKE_BUILD_TYPE=Release', unity]);
   }
   run('ninja', ['-C', nativeDir]);
 }
@@ -42,6 +47,7 @@ export function buildSanitize(targets = []) {
       '-DCMAKE_BUILD_TYPE=Release',
       '-DCMAKE_CXX_COMPILER=clang++-14',
       '-DPOLYLAB_SANITIZE=ON',
+      unity,
     ]);
   }
   run('ninja', ['-C', sanitizeDir, ...targets]);
@@ -75,7 +81,7 @@ function buildWasmIn(dir, options) {
  * cross-origin isolated), then the boundary types generated from the first. */
 export async function buildWasm() {
   buildWasmIn(wasmDir, []);
-  buildWasmIn(wasmThreadsDir, ['-DPOLYLAB_WASM_THREADS=ON']);
+  buildWasmIn(wasmThreadsDir, ['-DPOLYLAB_WASM_THREADS=ON', unity]);
   await writeBoundaryTypes(join(root, 'web', 'src', 'engine', 'generated'));
 }
 

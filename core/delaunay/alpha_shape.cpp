@@ -21,7 +21,7 @@ double circumradius2(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
 }
 
 // The centre of a triangle's circumcircle, in its plane.
-Vec3 circumcentre(const Vec3& a, const Vec3& b, const Vec3& c) {
+Vec3 triangle_circumcentre(const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 u = b - a, v = c - a, w = u.cross(v);
   return a + (u.squaredNorm() * v.cross(w) + v.squaredNorm() * w.cross(u)) / (2 * w.squaredNorm());
 }
@@ -122,7 +122,7 @@ AlphaShape alpha_shape(const std::vector<Vec3>& points, double alpha, Progress& 
         // the corners across it from either side tell.
         const auto face = corners(t, i);
         const Vec3 &a = points[face[0]], &b = points[face[1]], &c = points[face[2]];
-        const Vec3 centre = circumcentre(a, b, c);
+        const Vec3 centre = triangle_circumcentre(a, b, c);
         const double r2 = (a - centre).squaredNorm();
         bool attached = !(r2 < alpha2) || (points[d.tetrahedra[t][i]] - centre).squaredNorm() < r2;
         if (other != Delaunay3d::kHull)

@@ -12,7 +12,6 @@ namespace polylab {
 
 namespace {
 
-constexpr uint32_t kNone = UINT32_MAX;
 constexpr uint32_t kInfinite = UINT32_MAX - 1;
 
 // Biased randomized insertion order, rounds sorted along a Morton curve.

@@ -10,8 +10,6 @@ namespace polylab {
 
 namespace {
 
-constexpr uint32_t kInf = LawsonTrace::kInfinite;
-
 // The hull of some of the points, by their indices.
 std::vector<uint32_t> hull_of(const std::vector<Vec2>& p, const std::vector<uint32_t>& subset) {
   std::vector<Vec2> q;
@@ -54,7 +52,8 @@ PlanarDrawing draw_triangulation(const PlanarRequest& r) {
     const LawsonEvent& e = trace.events[d.step];
     d.event = e;
     const auto& t = e.triangle;
-    if (t[0] != kInf && t[1] != kInf && t[2] != kInf)
+    if (t[0] != LawsonTrace::kInfinite && t[1] != LawsonTrace::kInfinite &&
+        t[2] != LawsonTrace::kInfinite)
       d.circle = circumcircle(p[t[0]], p[t[1]], p[t[2]]);
     // Between insertions the triangulation is Delaunay, so its dual is the Voronoi diagram.
     if (e.kind != LawsonEvent::kFlip) add_cells(p, Delaunay2d{d.triangles, 0}, r.lo, r.hi, d);
@@ -107,7 +106,7 @@ Json xy(const Vec2& p) {
 // Point indices for JSON: the vertex at infinity is -1.
 Json indices(const uint32_t* v, size_t n) {
   Json out = Json::array();
-  for (size_t i = 0; i < n; ++i) out.push_back(v[i] == kInf ? -1 : int64_t(v[i]));
+  for (size_t i = 0; i < n; ++i) out.push_back(v[i] == LawsonTrace::kInfinite ? -1 : int64_t(v[i]));
   return out;
 }
 

@@ -10,8 +10,6 @@ namespace polylab {
 
 namespace {
 
-constexpr uint32_t kNone = UINT32_MAX;
-
 struct Face {
   uint32_t v[3];
   uint32_t neighbour[3];  // across the edge v[i] -> v[i + 1]

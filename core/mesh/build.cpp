@@ -10,8 +10,6 @@ namespace polylab {
 
 namespace {
 
-constexpr uint32_t kNone = UINT32_MAX;
-
 void check_soup(const PolygonSoup& soup) {
   const size_t nv = soup.positions.size();
   if (soup.face_offsets.empty() || soup.face_offsets.front() != 0)
@@ -59,6 +57,7 @@ void check_soup(const PolygonSoup& soup) {
 }
 
 bool uses_a_vertex_twice(const uint32_t* v, size_t n) {
+  if (n == 3) return v[0] == v[1] || v[1] == v[2] || v[0] == v[2];  // nearly every face
   if (n <= 16) {
     for (size_t i = 0; i < n; ++i)
       for (size_t j = i + 1; j < n; ++j)
@@ -98,7 +97,7 @@ BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params) {
   for (uint32_t f = 0; f < soup.num_faces(); ++f) {
     const uint32_t b = soup.face_offsets[f], e = soup.face_offsets[f + 1];
     const uint32_t* v = &soup.face_vertices[b];
-    if (e - b == 3 ? v[0] == v[1] || v[1] == v[2] || v[0] == v[2] : uses_a_vertex_twice(v, e - b)) {
+    if (uses_a_vertex_twice(v, e - b)) {
       if (reject)
         throw InputError("face " + std::to_string(f) +
                          " uses the same vertex twice (a degenerate face)");
@@ -283,7 +282,7 @@ BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params) {
     const uint32_t b = offsets[f], e = offsets[f + 1];
     fconn[f].halfedge = HalfedgeId(he[b]);
     for (uint32_t c = b; c < e; ++c) {
-      const uint32_t n = c + 1 == e ? b : c + 1, p = c == b ? e - 1 : c - 1;
+      const uint32_t n = next_corner(c), p = prev_corner(c);
       auto& h = hconn[he[c]];
       h.to_vertex = VertexId(cv[n]);
       h.next = HalfedgeId(he[n]);

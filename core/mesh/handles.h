@@ -7,6 +7,10 @@
 
 namespace polylab {
 
+/// "None" in the plain uint32_t index arrays of the algorithms (a face's neighbour, a vertex's
+/// copy): the same value as an invalid handle.
+inline constexpr uint32_t kNone = UINT32_MAX;
+
 template <class Tag>
 class Handle {
  public:

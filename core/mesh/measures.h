@@ -1,6 +1,8 @@
 // Differential-free geometric measures of a mesh: normals, areas, volume, bounds, edge lengths.
 #pragma once
 
+#include <array>
+
 #include "core/geometry/bbox.h"
 #include "core/mesh/halfedge_mesh.h"
 
@@ -14,6 +16,11 @@ Vec3 face_normal(const HalfedgeMesh& mesh, FaceId f);
 double face_area(const HalfedgeMesh& mesh, FaceId f);
 
 Vec3 face_centroid(const HalfedgeMesh& mesh, FaceId f);
+
+/// The centroid of a triangle given by its corners (the spatial trees' split key).
+inline Vec3 triangle_centroid(const std::array<Vec3, 3>& t) {
+  return (t[0] + t[1] + t[2]) / 3;
+}
 
 enum class NormalWeighting {
   Area,   // each face's normal weighted by its area

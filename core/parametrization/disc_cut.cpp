@@ -13,8 +13,6 @@ namespace polylab {
 
 namespace {
 
-constexpr uint32_t kNone = UINT32_MAX;
-
 // Shortest-path trees from the given roots at once (Dijkstra over edge lengths): each vertex
 // gets its distance and the halfedge from its parent to it.
 struct PathTree {

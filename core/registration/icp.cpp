@@ -47,9 +47,17 @@ IcpTarget::IcpTarget(std::vector<Vec3> points, std::vector<Vec3> target_normals)
       normals(std::move(target_normals)),
       size(BoundingBox::of(tree.points()).diagonal()) {}
 
-RigidTransform icp(const std::vector<Vec3>& source, const std::vector<Vec3>& source_normals,
-                   const IcpTarget& target, const RigidTransform& initial, const IcpParams& params,
-                   Progress& progress, IcpReport* report) {
+namespace {
+
+// ICP with the source's queries in `order`, a Morton order over the source, so that
+// consecutive searches walk the same part of the target's tree (a rigid motion keeps
+// neighbours together). Each result goes to its own slot: the order changes no bit of the
+// outcome. Coarse alignment runs it from several poses with one order.
+RigidTransform icp_in_order(const std::vector<Vec3>& source,
+                            const std::vector<Vec3>& source_normals,
+                            const std::vector<uint32_t>& order, const IcpTarget& target,
+                            const RigidTransform& initial, const IcpParams& params,
+                            Progress& progress, IcpReport* report) {
   if (source.size() < 3 || target.tree.size() < 3)
     throw InputError("ICP needs at least 3 points in each model");
   const bool plane = params.metric == IcpMetric::PointToPlane;
@@ -76,10 +84,6 @@ RigidTransform icp(const std::vector<Vec3>& source, const std::vector<Vec3>& sou
   StoppingRule rule(stopping);
   double adaptive_limit2 = INFINITY;
   std::vector<double> d2;  // the pairs' squared distances, for their median
-  // The queries along a Morton curve over the source, so that consecutive searches walk the
-  // same part of the target's tree (a rigid motion keeps neighbours together). Each result
-  // goes to its own slot: the order changes no bit of the outcome.
-  const std::vector<uint32_t> order = morton_order(source);
   for (int it = 0;; ++it) {
     progress.step(double(it) / std::max(1, params.max_iterations), "closest points");
     // Correspondences from the current pose.
@@ -192,6 +196,15 @@ RigidTransform icp(const std::vector<Vec3>& source, const std::vector<Vec3>& sou
   return t;
 }
 
+}  // namespace
+
+RigidTransform icp(const std::vector<Vec3>& source, const std::vector<Vec3>& source_normals,
+                   const IcpTarget& target, const RigidTransform& initial, const IcpParams& params,
+                   Progress& progress, IcpReport* report) {
+  return icp_in_order(source, source_normals, morton_order(source), target, initial, params,
+                      progress, report);
+}
+
 RigidTransform coarse_alignment(const std::vector<Vec3>& source,
                                 const std::vector<Vec3>& source_normals, const IcpTarget& target,
                                 const IcpParams& params, Progress& progress,
@@ -210,6 +223,7 @@ RigidTransform coarse_alignment(const std::vector<Vec3>& source,
   refine.adaptive_rejection = false;
   RigidTransform best;
   double best_rms = INFINITY;
+  const std::vector<uint32_t> order = morton_order(source);
   const double signs[4][2] = {{1, 1}, {-1, 1}, {1, -1}, {-1, -1}};
   for (int k = 0; k < 4; ++k) {
     progress.set_range(0.25 * k, 0.25 * (k + 1));
@@ -223,7 +237,7 @@ RigidTransform coarse_alignment(const std::vector<Vec3>& source,
     IcpReport report;
     RigidTransform t;
     try {
-      t = icp(source, source_normals, target, start, refine, progress, &report);
+      t = icp_in_order(source, source_normals, order, target, start, refine, progress, &report);
     } catch (const InputError&) {
       continue;  // this pose has no overlap; another will
     }

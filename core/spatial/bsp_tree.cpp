@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "core/geometry/ray_triangle.h"
+#include "core/mesh/measures.h"
 
 namespace polylab {
 
@@ -42,10 +43,6 @@ Side classify(const Plane& plane, const std::array<Vec3, 3>& triangle, double co
   if (lowest >= -coplanar) return Side::Front;
   if (highest <= coplanar) return Side::Back;
   return Side::Both;
-}
-
-Vec3 centroid(const std::array<Vec3, 3>& t) {
-  return (t[0] + t[1] + t[2]) / 3;
 }
 
 // The part of a convex polygon where plane(x) >= 0 (Sutherland and Hodgman 1974).
@@ -113,12 +110,12 @@ void BspTree::split(uint32_t node, std::vector<uint32_t>& triangles, const BspTr
   }
   Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
   for (uint32_t t : triangles) {
-    const Vec3 c = centroid(triangles_[t]);
+    const Vec3 c = triangle_centroid(triangles_[t]);
     lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
   }
   std::vector<double> along(n);
   for (int axis = 0; axis < 3; ++axis) {
-    for (size_t i = 0; i < n; ++i) along[i] = centroid(triangles_[triangles[i]])[axis];
+    for (size_t i = 0; i < n; ++i) along[i] = triangle_centroid(triangles_[triangles[i]])[axis];
     std::nth_element(along.begin(), along.begin() + long(n / 2), along.end());
     candidates.push_back({Vec3::Unit(axis), along[n / 2]});
   }

@@ -5,16 +5,9 @@
 
 #include "core/geometry/best_fit_plane.h"
 #include "core/geometry/closest_point.h"
+#include "core/mesh/measures.h"
 
 namespace polylab {
-
-namespace {
-
-Vec3 centroid(const std::array<Vec3, 3>& t) {
-  return (t[0] + t[1] + t[2]) / 3;
-}
-
-}  // namespace
 
 double obb_squared_distance(const ObbTree::Node& box, const Vec3& p) {
   const Vec3 d = p - box.centre;
@@ -75,15 +68,16 @@ void ObbTree::split(uint32_t node, const ObbTreeParams&) {
   // position in the list, so every library builds the same tree).
   double mean = 0;
   for (uint32_t t = n.first; t < n.first + n.count; ++t)
-    mean += centroid(triangles_[t]).dot(direction);
+    mean += triangle_centroid(triangles_[t]).dot(direction);
   mean /= n.count;
   const auto begin = triangles_.begin() + n.first, end = begin + n.count;
-  auto mid = std::stable_partition(
-      begin, end, [&](const std::array<Vec3, 3>& t) { return centroid(t).dot(direction) < mean; });
+  auto mid = std::stable_partition(begin, end, [&](const std::array<Vec3, 3>& t) {
+    return triangle_centroid(t).dot(direction) < mean;
+  });
   if (mid == begin || mid == end) {
     mid = begin + n.count / 2;
     std::stable_sort(begin, end, [&](const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b) {
-      return centroid(a).dot(direction) < centroid(b).dot(direction);
+      return triangle_centroid(a).dot(direction) < triangle_centroid(b).dot(direction);
     });
   }
   Node left, right;

@@ -6,21 +6,20 @@
 
 namespace polylab {
 
-namespace {
-struct Cloud {
-  std::vector<Vec3> pts;
-  size_t kdtree_get_point_count() const { return pts.size(); }
-  double kdtree_get_pt(size_t i, size_t d) const { return pts[i][int(d)]; }
-  template <class Box>
-  bool kdtree_get_bbox(Box&) const {
-    return false;
-  }
-};
-using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud,
-                                                 3, uint32_t>;
-}  // namespace
-
+// nanoflann's types are the Impl's own rather than in an anonymous namespace: a member of
+// internal-linkage type is a warning (-Wsubobject-linkage) once files share a unity build.
 struct PointKdTree::Impl {
+  struct Cloud {
+    std::vector<Vec3> pts;
+    size_t kdtree_get_point_count() const { return pts.size(); }
+    double kdtree_get_pt(size_t i, size_t d) const { return pts[i][int(d)]; }
+    template <class Box>
+    bool kdtree_get_bbox(Box&) const {
+      return false;
+    }
+  };
+  using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>,
+                                                   Cloud, 3, uint32_t>;
   std::vector<Vec3> original;  // in the caller's order
   Cloud cloud;                 // the same points in the tree's leaf order
   Tree tree;

@@ -12,10 +12,6 @@ namespace {
 
 using Vec4 = Eigen::Vector4d;
 
-void fail(const std::string& what) {
-  throw InputError(what);
-}
-
 // The span k with knots[k] <= t < knots[k + 1] among p..n-1 (the last one for t at the end).
 size_t find_span(const std::vector<double>& knots, int p, size_t n, double t) {
   if (t >= knots[n]) {
@@ -119,27 +115,30 @@ Vec4 de_boor(const std::vector<double>& U, int p, size_t span, double t,
 }
 
 void check_knots(const std::vector<double>& knots, size_t n, int degree, const char* what) {
-  if (degree < 1) fail(std::string(what) + ": the degree must be at least 1");
+  if (degree < 1) throw InputError(std::string(what) + ": the degree must be at least 1");
   if (n <= size_t(degree))
-    fail(std::string(what) + ": degree " + std::to_string(degree) + " needs at least " +
-         std::to_string(degree + 1) + " control points, there are " + std::to_string(n));
+    throw InputError(std::string(what) + ": degree " + std::to_string(degree) + " needs at least " +
+                     std::to_string(degree + 1) + " control points, there are " +
+                     std::to_string(n));
   if (knots.size() != n + size_t(degree) + 1)
-    fail(std::string(what) + ": " + std::to_string(n) + " control points of degree " +
-         std::to_string(degree) + " need " + std::to_string(n + size_t(degree) + 1) +
-         " knots, there are " + std::to_string(knots.size()));
+    throw InputError(std::string(what) + ": " + std::to_string(n) + " control points of degree " +
+                     std::to_string(degree) + " need " + std::to_string(n + size_t(degree) + 1) +
+                     " knots, there are " + std::to_string(knots.size()));
   for (size_t i = 0; i + 1 < knots.size(); ++i)
     if (!(knots[i] <= knots[i + 1]) || !std::isfinite(knots[i]))
-      fail(std::string(what) + ": the knots must be finite and non-decreasing");
-  if (!(knots[size_t(degree)] < knots[n])) fail(std::string(what) + ": the knot range is empty");
+      throw InputError(std::string(what) + ": the knots must be finite and non-decreasing");
+  if (!(knots[size_t(degree)] < knots[n]))
+    throw InputError(std::string(what) + ": the knot range is empty");
 }
 
 void check_weights(const std::vector<double>& weights, size_t n, const char* what) {
   if (weights.empty()) return;
-  if (weights.size() != n) fail(std::string(what) + ": one weight per control point is needed");
+  if (weights.size() != n)
+    throw InputError(std::string(what) + ": one weight per control point is needed");
   for (size_t i = 0; i < n; ++i)
     if (!(weights[i] > 0) || !std::isfinite(weights[i]))
-      fail(std::string(what) + ": weight " + std::to_string(i) + " is " +
-           std::to_string(weights[i]) + "; NURBS weights must be positive");
+      throw InputError(std::string(what) + ": weight " + std::to_string(i) + " is " +
+                       std::to_string(weights[i]) + "; NURBS weights must be positive");
 }
 
 // Chord-length parameters in [0, 1] of the points.
@@ -149,8 +148,8 @@ std::vector<double> chord_parameters(const std::vector<Vec3>& q) {
   for (size_t k = 1; k < q.size(); ++k) {
     const double d = (q[k] - q[k - 1]).norm();
     if (!(d > 0))
-      fail("the points to fit have two equal consecutive points (" + std::to_string(k - 1) +
-           " and " + std::to_string(k) + ")");
+      throw InputError("the points to fit have two equal consecutive points (" +
+                       std::to_string(k - 1) + " and " + std::to_string(k) + ")");
     total += d;
     t[k] = total;
   }
@@ -187,7 +186,7 @@ std::vector<Vec3> solve_interpolation(const std::vector<Vec3>& q, int p,
   Eigen::SparseMatrix<double> a{long(n), long(n)};
   a.setFromTriplets(entries.begin(), entries.end());
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(a);
-  if (lu.info() != Eigen::Success) fail("the interpolation system is singular");
+  if (lu.info() != Eigen::Success) throw InputError("the interpolation system is singular");
   Eigen::MatrixXd rhs(int(n), 3);
   for (size_t k = 0; k < n; ++k) rhs.row(int(k)) = q[k].transpose();
   const Eigen::MatrixXd x = lu.solve(rhs);
@@ -216,8 +215,9 @@ void check_curve(const SplineCurve& c) {
 std::vector<double> clamped_uniform_knots(size_t n, int degree) {
   const size_t q = size_t(degree);
   if (n <= q)
-    fail("degree " + std::to_string(degree) + " needs at least " + std::to_string(degree + 1) +
-         " control points, there are " + std::to_string(n));
+    throw InputError("degree " + std::to_string(degree) + " needs at least " +
+                     std::to_string(degree + 1) + " control points, there are " +
+                     std::to_string(n));
   std::vector<double> knots(n + q + 1, 0.0);
   const size_t spans = n - q;
   for (size_t i = 1; i < spans; ++i) knots[q + i] = double(i) / double(spans);
@@ -228,7 +228,7 @@ std::vector<double> clamped_uniform_knots(size_t n, int degree) {
 SplineCurve bezier_curve(std::vector<Vec3> control) {
   SplineCurve c;
   c.degree = int(control.size()) - 1;
-  if (c.degree < 1) fail("a Bézier curve needs at least 2 control points");
+  if (c.degree < 1) throw InputError("a Bézier curve needs at least 2 control points");
   c.knots = clamped_uniform_knots(control.size(), c.degree);
   c.control = std::move(control);
   return c;
@@ -290,10 +290,11 @@ std::vector<Vec3> derivatives(const SplineCurve& c, double t, int order) {
 SplineCurve insert_knot(const SplineCurve& c, double t) {
   check_curve(c);
   if (!(t > c.t_min() && t < c.t_max()))
-    fail("a knot can only be inserted inside the curve's range");
+    throw InputError("a knot can only be inserted inside the curve's range");
   const size_t p = size_t(c.degree), n = c.control.size();
   if (multiplicity(c.knots, t) >= p)
-    fail("the knot already has multiplicity " + std::to_string(multiplicity(c.knots, t)));
+    throw InputError("the knot already has multiplicity " +
+                     std::to_string(multiplicity(c.knots, t)));
   const size_t k = find_span(c.knots, c.degree, n, t);
   const std::vector<Vec4> pw = homogeneous(c.control, c.weights);
   std::vector<Vec4> q(n + 1);
@@ -325,7 +326,8 @@ SplineCurve elevate_degree(const SplineCurve& curve) {
   const size_t p = size_t(curve.degree);
   for (size_t i = 0; i <= p; ++i)
     if (curve.knots[i] != curve.t_min() || curve.knots[curve.knots.size() - 1 - i] != curve.t_max())
-      fail("degree elevation needs clamped end knots (the curve through its end points)");
+      throw InputError(
+          "degree elevation needs clamped end knots (the curve through its end points)");
   // Bézier segments: every interior knot to multiplicity p.
   SplineCurve c = curve;
   std::vector<double> interior;
@@ -359,10 +361,11 @@ SplineCurve elevate_degree(const SplineCurve& curve) {
 
 SplineCurve interpolate_curve(const std::vector<Vec3>& points, int degree,
                               std::vector<double>* parameters) {
-  if (degree < 1) fail("the degree must be at least 1");
+  if (degree < 1) throw InputError("the degree must be at least 1");
   if (points.size() <= size_t(degree))
-    fail("interpolation of degree " + std::to_string(degree) + " needs at least " +
-         std::to_string(degree + 1) + " points, there are " + std::to_string(points.size()));
+    throw InputError("interpolation of degree " + std::to_string(degree) + " needs at least " +
+                     std::to_string(degree + 1) + " points, there are " +
+                     std::to_string(points.size()));
   const std::vector<double> t = chord_parameters(points);
   SplineCurve c;
   c.degree = degree;
@@ -374,8 +377,9 @@ SplineCurve interpolate_curve(const std::vector<Vec3>& points, int degree,
 
 SplineCurve approximate_curve(const std::vector<Vec3>& points, size_t n_control, int degree) {
   if (n_control <= size_t(degree) || n_control > points.size())
-    fail("a least-squares curve of degree " + std::to_string(degree) + " needs between " +
-         std::to_string(degree + 1) + " and " + std::to_string(points.size()) + " control points");
+    throw InputError("a least-squares curve of degree " + std::to_string(degree) +
+                     " needs between " + std::to_string(degree + 1) + " and " +
+                     std::to_string(points.size()) + " control points");
   const std::vector<double> t = chord_parameters(points);
   SplineCurve c;
   c.degree = degree;
@@ -396,8 +400,8 @@ SplineCurve approximate_curve(const std::vector<Vec3>& points, size_t n_control,
 
 void check_surface(const SplineSurface& s) {
   if (s.control.size() != s.rows * s.columns)
-    fail("spline surface: the net has " + std::to_string(s.control.size()) +
-         " control points, not rows x columns = " + std::to_string(s.rows * s.columns));
+    throw InputError("spline surface: the net has " + std::to_string(s.control.size()) +
+                     " control points, not rows x columns = " + std::to_string(s.rows * s.columns));
   check_knots(s.knots_u, s.rows, s.degree_u, "spline surface (u)");
   check_knots(s.knots_v, s.columns, s.degree_v, "spline surface (v)");
   check_weights(s.weights, s.control.size(), "spline surface");
@@ -475,11 +479,11 @@ Vec3 surface_normal(const SplineSurface& s, double u, double v) {
 
 SplineSurface interpolate_surface(const std::vector<Vec3>& grid, size_t rows, size_t columns,
                                   int degree_u, int degree_v) {
-  if (grid.size() != rows * columns) fail("the grid of points is not rows x columns");
+  if (grid.size() != rows * columns) throw InputError("the grid of points is not rows x columns");
   if (rows <= size_t(degree_u) || columns <= size_t(degree_v))
-    fail("a surface of degree " + std::to_string(degree_u) + " x " + std::to_string(degree_v) +
-         " needs at least " + std::to_string(degree_u + 1) + " x " + std::to_string(degree_v + 1) +
-         " points");
+    throw InputError("a surface of degree " + std::to_string(degree_u) + " x " +
+                     std::to_string(degree_v) + " needs at least " + std::to_string(degree_u + 1) +
+                     " x " + std::to_string(degree_v + 1) + " points");
   // Parameters averaged over the grid's columns (for u) and rows (for v).
   std::vector<double> tu(rows, 0.0), tv(columns, 0.0);
   for (size_t j = 0; j < columns; ++j) {

@@ -8,7 +8,7 @@ namespace polylab {
 
 namespace {
 
-void fail(const std::string& why) {
+[[noreturn]] void not_a_grid(const std::string& why) {
   throw InputError("the control net must be a rectangular grid of quads: " + why);
 }
 
@@ -45,7 +45,8 @@ ControlGrid walk_sheet(const HalfedgeMesh& net, VertexId corner, std::vector<cha
     const auto [i0, j0] = at[p0.idx()];
     const auto [i1, j1] = at[p1.idx()];
     const int di = i1 - i0, dj = j1 - j0;
-    if (std::abs(di) + std::abs(dj) != 1) fail("its quads do not line up in rows and columns");
+    if (std::abs(di) + std::abs(dj) != 1)
+      not_a_grid("its quads do not line up in rows and columns");
     const auto [ti, tj] = turn(di, dj);
     const VertexId p2 = net.to_vertex(h[(side + 1) % 4]), p3 = net.to_vertex(h[(side + 2) % 4]);
     const std::pair<VertexId, std::pair<int, int>> want[2] = {{p2, {i1 + ti, j1 + tj}},
@@ -53,7 +54,7 @@ ControlGrid walk_sheet(const HalfedgeMesh& net, VertexId corner, std::vector<cha
     for (const auto& [v, ij] : want) {
       const auto [it, fresh] = at.emplace(v.idx(), ij);
       if (!fresh && it->second != ij)
-        fail("vertex " + std::to_string(v.idx()) + " is reached at two places of the grid");
+        not_a_grid("vertex " + std::to_string(v.idx()) + " is reached at two places of the grid");
     }
     for (HalfedgeId g : h) {
       const FaceId n = net.face(net.opposite(g));
@@ -62,7 +63,7 @@ ControlGrid walk_sheet(const HalfedgeMesh& net, VertexId corner, std::vector<cha
   }
   int rows = 0, columns = 0;
   for (const auto& [v, ij] : at) {
-    if (ij.first < 0 || ij.second < 0) fail("its quads fold back over its corner");
+    if (ij.first < 0 || ij.second < 0) not_a_grid("its quads fold back over its corner");
     rows = std::max(rows, ij.first + 1);
     columns = std::max(columns, ij.second + 1);
   }
@@ -72,21 +73,22 @@ ControlGrid walk_sheet(const HalfedgeMesh& net, VertexId corner, std::vector<cha
   grid.vertices.assign(grid.rows * grid.columns, VertexId());
   for (const auto& [v, ij] : at) {
     VertexId& slot = grid.vertices[size_t(ij.first) * grid.columns + size_t(ij.second)];
-    if (slot.is_valid()) fail("two vertices share a place in the grid");
+    if (slot.is_valid()) not_a_grid("two vertices share a place in the grid");
     slot = VertexId(v);
   }
   for (const VertexId& v : grid.vertices)
-    if (!v.is_valid()) fail("it has a hole: the grid is not full");
+    if (!v.is_valid()) not_a_grid("it has a hole: the grid is not full");
   return grid;
 }
 
 }  // namespace
 
 std::vector<ControlGrid> control_grids(const HalfedgeMesh& net) {
-  if (net.n_faces() == 0) fail("this model has no faces");
+  if (net.n_faces() == 0) not_a_grid("this model has no faces");
   for (FaceId f : net.faces())
     if (net.valence(f) != 4)
-      fail("face " + std::to_string(f.idx()) + " has " + std::to_string(net.valence(f)) + " sides");
+      not_a_grid("face " + std::to_string(f.idx()) + " has " + std::to_string(net.valence(f)) +
+                 " sides");
   // Sheet by sheet, each walked from its first corner (a boundary vertex of one face) that no
   // earlier sheet reached.
   std::vector<char> done(net.faces_size(), 0);
@@ -96,12 +98,12 @@ std::vector<ControlGrid> control_grids(const HalfedgeMesh& net) {
     if (done[net.face(net.ccw_rotated(net.halfedge(v))).idx()]) continue;
     grids.push_back(walk_sheet(net, v, done));
   }
-  if (grids.empty()) fail("it has no corner (a boundary vertex of a single quad)");
+  if (grids.empty()) not_a_grid("it has no corner (a boundary vertex of a single quad)");
   for (FaceId f : net.faces())
     if (!done[f.idx()])
-      fail(grids.size() == 1
-               ? "it is not one connected sheet of quads"
-               : "face " + std::to_string(f.idx()) + " is on no sheet with four corners");
+      not_a_grid(grids.size() == 1
+                     ? "it is not one connected sheet of quads"
+                     : "face " + std::to_string(f.idx()) + " is on no sheet with four corners");
   return grids;
 }
 

@@ -10,8 +10,6 @@ namespace polylab {
 
 namespace {
 
-constexpr uint32_t kNone = UINT32_MAX;
-
 HalfedgeMesh doo_sabin_level(const HalfedgeMesh& m, LevelState& state,
                              const SubdivisionParams& params, Progress& progress) {
   std::vector<uint8_t>& sharp = state.sharp;

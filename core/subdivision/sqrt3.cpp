@@ -12,8 +12,6 @@ namespace polylab {
 
 namespace {
 
-constexpr uint32_t kNone = UINT32_MAX;
-
 HalfedgeMesh sqrt3_level(const HalfedgeMesh& m, LevelState& state, const SubdivisionParams& params,
                          bool trisect, Progress& progress) {
   std::vector<uint8_t>& sharp = state.sharp;

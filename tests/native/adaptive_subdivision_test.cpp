@@ -23,8 +23,6 @@ using namespace polylab;
 
 namespace {
 
-Progress quiet;
-
 std::vector<uint8_t> select_above(const HalfedgeMesh& mesh, int axis, double threshold) {
   std::vector<uint8_t> selected(mesh.vertices_size(), 0);
   for (VertexId v : mesh.vertices()) selected[v.idx()] = mesh.position(v)[axis] > threshold;

@@ -13,6 +13,7 @@
 #include "core/ops/boundary_schema.h"
 #include "core/ops/registry.h"
 #include "core/samples/samples.h"
+#include "test_util.h"
 
 using namespace polylab;
 
@@ -93,12 +94,6 @@ Json stats_of(const HalfedgeMesh& mesh, const BuildReport& report = {}) {
   return Json::parse(stats_to_json(compute_stats(mesh, report)));
 }
 
-OpResult run(Model& model, const std::string& name) {
-  Progress progress;
-  const Operation& op = registry().get(name);
-  return run_operation(model, op, op.parse(Json::object()), progress);
-}
-
 }  // namespace
 
 TEST(BoundarySchema, StatsOfEveryKindOfModelConform) {
@@ -115,7 +110,7 @@ TEST(BoundarySchema, StatsOfEveryKindOfModelConform) {
   EXPECT_CONFORMS("MeshStats", stats_of(repaired.mesh, repaired.report));
   // Scalar and direction fields.
   Model model{make_icosphere(1.0, 3), {}};
-  run(model, "curvature.principal");
+  run_op(model, "curvature.principal");
   const Json stats = stats_of(model.mesh);
   ASSERT_FALSE(stats["fields"].empty());
   ASSERT_FALSE(stats["vector_fields"].empty());
@@ -129,10 +124,10 @@ TEST(BoundarySchema, TheCatalogueResultsAndSamplesConform) {
   for (const Json& sample : Json::parse(samples_json().dump()))
     EXPECT_CONFORMS("SampleInfo", sample);
   Model model{make_icosphere(1.0, 3), {}};
-  const Json measured = Json::parse(run_result_json(run(model, "curvature.mean")).dump());
+  const Json measured = Json::parse(run_result_json(run_op(model, "curvature.mean")).dump());
   ASSERT_EQ(measured["fields"].size(), 1u);
   EXPECT_CONFORMS("RunInfo", measured);
-  const Json remeshed = Json::parse(run_result_json(run(model, "remesh.isotropic")).dump());
+  const Json remeshed = Json::parse(run_result_json(run_op(model, "remesh.isotropic")).dump());
   ASSERT_EQ(remeshed["dropped_fields"], Json::array({"mean_curvature"}));
   EXPECT_CONFORMS("RunInfo", remeshed);
 }

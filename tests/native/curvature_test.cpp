@@ -11,12 +11,11 @@
 #include "core/mesh/topology.h"
 #include "core/ops/registry.h"
 #include "core/samples/samples.h"
+#include "test_util.h"
 
 using namespace polylab;
 
 namespace {
-
-Progress quiet;
 
 double median(std::vector<double> v) {
   std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());

@@ -22,8 +22,6 @@ using namespace polylab;
 
 namespace {
 
-Progress quiet;
-
 // Positive tetrahedra, neighbours that agree, no point strictly inside any circumsphere (all
 // points checked up to `exhaustive` points), V - E + F - T = 1, and the volume.
 double expect_delaunay(const std::vector<Vec3>& p, const Delaunay3d& d, size_t exhaustive = 1500) {
@@ -125,11 +123,6 @@ std::vector<Vec3> sphere_points(size_t n, double noise, uint64_t seed) {
     points.push_back(d * (1 + noise * random.normal()));
   }
   return points;
-}
-
-OpResult run_op(Model& m, const char* op, std::vector<std::pair<std::string, std::string>> params) {
-  const Operation& o = registry().get(op);
-  return run_operation(m, o, o.parse(params), quiet);
 }
 
 void expect_closed_sphere(const HalfedgeMesh& mesh, size_t points) {

@@ -26,8 +26,6 @@ using namespace polylab;
 
 namespace {
 
-Progress quiet;
-
 // Checks a triangulation of the points: counter-clockwise triangles, each edge in at most two
 // triangles and inner edges in two opposite ones, no point strictly inside any circumcircle,
 // T = 2n - h - 2 for n vertices and h boundary edges, and every distinct point used.
@@ -221,14 +219,7 @@ TEST(ConstrainedDelaunay2d, CrossingSegmentsAreRefused) {
   EXPECT_NE(error_of([&] { delaunay_2d(points, params, quiet); }).find("cross"), std::string::npos);
 }
 
-namespace {
-
-OpResult run_op(Model& m, const char* op, std::vector<std::pair<std::string, std::string>> params) {
-  const Operation& o = registry().get(op);
-  return run_operation(m, o, o.parse(params), quiet);
-}
-
-}  // namespace
+namespace {}  // namespace
 
 TEST(DelaunayOperation, ATerrainKeepsItsHeightsAndABoundaryItsHoles) {
   // A scanned terrain: points of a height field, jittered, no faces. Seen in xy, the surface

@@ -20,8 +20,6 @@ using namespace polylab;
 
 namespace {
 
-Progress quiet;
-
 void expect_valid_hull_2d(const std::vector<Vec2>& points, const std::vector<uint32_t>& hull) {
   const size_t n = hull.size();
   ASSERT_GE(n, 3u);
@@ -50,13 +48,6 @@ void expect_valid_hull_3d(const std::vector<Vec3>& points, const ConvexHull3d& h
     EXPECT_EQ(edges.count({e.second, e.first}), 1u);
   }
   EXPECT_EQ(hull.triangles.size(), 2 * vertices.size() - 4);
-}
-
-Progress progress_quiet;
-
-OpResult run(Model& m, const char* op, std::vector<std::pair<std::string, std::string>> params) {
-  const Operation& o = registry().get(op);
-  return run_operation(m, o, o.parse(params), progress_quiet);
 }
 
 }  // namespace
@@ -135,7 +126,7 @@ TEST(ConvexHull3d, LatticesAndFlatInputs) {
 TEST(ConvexHullOperation, SolidFlatAndRefused) {
   Model bunny{make_bunny(), {}};
   const double bunny_volume = enclosed_volume(bunny.mesh);
-  const OpResult r = run(bunny, "hull.convex", {});
+  const OpResult r = run_op(bunny, "hull.convex", {});
   EXPECT_MESH_VALID(bunny.mesh);
   EXPECT_EQ(boundary_loops(bunny.mesh).size(), 0u);
   EXPECT_EQ(genus(bunny.mesh), 0);
@@ -143,12 +134,12 @@ TEST(ConvexHullOperation, SolidFlatAndRefused) {
   EXPECT_EQ(r.figures.at("faces"), 2 * r.figures.at("hull_vertices").get<int>() - 4);
   // 2D in the xy plane: a 4 x 3 grid's hull is its rectangle.
   Model grid{make_grid(4, 3, 4.0, 3.0, true), {}};
-  const OpResult flat = run(grid, "hull.convex", {{"dimension", "2"}, {"plane", "xy"}});
+  const OpResult flat = run_op(grid, "hull.convex", {{"dimension", "2"}, {"plane", "xy"}});
   EXPECT_EQ(flat.figures.at("hull_vertices"), 4);
   EXPECT_NEAR(flat.figures.at("area").get<double>(), 12.0, 1e-12);
   // A flat model asked for a solid hull gets the polygon and says so.
   Model sheet{make_grid(4, 3, 4.0, 3.0, true), {}};
-  const OpResult note = run(sheet, "hull.convex", {});
+  const OpResult note = run_op(sheet, "hull.convex", {});
   EXPECT_NE(note.figures.at("note").get<std::string>().find("coplanar"), std::string::npos);
   EXPECT_NEAR(note.figures.at("area").get<double>(), 12.0, 1e-9);
   // Refused, the model unchanged.
@@ -156,15 +147,16 @@ TEST(ConvexHullOperation, SolidFlatAndRefused) {
   triangle.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
   triangle.add_face({0, 1, 2});
   Model few{build_mesh(triangle).mesh, {}};
-  EXPECT_NE(error_of([&] { run(few, "hull.convex", {}); }).find("at least 4 points"),
+  EXPECT_NE(error_of([&] { run_op(few, "hull.convex", {}); }).find("at least 4 points"),
             std::string::npos);
-  EXPECT_NEAR(run(few, "hull.convex", {{"dimension", "2"}}).figures.at("area").get<double>(), 0.5,
-              1e-12);
+  EXPECT_NEAR(run_op(few, "hull.convex", {{"dimension", "2"}}).figures.at("area").get<double>(),
+              0.5, 1e-12);
   Model nan{make_icosphere(1.0, 1), {}};
   nan.mesh.position(VertexId(3)).x() = std::nan("");
-  EXPECT_NE(error_of([&] { run(nan, "hull.convex", {}); }).find("vertex 3"), std::string::npos);
+  EXPECT_NE(error_of([&] { run_op(nan, "hull.convex", {}); }).find("vertex 3"), std::string::npos);
   Model same{make_icosphere(1.0, 1), {}};
   for (Vec3& p : same.mesh.positions()) p = Vec3(1, 1, 1);
-  EXPECT_NE(error_of([&] { run(same, "hull.convex", {}); }).find("one point"), std::string::npos);
+  EXPECT_NE(error_of([&] { run_op(same, "hull.convex", {}); }).find("one point"),
+            std::string::npos);
   EXPECT_EQ(same.mesh.n_faces(), make_icosphere(1.0, 1).n_faces());
 }

@@ -21,8 +21,6 @@ using namespace polylab;
 
 namespace {
 
-Progress quiet;
-
 struct Segment {
   Vec2 a, b;
 };
@@ -229,14 +227,7 @@ TEST(DelaunayRefinement, RefusesAnAngleItCannotReach) {
             std::string::npos);
 }
 
-namespace {
-
-OpResult run_op(Model& m, const char* op, std::vector<std::pair<std::string, std::string>> params) {
-  const Operation& o = registry().get(op);
-  return run_operation(m, o, o.parse(params), quiet);
-}
-
-}  // namespace
+namespace {}  // namespace
 
 TEST(DelaunayRefinement, TheOperationKeepsATerrainsSurfaceAndAMeshsHoles) {
   // A scanned tilted plane (jittered points, no faces): the new points lie on it too.

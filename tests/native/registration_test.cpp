@@ -18,10 +18,6 @@ using namespace polylab;
 
 namespace {
 
-struct Cloud {
-  std::vector<Vec3> points, normals;
-};
-
 Cloud sample_bunny(size_t count, uint64_t seed) {
   SurfaceSampleParams params;
   params.count = count;

@@ -20,8 +20,6 @@ using namespace polylab;
 
 namespace {
 
-Progress quiet;
-
 // The two angles opposite an interior edge, summed (radians).
 double opposite_angle_sum(const HalfedgeMesh& m, EdgeId e) {
   double sum = 0;

@@ -24,12 +24,6 @@ using namespace polylab;
 
 namespace {
 
-Progress quiet;
-
-struct Cloud {
-  std::vector<Vec3> points, normals;
-};
-
 // Scans of `surface` from the given directions (1.5 diagonals away), merged, with normals
 // estimated by PCA and MST orientation, as a user's pipeline would have them.
 Cloud scans_of(const HalfedgeMesh& surface, const std::vector<Vec3>& directions, int resolution,
@@ -249,19 +243,11 @@ TEST(ScanReconstruction, DensityTrimKeepsASingleScanOnTheSurface) {
   EXPECT_GT(double(near_points), 0.9 * double(counted));
 }
 
-namespace {
-
-OpResult run(Model& model, const std::string& op,
-             const std::vector<std::pair<std::string, std::string>>& params = {}) {
-  const Operation& operation = registry().get(op);
-  return run_operation(model, operation, operation.parse(params), quiet);
-}
-
-}  // namespace
+namespace {}  // namespace
 
 TEST(ReconstructionOperations, TellASingleScanFromAClosedCloudAndEstimateNormals) {
   Model scan{make_sample("scan-bunny"), {}};
-  const OpResult r = run(scan, "recon.poisson", {{"depth", "6"}});
+  const OpResult r = run_op(scan, "recon.poisson", {{"depth", "6"}});
   EXPECT_TRUE(r.figures["normals_estimated"].get<bool>());
   EXPECT_TRUE(r.figures["open_scan"].get<bool>());
   EXPECT_NE(r.figures["advice"].get<std::string>().find("density_trim"), std::string::npos);
@@ -272,18 +258,18 @@ TEST(ReconstructionOperations, TellASingleScanFromAClosedCloudAndEstimateNormals
     EXPECT_TRUE(r.figures.contains(stage)) << stage;
   // With trimming asked for, no advice; the surface is open.
   Model trimmed{make_sample("scan-bunny"), {}};
-  const OpResult t = run(trimmed, "recon.poisson", {{"depth", "6"}, {"density_trim", "0.05"}});
+  const OpResult t = run_op(trimmed, "recon.poisson", {{"depth", "6"}, {"density_trim", "0.05"}});
   EXPECT_FALSE(t.figures.contains("advice"));
   EXPECT_GT(t.figures["boundary_loops"].get<size_t>(), 0u);
   // A closed cloud is not a single scan; its own normals are used.
   Model closed{sample_surface(make_bunny(), {5000, true, 1}), {}};
-  const OpResult c = run(closed, "recon.level_set", {{"resolution", "48"}});
+  const OpResult c = run_op(closed, "recon.level_set", {{"resolution", "48"}});
   EXPECT_FALSE(c.figures["open_scan"].get<bool>());
   EXPECT_FALSE(c.figures["normals_estimated"].get<bool>());
   // crop_to_points opens the others' surfaces the same way.
   Model cropped{make_sample("scan-torus"), {}};
   const OpResult k =
-      run(cropped, "iso.marching_cubes", {{"resolution", "48"}, {"crop_to_points", "true"}});
+      run_op(cropped, "iso.marching_cubes", {{"resolution", "48"}, {"crop_to_points", "true"}});
   EXPECT_GT(k.figures["cropped_faces"].get<size_t>(), 0u);
   EXPECT_GT(k.figures["boundary_loops"].get<size_t>(), 0u);
 }
@@ -292,7 +278,7 @@ TEST(ReconstructionOperations, BadCloudsGetAMessageAndKeepTheModel) {
   auto refused = [&](HalfedgeMesh cloud, const std::string& op, const std::string& message) {
     Model model{std::move(cloud), {}};
     const size_t before = model.mesh.n_vertices();
-    const std::string error = error_of([&] { run(model, op); });
+    const std::string error = error_of([&] { run_op(model, op); });
     EXPECT_NE(error.find(message), std::string::npos) << op << ": " << error;
     EXPECT_EQ(model.mesh.n_vertices(), before);
     EXPECT_EQ(model.mesh.n_faces(), 0u);

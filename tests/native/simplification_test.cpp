@@ -16,8 +16,6 @@ using namespace polylab;
 
 namespace {
 
-Progress quiet;
-
 // Off runs the batched loop on compact arrays; Auto tracks the distance on these small inputs
 // and runs the halfedge loop.
 QemReport simplify(HalfedgeMesh& m, size_t target_faces, double max_error = INFINITY,

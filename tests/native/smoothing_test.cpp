@@ -20,8 +20,6 @@ using namespace polylab;
 
 namespace {
 
-Progress quiet;
-
 // A unit sphere (10,242 vertices) with Gaussian radial noise of 1% of the radius.
 HalfedgeMesh noisy_sphere() {
   HalfedgeMesh m = make_icosphere(1.0, 5);

@@ -151,8 +151,6 @@ TEST(PointTree, RefusesWhatItCannotBuild) {
 
 namespace {
 
-Progress quiet;
-
 OpResult run_knn(Model& m, std::vector<std::pair<std::string, std::string>> params) {
   return run_op(m, "points.knn", std::move(params));
 }

@@ -273,16 +273,7 @@ TEST(Splines, RefuseBadCurvesClearly) {
             std::string::npos);
 }
 
-namespace {
-
-Progress quiet_progress;
-
-OpResult run(Model& m, const char* op, std::vector<std::pair<std::string, std::string>> params) {
-  const Operation& o = registry().get(op);
-  return run_operation(m, o, o.parse(params), quiet_progress);
-}
-
-}  // namespace
+namespace {}  // namespace
 
 TEST(SplineOperations, TessellateNetsAsBezierBSplineAndClosedSurfaces) {
   // One bicubic Bézier patch: the tessellation's points are de Casteljau's in both directions.
@@ -291,7 +282,7 @@ TEST(SplineOperations, TessellateNetsAsBezierBSplineAndClosedSurfaces) {
   const ControlGrid grid = control_grids(net)[0];
   ASSERT_EQ(grid.rows, 4u);
   Model bezier{net, {}};
-  run(bezier, "spline.surface", {{"kind", "bezier"}, {"samples", "8"}});
+  run_op(bezier, "spline.surface", {{"kind", "bezier"}, {"samples", "8"}});
   for (int a = 0; a <= 8; ++a)
     for (int b = 0; b <= 8; ++b) {
       std::vector<Vec3> along_v;
@@ -308,7 +299,7 @@ TEST(SplineOperations, TessellateNetsAsBezierBSplineAndClosedSurfaces) {
   for (Vec3& p : wide.positions()) p.z() = std::cos(4 * p.x()) * std::sin(3 * p.y() + 0.5);
   const ControlGrid g7 = control_grids(wide)[0];
   Model patches{wide, {}};
-  run(patches, "spline.surface", {{"kind", "bezier"}, {"samples", "8"}});
+  run_op(patches, "spline.surface", {{"kind", "bezier"}, {"samples", "8"}});
   for (int a = 0; a <= 8; ++a)
     for (int b = 0; b <= 8; ++b) {
       const size_t pu = a < 4 ? 0 : 1, pv = b < 4 ? 0 : 1;
@@ -326,7 +317,7 @@ TEST(SplineOperations, TessellateNetsAsBezierBSplineAndClosedSurfaces) {
     }
   // A flat net gives a flat surface through its corners; closing it makes a tube or a torus.
   Model flat{make_grid(6, 5, 2.0, 1.0, true), {}};
-  run(flat, "spline.surface", {{"samples", "16"}});
+  run_op(flat, "spline.surface", {{"samples", "16"}});
   double lowest = 1, highest = -1;
   for (const Vec3& p : flat.mesh.positions())
     lowest = std::min(lowest, p.z()), highest = std::max(highest, p.z());
@@ -336,7 +327,7 @@ TEST(SplineOperations, TessellateNetsAsBezierBSplineAndClosedSurfaces) {
   for (const auto& [closed_u, closed_v, loops, g] :
        {std::tuple{"true", "false", 2u, 0L}, std::tuple{"true", "true", 0u, 1L}}) {
     Model m{make_sample("control-net"), {}};
-    run(m, "spline.surface", {{"closed_u", closed_u}, {"closed_v", closed_v}});
+    run_op(m, "spline.surface", {{"closed_u", closed_u}, {"closed_v", closed_v}});
     EXPECT_MESH_VALID(m.mesh);
     EXPECT_EQ(boundary_loops(m.mesh).size(), loops);
     EXPECT_EQ(genus(m.mesh), g);
@@ -363,7 +354,7 @@ TEST(SplineOperations, NormalsFaceTheWayTheNetDoes) {
   Vec3 net_side = Vec3::Zero();
   for (FaceId f : net.faces()) net_side += face_normal(net, f);
   Model m{net, {}};
-  run(m, "spline.surface", {{"samples", "12"}});
+  run_op(m, "spline.surface", {{"samples", "12"}});
   Vec3 side = Vec3::Zero();
   for (FaceId f : m.mesh.faces()) side += face_normal(m.mesh, f);
   EXPECT_GT(side.dot(net_side), 0);
@@ -374,7 +365,7 @@ TEST(SplineOperations, TheUtahTeapotsPatches) {
   Model m{make_sample("teapot-patches"), {}};
   ASSERT_EQ(control_grids(m.mesh).size(), 32u);
   const int k = 8;
-  const OpResult r = run(m, "spline.surface", {{"kind", "bezier"}, {"samples", "8"}});
+  const OpResult r = run_op(m, "spline.surface", {{"kind", "bezier"}, {"samples", "8"}});
   EXPECT_EQ(r.figures.at("patches"), 32);
   ASSERT_EQ(m.mesh.n_vertices(), size_t(32 * (k + 1) * (k + 1)));
   auto at = [&](int patch, int a, int b) {
@@ -411,13 +402,13 @@ TEST(SplineOperations, AMovedControlPointMovesTheSurfaceOnlyNearIt) {
   Model plain = net;
   const Vec3 centre = net.mesh.position(VertexId(24));  // the middle of the 7 x 7 net
   const OpResult moved =
-      run(net, "mesh.move_vertices",
-          {{"moves", "24, " + std::to_string(centre.x()) + " " + std::to_string(centre.y()) + " " +
-                         std::to_string(centre.z() + 0.5)}});
+      run_op(net, "mesh.move_vertices",
+             {{"moves", "24, " + std::to_string(centre.x()) + " " + std::to_string(centre.y()) +
+                            " " + std::to_string(centre.z() + 0.5)}});
   EXPECT_EQ(moved.figures.at("moved"), 1);
   EXPECT_NEAR(net.mesh.position(VertexId(24)).z(), centre.z() + 0.5, 1e-6);
-  run(net, "spline.surface", {{"samples", "12"}});
-  run(plain, "spline.surface", {{"samples", "12"}});
+  run_op(net, "spline.surface", {{"samples", "12"}});
+  run_op(plain, "spline.surface", {{"samples", "12"}});
   double most = 0;
   for (VertexId v : net.mesh.vertices())
     most = std::max(most, (net.mesh.position(v) - plain.mesh.position(v)).norm());
@@ -428,11 +419,11 @@ TEST(SplineOperations, AMovedControlPointMovesTheSurfaceOnlyNearIt) {
   // A bad move is refused before any vertex moves.
   Model kept{make_sample("control-net"), {}};
   EXPECT_NE(error_of([&] {
-              run(kept, "mesh.move_vertices", {{"moves", "0 1 1 1  999 0 0 0"}});
+              run_op(kept, "mesh.move_vertices", {{"moves", "0 1 1 1  999 0 0 0"}});
             }).find("there is no vertex 999"),
             std::string::npos);
   EXPECT_NE(error_of([&] {
-              run(kept, "mesh.move_vertices", {{"moves", "0 1 1"}});
+              run_op(kept, "mesh.move_vertices", {{"moves", "0 1 1"}});
             }).find("groups of four"),
             std::string::npos);
   EXPECT_EQ(kept.mesh.position(VertexId(0)), make_sample("control-net").position(VertexId(0)));
@@ -440,25 +431,25 @@ TEST(SplineOperations, AMovedControlPointMovesTheSurfaceOnlyNearIt) {
 
 TEST(SplineOperations, RefuseNetsTheyCannotUseAndKeepTheModel) {
   Model tri{make_bunny(), {}};
-  EXPECT_NE(error_of([&] { run(tri, "spline.surface", {}); }).find("face 0 has 3 sides"),
+  EXPECT_NE(error_of([&] { run_op(tri, "spline.surface", {}); }).find("face 0 has 3 sides"),
             std::string::npos);
   Model small{make_grid(2, 2, 1.0, 1.0, true), {}};
-  EXPECT_NE(error_of([&] { run(small, "spline.surface", {}); }).find("at least 4 x 4 points"),
+  EXPECT_NE(error_of([&] { run_op(small, "spline.surface", {}); }).find("at least 4 x 4 points"),
             std::string::npos);
   Model five{make_grid(4, 3, 1.0, 1.0, true), {}};  // 5 x 4 points
   EXPECT_NE(error_of([&] {
-              run(five, "spline.surface", {{"kind", "bezier"}});
+              run_op(five, "spline.surface", {{"kind", "bezier"}});
             }).find("3k + 1 rows"),
             std::string::npos);
   Model nurbs{make_sample("control-net"), {}};
   EXPECT_NE(error_of([&] {
-              run(nurbs, "spline.surface", {{"kind", "nurbs"}});
+              run_op(nurbs, "spline.surface", {{"kind", "nurbs"}});
             }).find("field 'weight'"),
             std::string::npos);
   auto w = nurbs.mesh.add_vertex_property<double>("v:weight", 1.0);
   w[VertexId(3)] = -0.5;
   EXPECT_NE(error_of([&] {
-              run(nurbs, "spline.surface", {{"kind", "nurbs"}});
+              run_op(nurbs, "spline.surface", {{"kind", "nurbs"}});
             }).find("must be positive"),
             std::string::npos);
   EXPECT_EQ(nurbs.mesh.n_faces(), 36u);  // unchanged
@@ -475,7 +466,7 @@ TEST(SplineOperations, FitASurfaceToAHeightFieldThroughItsUvs) {
   double previous = 1;
   for (const char* control : {"5", "10", "20"}) {
     Model m{terrain, {}};
-    const OpResult r = run(m, "spline.fit", {{"control_u", control}, {"control_v", control}});
+    const OpResult r = run_op(m, "spline.fit", {{"control_u", control}, {"control_v", control}});
     const double worst = r.figures.at("residual_max_ratio").get<double>();
     EXPECT_LT(worst, previous) << control;
     previous = worst;

@@ -27,8 +27,6 @@ using namespace polylab;
 
 namespace {
 
-Progress quiet;
-
 SubdivisionParams levels(int n, double crease_angle = 0,
                          SubdivisionBoundary boundary = SubdivisionBoundary::Smooth) {
   SubdivisionParams p;

@@ -20,10 +20,18 @@
     EXPECT_TRUE(validity_report.ok()) << validity_report.summary(); \
   } while (0)
 
+/// A progress that nobody watches, for the calls that take one.
+inline polylab::Progress quiet;
+
+/// A point cloud with a normal per point.
+struct Cloud {
+  std::vector<polylab::Vec3> points, normals;
+};
+
 /// Runs a registered operation with parameters as text, quietly.
-inline polylab::OpResult run_op(polylab::Model& m, const std::string& name,
-                                const std::vector<std::pair<std::string, std::string>>& params) {
-  static polylab::Progress quiet;
+inline polylab::OpResult run_op(
+    polylab::Model& m, const std::string& name,
+    const std::vector<std::pair<std::string, std::string>>& params = {}) {
   const polylab::Operation& o = polylab::registry().get(name);
   return polylab::run_operation(m, o, o.parse(params), quiet);
 }

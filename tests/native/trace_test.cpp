@@ -15,8 +15,6 @@ using namespace polylab;
 
 namespace {
 
-Progress quiet;
-
 // The same vertices (positions to the bit) and the same faces, in order.
 void expect_same_mesh(const HalfedgeMesh& a, const HalfedgeMesh& b) {
   ASSERT_EQ(a.n_vertices(), b.n_vertices());
