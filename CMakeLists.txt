@@ -168,7 +168,9 @@ else()
   target_compile_definitions(polylab_tests PRIVATE
     POLYLAB_CLI_PATH="$<TARGET_FILE:polylab>" POLYLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     POLYLAB_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  add_dependencies(polylab_tests polylab)
+  # The CLI tests run the CLI: its binary is a dependency of the tests' link, not of their
+  # compilation, which would otherwise wait for the whole core to be built first.
+  set_property(TARGET polylab_tests APPEND PROPERTY LINK_DEPENDS $<TARGET_FILE:polylab>)
   include(GoogleTest)
   gtest_discover_tests(polylab_tests DISCOVERY_TIMEOUT 60)
 
