@@ -43,22 +43,17 @@ struct FanEntry {
 
 class BatchedSimplifier {
  public:
-  BatchedSimplifier(HalfedgeMesh& mesh, const QemParams& params, InitialQuadrics& q)
+  BatchedSimplifier(HalfedgeMesh& mesh, const QemParams& params, std::vector<uint32_t> corners,
+                    InitialQuadrics& q)
       : m_(mesh),
         p_(params),
         pos_(mesh.positions()),
         quadric_(q.quadric),
         constrained_(q.constrained),
-        blend_(mesh) {
-    corners_.reserve(3 * m_.n_faces());
+        blend_(mesh),
+        corners_(std::move(corners)) {
     face_.reserve(m_.n_faces());
-    for (FaceId f : m_.faces()) {
-      face_.push_back(f.idx());
-      const HalfedgeId h = m_.halfedge(f);
-      corners_.push_back(m_.from_vertex(h).idx());
-      corners_.push_back(m_.to_vertex(h).idx());
-      corners_.push_back(m_.to_vertex(m_.next(h)).idx());
-    }
+    for (FaceId f : m_.faces()) face_.push_back(f.idx());
     corner_error_.assign(corners_.size(), NAN);
     const size_t n = m_.vertices_size();
     boundary_.assign(n, 0);
@@ -388,9 +383,9 @@ class BatchedSimplifier {
 
 }  // namespace
 
-QemReport batched_collapses(HalfedgeMesh& mesh, const QemParams& params, InitialQuadrics& q,
-                            Progress& progress) {
-  BatchedSimplifier s(mesh, params, q);
+QemReport batched_collapses(HalfedgeMesh& mesh, const QemParams& params,
+                            std::vector<uint32_t> corners, InitialQuadrics& q, Progress& progress) {
+  BatchedSimplifier s(mesh, params, std::move(corners), q);
   return s.run(progress);
 }
 

@@ -408,14 +408,15 @@ QemReport simplify_qem(HalfedgeMesh& mesh, const QemParams& params, Progress& pr
     throw InputError("the aspect ratio cap must be at least 1");
   mesh.garbage_collection();
   if (mesh.n_faces() == 0) throw InputError("simplification needs a mesh with faces");
-  qem::InitialQuadrics quadrics = qem::initial_quadrics(mesh, params);
+  std::vector<uint32_t> corners = qem::triangle_corners(mesh);
+  qem::InitialQuadrics quadrics = qem::initial_quadrics(mesh, corners, params);
   const bool track =
       params.track_distance == DistanceTracking::On ||
       (params.track_distance == DistanceTracking::Auto && mesh.n_faces() <= kAutoTrackingFaces);
   // The distance tracker and the corner UVs' seams need the halfedge mesh; the rest runs on
   // compact arrays in batches.
   if (!track && !mesh.has_halfedge_property("h:texcoord"))
-    return qem::batched_collapses(mesh, params, quadrics, progress);
+    return qem::batched_collapses(mesh, params, std::move(corners), quadrics, progress);
   Simplifier s(mesh, params, quadrics, track);
   return s.run(progress);
 }

@@ -18,16 +18,28 @@ bool moved_face_ok(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& x
   return !(max_aspect_ratio > 0 && triangle_aspect_ratio(x, p1, p2) > max_aspect_ratio);
 }
 
-InitialQuadrics initial_quadrics(const HalfedgeMesh& m, const QemParams& p) {
+std::vector<uint32_t> triangle_corners(const HalfedgeMesh& m) {
+  std::vector<uint32_t> corners(3 * m.n_faces());
+  size_t c = 0;  // written in place: a push per corner costs as much as the walk
+  for (FaceId f : m.faces()) {
+    const HalfedgeId h = m.halfedge(f), n = m.next(h);
+    if (m.next(m.next(n)) != h)
+      throw InputError("quadric simplification needs triangles; run mesh.triangulate first");
+    corners[c++] = m.from_vertex(h).idx();
+    corners[c++] = m.to_vertex(h).idx();
+    corners[c++] = m.to_vertex(n).idx();
+  }
+  return corners;
+}
+
+InitialQuadrics initial_quadrics(const HalfedgeMesh& m, const std::vector<uint32_t>& corners,
+                                 const QemParams& p) {
   InitialQuadrics q;
   q.quadric.resize(m.vertices_size());
   q.constrained.assign(m.vertices_size(), 0);
-  for (FaceId f : m.faces()) {
-    if (m.valence(f) != 3)
-      throw InputError("quadric simplification needs triangles; run mesh.triangulate first");
-    const HalfedgeId h = m.halfedge(f);
-    const Vec3 &p0 = m.position(m.from_vertex(h)), &p1 = m.position(m.to_vertex(h)),
-               &p2 = m.position(m.to_vertex(m.next(h)));
+  const std::vector<Vec3>& pos = m.positions();
+  for (size_t t = 0; t < corners.size(); t += 3) {
+    const Vec3 &p0 = pos[corners[t]], &p1 = pos[corners[t + 1]], &p2 = pos[corners[t + 2]];
     const Vec3 cross = (p1 - p0).cross(p2 - p0);
     const double area = 0.5 * cross.norm();
     if (!(area > 0)) continue;
@@ -35,7 +47,7 @@ InitialQuadrics initial_quadrics(const HalfedgeMesh& m, const QemParams& p) {
     // Unweighted planes, as Garland and Heckbert: area weights let small protruding features
     // (ear tips, noses) collapse early, which raised the Hausdorff error in our tests.
     const Quadric plane = Quadric::plane(n, -n.dot(p0), 1.0);
-    for (VertexId v : m.vertices(f)) q.quadric[v.idx()] += plane;
+    for (int k = 0; k < 3; ++k) q.quadric[corners[t + k]] += plane;
   }
   const double cos_feature = std::cos(p.feature_angle * M_PI / 180);
   for (EdgeId e : m.edges()) {

@@ -90,14 +90,19 @@ inline Vec3 best_position(const Quadric& q, const Vec3& pa, const Vec3& pb, doub
 bool moved_face_ok(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& x,
                    double max_aspect_ratio);
 
-/// The quadrics of a triangle mesh's vertices: the planes of their faces, unweighted, and
-/// heavily weighted planes through boundary edges (when preserved) and feature edges, whose
-/// vertices are marked constrained. Throws InputError on a face that is not a triangle.
+/// A triangle mesh's index buffer: per face, in face order, the vertices from(h), to(h) and
+/// to(next(h)) of its halfedge h. Throws InputError on a face that is not a triangle.
+std::vector<uint32_t> triangle_corners(const HalfedgeMesh& mesh);
+
+/// The quadrics of a triangle mesh's vertices: the planes of their faces (given by the mesh's
+/// triangle_corners), unweighted, and heavily weighted planes through boundary edges (when
+/// preserved) and feature edges, whose vertices are marked constrained.
 struct InitialQuadrics {
   std::vector<Quadric> quadric;
   std::vector<uint8_t> constrained;
 };
-InitialQuadrics initial_quadrics(const HalfedgeMesh& mesh, const QemParams& params);
+InitialQuadrics initial_quadrics(const HalfedgeMesh& mesh, const std::vector<uint32_t>& corners,
+                                 const QemParams& params);
 
 /// The vertex attributes simplify_qem blends along a collapsed edge: normals, colours and
 /// per-vertex texture coordinates, as far as the mesh has them.
@@ -116,8 +121,9 @@ class VertexBlend {
 };
 
 /// The batched collapse loop on compact arrays (core/simplification/batched_collapses.cpp):
-/// used by simplify_qem when the distance is not tracked and there are no corner UVs.
-QemReport batched_collapses(HalfedgeMesh& mesh, const QemParams& params, InitialQuadrics& q,
-                            Progress& progress);
+/// used by simplify_qem when the distance is not tracked and there are no corner UVs. It
+/// takes over the mesh's triangle_corners as its index buffer.
+QemReport batched_collapses(HalfedgeMesh& mesh, const QemParams& params,
+                            std::vector<uint32_t> corners, InitialQuadrics& q, Progress& progress);
 
 }  // namespace polylab::qem
