@@ -12,8 +12,6 @@ namespace polylab {
 
 namespace {
 
-constexpr uint32_t kInfinite = UINT32_MAX - 1;
-
 // Biased randomized insertion order, rounds sorted along a Morton curve.
 std::vector<uint32_t> insertion_order(const std::vector<Vec3>& p) {
   const std::vector<uint64_t> keys = morton_keys(p);
@@ -31,7 +29,7 @@ class Tetrahedralization {
 
   bool ghost(uint32_t t) const {
     for (uint32_t v : t_[t].v)
-      if (v == kInfinite) return true;
+      if (v == kInfiniteVertex) return true;
     return false;
   }
 
@@ -53,7 +51,7 @@ class Tetrahedralization {
       // Seen from outside, the ghost has the face turned the other way, infinity below it.
       faces_.push_back({{t_[f].v[o[0]], t_[f].v[o[2]], t_[f].v[o[1]]}, f, uint32_t(i)});
     }
-    fan(kInfinite);
+    fan(kInfiniteVertex);
   }
 
   // A tetrahedron containing q, or a ghost whose hull face q lies beyond, by a visibility
@@ -83,7 +81,7 @@ class Tetrahedralization {
     const Vec3& q = p_[i];
     const uint32_t t0 = locate(q);
     for (uint32_t v : t_[t0].v)
-      if (v != kInfinite && p_[v] == q) return v;
+      if (v != kInfiniteVertex && p_[v] == q) return v;
     ++round_;
     cavity_.assign(1, t0);
     mark_[t0] = 2 * round_;  // even: in conflict; odd: tested and not
@@ -137,7 +135,7 @@ class Tetrahedralization {
 
   int infinite_corner(uint32_t t) const {
     int i = 0;
-    while (t_[t].v[i] != kInfinite) ++i;
+    while (t_[t].v[i] != kInfiniteVertex) ++i;
     return i;
   }
 

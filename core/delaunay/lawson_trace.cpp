@@ -11,8 +11,7 @@ namespace {
 using Triangle = std::array<uint32_t, 3>;
 
 bool is_ghost(const Triangle& t) {
-  return t[0] == LawsonTrace::kInfinite || t[1] == LawsonTrace::kInfinite ||
-         t[2] == LawsonTrace::kInfinite;
+  return t[0] == kInfiniteVertex || t[1] == kInfiniteVertex || t[2] == kInfiniteVertex;
 }
 
 // Triangles found by their directed edges: the one across u -> w is the one holding w -> u. A
@@ -44,7 +43,7 @@ class Triangles {
   uint32_t apex(uint32_t t, uint32_t u, uint32_t w) const {
     for (uint32_t v : t_[t])
       if (v != u && v != w) return v;
-    return LawsonTrace::kInfinite;
+    return kInfiniteVertex;
   }
 
   /// A finite triangle holding q (on its boundary perhaps), or a ghost whose hull edge q lies
@@ -75,7 +74,7 @@ class Triangles {
       int inside = 0;
       for (int k = 0; k < 3; ++k) {
         const uint32_t u = x[k], w = x[(k + 1) % 3];
-        if (u == LawsonTrace::kInfinite || w == LawsonTrace::kInfinite)
+        if (u == kInfiniteVertex || w == kInfiniteVertex)
           ++inside;
         else
           inside += orient2d(p_[u], p_[w], q) >= (is_ghost(x) ? 1 : 0);
@@ -113,9 +112,9 @@ LawsonTrace lawson_trace(const std::vector<Vec2>& p, size_t upto) {
   if (c >= p.size()) return out;
   if (orient2d(p[a], p[b], p[c]) < 0) std::swap(b, c);
   Triangles tri(p);
-  tri.make(b, a, LawsonTrace::kInfinite);
-  tri.make(c, b, LawsonTrace::kInfinite);
-  tri.make(a, c, LawsonTrace::kInfinite);
+  tri.make(b, a, kInfiniteVertex);
+  tri.make(c, b, kInfiniteVertex);
+  tri.make(a, c, kInfiniteVertex);
   tri.make(a, b, c);
   std::vector<uint32_t> inserted{a, b, c};
   if (b > c) std::swap(b, c);  // the skip below goes by index
@@ -135,10 +134,10 @@ LawsonTrace lawson_trace(const std::vector<Vec2>& p, size_t upto) {
     if (q == b || q == c) continue;
     const uint32_t t = tri.locate(p[q]);
     const Triangle x = tri[t];
-    uint32_t same = LawsonTrace::kInfinite;
+    uint32_t same = kInfiniteVertex;
     for (uint32_t v : x)
-      if (v != LawsonTrace::kInfinite && p[v] == p[q]) same = v;
-    if (same != LawsonTrace::kInfinite) {
+      if (v != kInfiniteVertex && p[v] == p[q]) same = v;
+    if (same != kInfiniteVertex) {
       record({LawsonEvent::kDuplicate, q, x, {same, same}});
       continue;
     }
@@ -176,11 +175,11 @@ LawsonTrace lawson_trace(const std::vector<Vec2>& p, size_t upto) {
       const uint32_t near = tri.with_edge(e0, e1), across = tri.with_edge(e1, e0);
       const uint32_t z = tri.apex(across, e1, e0);
       bool illegal;
-      if (z == LawsonTrace::kInfinite)
+      if (z == kInfiniteVertex)
         illegal = false;
-      else if (e0 == LawsonTrace::kInfinite)
+      else if (e0 == kInfiniteVertex)
         illegal = orient2d(p[z], p[e1], p[q]) > 0;
-      else if (e1 == LawsonTrace::kInfinite)
+      else if (e1 == kInfiniteVertex)
         illegal = orient2d(p[e0], p[z], p[q]) > 0;
       else
         illegal = incircle(p[e0], p[e1], p[q], p[z]) > 0;

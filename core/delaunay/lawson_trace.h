@@ -31,7 +31,7 @@ struct LawsonEvent {
 };
 
 struct LawsonTrace {
-  static constexpr uint32_t kInfinite = UINT32_MAX - 1;
+  static constexpr uint32_t kInfinite = kInfiniteVertex;
   /// Every decision, in order; empty if all points lie on one line.
   std::vector<LawsonEvent> events;
   /// The finite triangles, counter-clockwise, just before event `upto` (after the last event

@@ -52,8 +52,7 @@ PlanarDrawing draw_triangulation(const PlanarRequest& r) {
     const LawsonEvent& e = trace.events[d.step];
     d.event = e;
     const auto& t = e.triangle;
-    if (t[0] != LawsonTrace::kInfinite && t[1] != LawsonTrace::kInfinite &&
-        t[2] != LawsonTrace::kInfinite)
+    if (t[0] != kInfiniteVertex && t[1] != kInfiniteVertex && t[2] != kInfiniteVertex)
       d.circle = circumcircle(p[t[0]], p[t[1]], p[t[2]]);
     // Between insertions the triangulation is Delaunay, so its dual is the Voronoi diagram.
     if (e.kind != LawsonEvent::kFlip) add_cells(p, Delaunay2d{d.triangles, 0}, r.lo, r.hi, d);
@@ -106,7 +105,7 @@ Json xy(const Vec2& p) {
 // Point indices for JSON: the vertex at infinity is -1.
 Json indices(const uint32_t* v, size_t n) {
   Json out = Json::array();
-  for (size_t i = 0; i < n; ++i) out.push_back(v[i] == LawsonTrace::kInfinite ? -1 : int64_t(v[i]));
+  for (size_t i = 0; i < n; ++i) out.push_back(v[i] == kInfiniteVertex ? -1 : int64_t(v[i]));
   return out;
 }
 

@@ -106,7 +106,7 @@ class Refiner {
     std::vector<std::array<uint32_t, 2>> edges;  // counter-clockwise in the triangle inside
     for (uint32_t t = 0; t < tri_.size(); ++t)
       if (tri_.alive(t) && tri_.ghost(t)) {
-        const int i = tri_.corner(t, Triangulation2d::kInfinite);
+        const int i = tri_.corner(t, kInfiniteVertex);
         edges.push_back({tri_.vertex(t, (i + 2) % 3), tri_.vertex(t, (i + 1) % 3)});
       }
     while (!edges.empty()) {
@@ -263,7 +263,7 @@ class Refiner {
       check(t);
       const int k = tri_.corner(t, i);
       const uint32_t u = tri_.vertex(t, (k + 1) % 3), w = tri_.vertex(t, (k + 2) % 3);
-      if (u != Triangulation2d::kInfinite && w != Triangulation2d::kInfinite && tri_.kept(u, w))
+      if (u != kInfiniteVertex && w != kInfiniteVertex && tri_.kept(u, w))
         split_queue_.push_back({std::min(u, w), std::max(u, w), false});
     }
   }
@@ -297,7 +297,7 @@ SteinerPoint place(Triangulation2d& before, const Vec2& q) {
     // Outside the hull by rounding: on the hull edge, by the projection. (Points on segments,
     // the hull's among them, are placed along their segment instead.)
     int i = 0;
-    while (before.vertex(t, i) != Triangulation2d::kInfinite) ++i;
+    while (before.vertex(t, i) != kInfiniteVertex) ++i;
     const uint32_t a = before.vertex(t, (i + 1) % 3), b = before.vertex(t, (i + 2) % 3);
     const double f =
         std::clamp((q - p[a]).dot(p[b] - p[a]) / (p[b] - p[a]).squaredNorm(), 0.0, 1.0);

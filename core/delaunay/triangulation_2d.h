@@ -19,7 +19,7 @@ namespace polylab {
 class Triangulation2d {
  public:
   static constexpr uint32_t kNone = UINT32_MAX;
-  static constexpr uint32_t kInfinite = UINT32_MAX - 1;
+  static constexpr uint32_t kInfinite = kInfiniteVertex;
 
   explicit Triangulation2d(std::vector<Vec2> points) : p_(std::move(points)) {}
 

@@ -10,6 +10,9 @@ namespace polylab {
 /// "None" in the plain uint32_t index arrays of the algorithms (a face's neighbour, a vertex's
 /// copy): the same value as an invalid handle.
 inline constexpr uint32_t kNone = UINT32_MAX;
+/// The vertex at infinity in the Delaunay triangulations' index arrays: the far corner of the
+/// ghost triangles and tetrahedra that close the hull.
+inline constexpr uint32_t kInfiniteVertex = UINT32_MAX - 1;
 
 template <class Tag>
 class Handle {
