@@ -155,15 +155,19 @@ bool flip_keeps_orientation(const Vec3& a, const Vec3& b, const Vec3& c, const V
   return true;
 }
 
-Valences::Valences(const HalfedgeMesh& mesh) : count_(mesh.vertices_size(), 0) {
-  for (VertexId v : mesh.vertices()) count_[v.idx()] = int(mesh.valence(v));
+Valences::Valences(const HalfedgeMesh& mesh) : deviation_(mesh.vertices_size(), 0) {
+  // One sequential pass over the edges (each counts at both ends) instead of a walk around
+  // every vertex; the target as a vertex's is_boundary gives it, which flips do not change.
+  for (EdgeId e : mesh.edges())
+    ++deviation_[mesh.vertex(e, 0).idx()], ++deviation_[mesh.vertex(e, 1).idx()];
+  for (VertexId v : mesh.vertices()) deviation_[v.idx()] -= mesh.is_boundary(v) ? 4 : 6;
 }
 
 int Valences::flip_gain(const HalfedgeMesh& mesh, EdgeId e) const {
   const Quad q = quad_of(mesh, e);
   int gain = 0;
   for (const auto& [v, change] : {std::pair{q.a, -1}, {q.b, -1}, {q.c, 1}, {q.d, 1}}) {
-    const int deviation = count_[v.idx()] - (mesh.is_boundary(v) ? 4 : 6);
+    const int deviation = deviation_[v.idx()];
     gain += std::abs(deviation) - std::abs(deviation + change);
   }
   return gain;
@@ -171,7 +175,8 @@ int Valences::flip_gain(const HalfedgeMesh& mesh, EdgeId e) const {
 
 void Valences::flip(const HalfedgeMesh& mesh, EdgeId e) {
   const Quad q = quad_of(mesh, e);
-  --count_[q.a.idx()], --count_[q.b.idx()], ++count_[q.c.idx()], ++count_[q.d.idx()];
+  --deviation_[q.a.idx()], --deviation_[q.b.idx()], ++deviation_[q.c.idx()],
+      ++deviation_[q.d.idx()];
 }
 
 double flip_energy(const HalfedgeMesh& mesh, FlipEnergy energy) {

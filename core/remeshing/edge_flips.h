@@ -59,8 +59,9 @@ int valence_deviation(const HalfedgeMesh& mesh, VertexId v, int change = 0);
 /// are not degenerate and whose normals stay within 90 degrees of both old ones (no fold).
 bool flip_keeps_orientation(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
-/// The valence of every vertex, kept up to date through flips: counting by a walk around the
-/// vertex is what valence flips spent most of their time on.
+/// Every vertex's valence minus its target (6 inside, 4 on the boundary), kept up to date
+/// through flips: counting by a walk around the vertex is what valence flips spent most of
+/// their time on.
 class Valences {
  public:
   explicit Valences(const HalfedgeMesh& mesh);
@@ -71,7 +72,7 @@ class Valences {
   void flip(const HalfedgeMesh& mesh, EdgeId e);
 
  private:
-  std::vector<int> count_;
+  std::vector<int> deviation_;
 };
 
 /// The energy the flips optimize, over the whole mesh (what FlipReport reports).

@@ -136,14 +136,14 @@ class Remesher {
     }
   }
 
-  // Whether from(h) may go into to(h): it is free to move there, the link condition holds,
-  // no edge at to(h) becomes long, and no face turns over.
+  // Whether from(h) may go into to(h): it is free to move there, no edge at to(h) becomes
+  // long, no face turns over, and the link condition holds (tested last: it is the dearest,
+  // and most short edges that may not go make a long edge).
   bool collapse_allowed(HalfedgeId h) const {
     const VertexId v0 = m_.from_vertex(h), v1 = m_.to_vertex(h);
     if (vlocked_[v0]) return false;
     if (vfeature_[v0] && !efeature_[m_.edge(h)])
       return false;  // features only slide along themselves
-    if (!is_collapse_ok(m_, h)) return false;
     const Vec3& target = m_.position(v1);
     for (HalfedgeId g : m_.halfedges(v0)) {
       const VertexId w = m_.to_vertex(g);
@@ -155,7 +155,7 @@ class Remesher {
                  after = (p1 - target).cross(p2 - target);
       if (!(before.dot(after) > 0)) return false;
     }
-    return true;
+    return is_collapse_ok(m_, h);
   }
 
   void collapse_short_edges(Progress& progress) {
@@ -167,14 +167,15 @@ class Remesher {
                         "collapsing short edges");
         const EdgeId e(static_cast<uint32_t>(i));
         if (m_.is_deleted(e) || !(edge_length(m_, e) < low_)) continue;
-        HalfedgeId h01 = m_.halfedge(e, 0), h10 = m_.halfedge(e, 1);
-        bool ok01 = collapse_allowed(h01), ok10 = collapse_allowed(h10);
-        if (!ok01 && !ok10) continue;
-        // Remove the vertex of lower valence (Botsch and Kobbelt).
-        HalfedgeId h =
-            ok01 && (!ok10 || m_.valence(m_.from_vertex(h01)) <= m_.valence(m_.from_vertex(h10)))
-                ? h01
-                : h10;
+        // Remove the vertex of lower valence (Botsch and Kobbelt), the other if that one may
+        // not go; the second direction is only tested when the first fails.
+        const HalfedgeId h01 = m_.halfedge(e, 0), h10 = m_.halfedge(e, 1);
+        const bool first01 = m_.valence(m_.from_vertex(h01)) <= m_.valence(m_.from_vertex(h10));
+        HalfedgeId h = first01 ? h01 : h10;
+        if (!collapse_allowed(h)) {
+          h = first01 ? h10 : h01;
+          if (!collapse_allowed(h)) continue;
+        }
         // The collapse deletes edge(prev(h)) and edge(next(opposite(h))); a feature there
         // passes to the edge of the same triangle that stays.
         if (!m_.is_boundary(h) && efeature_[m_.edge(m_.prev(h))])
@@ -339,7 +340,6 @@ class Remesher {
   // projection onto the input: free vertices onto its surface, feature vertices onto its
   // feature lines.
   void tangential_relaxation(Progress& progress, bool project = true) {
-    const std::vector<Vec3> normals = vertex_normals(m_, NormalWeighting::Area);
     std::vector<Vec3> moved(m_.vertices_size());
     // Each vertex's move reads the positions before any moves (Jacobi): vertices are
     // independent, so they are shared out to the threads in chunks.
@@ -349,7 +349,7 @@ class Remesher {
           for (size_t i = begin; i < end; ++i) {
             const VertexId v(static_cast<uint32_t>(i));
             if (m_.is_deleted(v)) continue;
-            moved[i] = relaxed(v, normals[i], project);
+            moved[i] = relaxed(v, project);
           }
         },
         &progress, "relaxing and projecting");
@@ -358,7 +358,7 @@ class Remesher {
 
   // Where the relaxation takes v: toward its neighbours' centroid within the tangent plane
   // (feature vertices along their feature line), projected onto the input.
-  Vec3 relaxed(VertexId v, const Vec3& normal, bool project) const {
+  Vec3 relaxed(VertexId v, bool project) const {
     const Vec3& p = m_.position(v);
     if (vlocked_[v] || m_.is_isolated(v)) return p;
     Vec3 target = Vec3::Zero();
@@ -373,12 +373,19 @@ class Remesher {
       const Vec3 u = 0.5 * (ends[0] + ends[1]) - p;
       target = p + t * t.dot(u);
     } else {
+      // The centroid and the area-weighted normal (the sum of the faces' cross products) in
+      // one walk around v.
       double weight = 0;
-      for (VertexId w : m_.vertices(v)) {
-        target += m_.position(w);
+      Vec3 normal = Vec3::Zero();
+      for (HalfedgeId h : m_.halfedges(v)) {
+        const Vec3& w = m_.position(m_.to_vertex(h));
+        target += w;
         weight += 1;
+        if (!m_.is_boundary(h)) normal += (w - p).cross(m_.position(m_.to_vertex(m_.next(h))) - p);
       }
       if (!(weight > 0)) return p;
+      const double length = normal.norm();
+      if (length > 0) normal /= length;
       const Vec3 u = target / weight - p;
       target = p + u - normal * normal.dot(u);
     }

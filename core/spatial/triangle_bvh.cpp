@@ -13,10 +13,15 @@ namespace polylab {
 namespace {
 constexpr uint32_t kLeafSize = 4;
 
-double box_distance2(const Eigen::Vector3d& p, const Eigen::Vector3d& lo,
-                     const Eigen::Vector3d& hi) {
-  const Eigen::Vector3d d = (lo - p).cwiseMax(p - hi).cwiseMax(0.0);
-  return d.squaredNorm();
+// Written out per axis: the search calls it for every box it meets.
+inline double box_distance2(const Eigen::Vector3d& p, const Eigen::Vector3d& lo,
+                            const Eigen::Vector3d& hi) {
+  double d2 = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double d = std::max(std::max(lo[k] - p[k], p[k] - hi[k]), 0.0);
+    d2 += d * d;
+  }
+  return d2;
 }
 }  // namespace
 
@@ -123,24 +128,30 @@ TriangleBvh::Hit TriangleBvh::closest(const Vec3& p, std::vector<uint32_t>* visi
 template <class Visit>
 void TriangleBvh::visit_near(const Vec3& p, const double& bound2, Visit&& visit,
                              std::vector<uint32_t>* visited) const {
-  uint32_t stack[128];
+  // Each node is on the stack with its box's distance, measured once when its parent opened.
+  struct Pending {
+    uint32_t node;
+    double distance2;
+  };
+  Pending stack[128];
   int top = 0;
-  if (!triangles_.empty()) stack[top++] = 0;
+  if (!triangles_.empty()) stack[top++] = {0, box_distance2(p, nodes_[0].min, nodes_[0].max)};
   while (top > 0) {
-    const uint32_t node = stack[--top];
-    const Node& n = nodes_[node];
-    if (box_distance2(p, n.min, n.max) >= bound2) continue;
-    if (visited) visited->push_back(node);
+    const Pending next = stack[--top];
+    if (next.distance2 >= bound2) continue;  // the bound may have shrunk since it was pushed
+    const Node& n = nodes_[next.node];
+    if (visited) visited->push_back(next.node);
     if (n.count > 0) {
       for (uint32_t i = n.left_or_first; i < n.left_or_first + n.count; ++i)
         if (visit(i)) return;
     } else {
       // The nearer child last on the stack, so it is visited first and the bound tightens early.
       const uint32_t l = n.left_or_first, r = l + 1;
-      const bool left_nearer = box_distance2(p, nodes_[l].min, nodes_[l].max) <
-                               box_distance2(p, nodes_[r].min, nodes_[r].max);
-      stack[top++] = left_nearer ? r : l;
-      stack[top++] = left_nearer ? l : r;
+      const Pending left{l, box_distance2(p, nodes_[l].min, nodes_[l].max)},
+          right{r, box_distance2(p, nodes_[r].min, nodes_[r].max)};
+      const bool left_nearer = left.distance2 < right.distance2;
+      stack[top++] = left_nearer ? right : left;
+      stack[top++] = left_nearer ? left : right;
     }
   }
 }
