@@ -1,6 +1,7 @@
 #include "core/mesh/halfedge_mesh.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "core/error.h"
 
@@ -272,28 +273,45 @@ void HalfedgeMesh::relabel_halfedges(const std::vector<uint32_t>& old_of_new) {
 
 void HalfedgeMesh::garbage_collection() {
   if (!has_garbage()) return;
-  const uint32_t nv = uint32_t(vertices_size()), ne = uint32_t(edges_size()),
-                 nf = uint32_t(faces_size());
-  std::vector<uint32_t> vmap(nv, Handle<VertexTag>::kInvalid), emap(ne, UINT32_MAX),
-      fmap(nf, UINT32_MAX);
-  std::vector<uint32_t> vkeep, hkeep, ekeep, fkeep;
-  for (uint32_t i = 0; i < nv; ++i)
-    if (!vdeleted_.vector()[i]) {
-      vmap[i] = uint32_t(vkeep.size());
-      vkeep.push_back(i);
+  std::vector<uint32_t> vkeep, ekeep, fkeep;
+  for (VertexId v : vertices()) vkeep.push_back(v.idx());
+  for (EdgeId e : edges()) ekeep.push_back(e.idx());
+  for (FaceId f : faces()) fkeep.push_back(f.idx());
+  renumber(vkeep, ekeep, fkeep);
+}
+
+void HalfedgeMesh::reorder(const std::vector<uint32_t>& vertex_order,
+                           const std::vector<uint32_t>& edge_order,
+                           const std::vector<uint32_t>& face_order) {
+  // Each list must hold every live element once: anything else would leave dangling handles.
+  auto check = [](const std::vector<uint32_t>& order, size_t size, size_t live,
+                  const std::vector<uint8_t>& deleted) {
+    std::vector<uint8_t> seen(size, 0);
+    bool ok = order.size() == live;
+    for (uint32_t i : order) {
+      ok = ok && i < size && !deleted[i] && !seen[i];
+      if (ok) seen[i] = 1;
     }
-  for (uint32_t i = 0; i < ne; ++i)
-    if (!edeleted_.vector()[i]) {
-      emap[i] = uint32_t(ekeep.size());
-      ekeep.push_back(i);
-      hkeep.push_back(2 * i);
-      hkeep.push_back(2 * i + 1);
-    }
-  for (uint32_t i = 0; i < nf; ++i)
-    if (!fdeleted_.vector()[i]) {
-      fmap[i] = uint32_t(fkeep.size());
-      fkeep.push_back(i);
-    }
+    if (!ok) throw std::logic_error("reorder: an order is not one of the live elements");
+  };
+  check(vertex_order, vertices_size(), n_vertices(), vdeleted_.vector());
+  check(edge_order, edges_size(), n_edges(), edeleted_.vector());
+  check(face_order, faces_size(), n_faces(), fdeleted_.vector());
+  renumber(vertex_order, edge_order, face_order);
+}
+
+void HalfedgeMesh::renumber(const std::vector<uint32_t>& vkeep, const std::vector<uint32_t>& ekeep,
+                            const std::vector<uint32_t>& fkeep) {
+  std::vector<uint32_t> vmap(vertices_size(), Handle<VertexTag>::kInvalid),
+      emap(edges_size(), UINT32_MAX), fmap(faces_size(), UINT32_MAX), hkeep;
+  for (uint32_t i = 0; i < vkeep.size(); ++i) vmap[vkeep[i]] = i;
+  hkeep.reserve(2 * ekeep.size());
+  for (uint32_t i = 0; i < ekeep.size(); ++i) {
+    emap[ekeep[i]] = i;
+    hkeep.push_back(2 * ekeep[i]);
+    hkeep.push_back(2 * ekeep[i] + 1);
+  }
+  for (uint32_t i = 0; i < fkeep.size(); ++i) fmap[fkeep[i]] = i;
   auto map_h = [&](HalfedgeId h) {
     if (!h.is_valid()) return h;
     uint32_t e = emap[h.idx() >> 1];

@@ -341,6 +341,11 @@ class HalfedgeMesh {
   void delete_vertex(VertexId v);
   /// Removes deleted elements and renumbers the rest, keeping their relative order.
   void garbage_collection();
+  /// Removes deleted elements and renumbers the rest in the given orders: the new vertex i is
+  /// the old vertex_order[i], and so on. Each order lists every live element once (else
+  /// std::logic_error, and the mesh is unchanged); properties and connectivity follow.
+  void reorder(const std::vector<uint32_t>& vertex_order, const std::vector<uint32_t>& edge_order,
+               const std::vector<uint32_t>& face_order);
   /// Renumbers the halfedges: the new halfedge h is the old old_of_new[h]. A permutation that
   /// keeps pairs (old_of_new[h ^ 1] == old_of_new[h] ^ 1), so edges are renumbered with them;
   /// properties and connectivity follow. The caller checks it is one (read_snapshot does).
@@ -360,6 +365,9 @@ class HalfedgeMesh {
  private:
   void bind_builtin_properties();
   void remove_user(PropertyContainer& c, const std::string& name);
+  // Keeps the listed elements, in the listed orders (garbage_collection and reorder).
+  void renumber(const std::vector<uint32_t>& vkeep, const std::vector<uint32_t>& ekeep,
+                const std::vector<uint32_t>& fkeep);
 
   PropertyContainer vprops_, hprops_, eprops_, fprops_;
   VertexProperty<VertexConnectivity> vconn_;

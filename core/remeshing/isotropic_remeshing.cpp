@@ -7,6 +7,7 @@
 #include "core/geometry/random.h"
 #include "core/measures/quality.h"
 #include "core/memory_budget.h"
+#include "core/mesh/locality.h"
 #include "core/mesh/measures.h"
 #include "core/mesh/operators.h"
 #include "core/parallel/parallel_for.h"
@@ -49,6 +50,7 @@ class Remesher {
   void run(Progress& progress) {
     // The iterations take 3/4 of the bar, the regularization rounds the rest.
     const double n = std::max(1, p_.iterations) / 0.75;
+    order_for_locality(m_);  // the input may come in any order
     for (int it = 0; it < p_.iterations; ++it) {
       // Each of the four steps gets a quarter of the iteration's share of the bar.
       auto stage = [&](int k, const char* what) {
@@ -66,6 +68,9 @@ class Remesher {
       stage(3, "relaxing and projecting");
       tangential_relaxation(progress);
       adapt_length_bounds();
+      // Splits append and collapses leave holes: renumbered, the next passes' walks around
+      // vertices and their projections read nearby memory.
+      order_for_locality(m_);
       if (p_.on_pass) p_.on_pass(it + 1, m_, r_);
     }
     regularize(progress);

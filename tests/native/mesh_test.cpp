@@ -6,9 +6,13 @@
 #include <set>
 
 #include "core/error.h"
+#include "core/geometry/random.h"
 #include "core/mesh/build.h"
+#include "core/mesh/locality.h"
 #include "core/mesh/measures.h"
+#include "core/mesh/operators.h"
 #include "core/mesh/topology.h"
+#include "core/mesh/validity.h"
 #include "core/samples/samples.h"
 #include "test_util.h"
 
@@ -310,4 +314,99 @@ TEST(Samples, NoiseAndSamplingAreDeterministic) {
   for (VertexId v : cloud.vertices()) {
     EXPECT_LE(cloud.position(v).norm(), 2.0 + 1e-12);
   }
+}
+
+namespace {
+
+// The mean difference of the two vertex indices over the edges: how far apart neighbours are
+// in memory.
+double mean_edge_span(const HalfedgeMesh& m) {
+  double sum = 0;
+  for (EdgeId e : m.edges())
+    sum += std::abs(double(m.vertex(e, 0).idx()) - double(m.vertex(e, 1).idx()));
+  return sum / double(m.n_edges());
+}
+
+std::pair<int, int> sorted_pair(int a, int b) {
+  return {std::min(a, b), std::max(a, b)};
+}
+
+std::vector<uint32_t> shuffled(size_t n, Random& random) {
+  std::vector<uint32_t> order(n);
+  for (uint32_t i = 0; i < n; ++i) order[i] = i;
+  for (size_t i = n; i > 1; --i) std::swap(order[i - 1], order[random.below(i)]);
+  return order;
+}
+
+}  // namespace
+
+TEST(Locality, RenumberingKeepsTheMeshItsPropertiesAndBringsNeighboursTogether) {
+  HalfedgeMesh m = make_icosphere(1.0, 5);
+  Random random(7);
+  m.reorder(shuffled(m.vertices_size(), random), shuffled(m.edges_size(), random),
+            shuffled(m.faces_size(), random));
+  // Holes, as local operations leave them.
+  for (uint32_t i = 0, done = 0; done < 300; i += 37) {
+    const HalfedgeId h = m.halfedge(EdgeId(i % uint32_t(m.edges_size())), 0);
+    if (is_collapse_ok(m, h)) collapse(m, h), ++done;
+  }
+  ASSERT_TRUE(m.has_garbage());
+  // Each element's identity as a property: the vertices' through renumbering must follow them.
+  auto vid = m.vertex_property<int>("v:id", -1);
+  auto eid = m.edge_property<int>("e:id", -1);
+  auto fid = m.face_property<int>("f:id", -1);
+  std::vector<Vec3> position;
+  std::vector<std::pair<int, int>> edge_ends;
+  std::vector<std::set<int>> face_corners;
+  for (VertexId v : m.vertices()) vid[v] = int(position.size()), position.push_back(m.position(v));
+  for (EdgeId e : m.edges()) {
+    eid[e] = int(edge_ends.size());
+    edge_ends.push_back(sorted_pair(vid[m.vertex(e, 0)], vid[m.vertex(e, 1)]));
+  }
+  for (FaceId f : m.faces()) {
+    fid[f] = int(face_corners.size());
+    std::set<int> corners;
+    for (VertexId v : m.vertices(f)) corners.insert(vid[v]);
+    face_corners.push_back(corners);
+  }
+  const double span_before = mean_edge_span(m);
+  order_for_locality(m);
+
+  EXPECT_FALSE(m.has_garbage());
+  EXPECT_TRUE(check_validity(m).ok()) << check_validity(m).summary();
+  ASSERT_EQ(m.n_vertices(), position.size());
+  ASSERT_EQ(m.n_edges(), edge_ends.size());
+  ASSERT_EQ(m.n_faces(), face_corners.size());
+  for (VertexId v : m.vertices()) EXPECT_EQ(m.position(v), position[vid[v]]);
+  for (EdgeId e : m.edges())
+    EXPECT_EQ(sorted_pair(vid[m.vertex(e, 0)], vid[m.vertex(e, 1)]), edge_ends[eid[e]]);
+  for (FaceId f : m.faces()) {
+    std::set<int> corners;
+    for (VertexId v : m.vertices(f)) corners.insert(vid[v]);
+    EXPECT_EQ(corners, face_corners[fid[f]]);
+  }
+  // A shuffled mesh's neighbours are a third of the mesh apart; along the Morton curve, a
+  // small fraction of that.
+  const double span_after = mean_edge_span(m);
+  EXPECT_LT(span_after, 0.1 * span_before) << span_before << " -> " << span_after;
+  // Edges and faces follow their first vertex: the first face is at the first vertex.
+  bool first_face_at_first_vertex = false;
+  for (VertexId v : m.vertices(FaceId(0))) first_face_at_first_vertex |= v.idx() == 0;
+  EXPECT_TRUE(first_face_at_first_vertex);
+}
+
+TEST(Locality, AnOrderThatIsNotOfTheLiveElementsIsRefusedAndLeavesTheMesh) {
+  HalfedgeMesh m = make_icosphere(1.0, 2);
+  const std::vector<Vec3> before = m.positions();
+  std::vector<uint32_t> v(m.vertices_size()), e(m.edges_size()), f(m.faces_size());
+  for (uint32_t i = 0; i < v.size(); ++i) v[i] = i;
+  for (uint32_t i = 0; i < e.size(); ++i) e[i] = i;
+  for (uint32_t i = 0; i < f.size(); ++i) f[i] = i;
+  std::vector<uint32_t> twice = v;
+  twice[1] = 0;
+  EXPECT_THROW(m.reorder(twice, e, f), std::logic_error);
+  std::vector<uint32_t> short_faces(f.begin(), f.end() - 1);
+  EXPECT_THROW(m.reorder(v, e, short_faces), std::logic_error);
+  EXPECT_EQ(m.positions(), before);
+  EXPECT_TRUE(check_validity(m).ok());
 }
