@@ -164,6 +164,11 @@ class Remesher {
   }
 
   void collapse_short_edges(Progress& progress) {
+    // A short edge refused in one pass is tested again only if a collapse since has changed
+    // the ring of one of its ends: the tests read nothing else that a collapse changes (it
+    // keeps the positions; the faces, links and valences it changes are those of the kept
+    // vertex and its ring). Per vertex: 1 + the last pass in which its ring changed.
+    std::vector<int> changed(m_.vertices_size(), 0);
     for (int pass = 0; pass < 10; ++pass) {
       size_t collapses = 0;
       for (size_t i = 0; i < m_.edges_size(); ++i) {
@@ -172,6 +177,9 @@ class Remesher {
                         "collapsing short edges");
         const EdgeId e(static_cast<uint32_t>(i));
         if (m_.is_deleted(e) || !(edge_length(m_, e) < low_)) continue;
+        if (pass > 0 && changed[m_.vertex(e, 0).idx()] < pass &&
+            changed[m_.vertex(e, 1).idx()] < pass)
+          continue;  // refused last pass, and nothing near it has changed since
         // Remove the vertex of lower valence (Botsch and Kobbelt), the other if that one may
         // not go; the second direction is only tested when the first fails.
         const HalfedgeId h01 = m_.halfedge(e, 0), h10 = m_.halfedge(e, 1);
@@ -188,8 +196,11 @@ class Remesher {
         const HalfedgeId o = m_.opposite(h);
         if (!m_.is_boundary(o) && efeature_[m_.edge(m_.next(o))])
           efeature_[m_.edge(m_.prev(o))] = 1;
+        const VertexId kept = m_.to_vertex(h);
         collapse(m_, h);
         ++collapses;
+        changed[kept.idx()] = pass + 1;
+        for (VertexId w : m_.vertices(kept)) changed[w.idx()] = pass + 1;
       }
       r_.collapses += collapses;
       if (collapses == 0) break;
