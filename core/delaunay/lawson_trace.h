@@ -26,12 +26,11 @@ struct LawsonEvent {
   };
   Kind kind = kInsert;
   uint32_t point = 0;
-  std::array<uint32_t, 3> triangle{};  // counter-clockwise; kInfinite for a ghost's corner
+  std::array<uint32_t, 3> triangle{};  // counter-clockwise; kInfiniteVertex for a ghost's corner
   std::array<uint32_t, 2> edge{};
 };
 
 struct LawsonTrace {
-  static constexpr uint32_t kInfinite = kInfiniteVertex;
   /// Every decision, in order; empty if all points lie on one line.
   std::vector<LawsonEvent> events;
   /// The finite triangles, counter-clockwise, just before event `upto` (after the last event

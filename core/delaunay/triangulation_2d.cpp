@@ -25,7 +25,7 @@ void Triangulation2d::reserve(size_t n) {
 void Triangulation2d::renumber(const std::vector<uint32_t>& index, std::vector<Vec2> points) {
   for (Triangle& x : t_)
     for (uint32_t& v : x.v)
-      if (v != kInfinite && v < index.size()) v = index[v];
+      if (v != kInfiniteVertex && v < index.size()) v = index[v];
   p_ = std::move(points);
   if (!at_vertex_.empty()) track_vertices();
 }
@@ -35,14 +35,14 @@ void Triangulation2d::track_vertices() {
   for (uint32_t t = 0; t < t_.size(); ++t)
     if (!dead_[t])
       for (uint32_t v : t_[t].v)
-        if (v != kInfinite) at_vertex_[v] = t;
+        if (v != kInfiniteVertex) at_vertex_[v] = t;
 }
 
 bool Triangulation2d::conflict(uint32_t t, const Vec2& q) const {
   const Triangle& x = t_[t];
   if (!ghost(t)) return incircle(p_[x.v[0]], p_[x.v[1]], p_[x.v[2]], q) > 0;
   int i = 0;
-  while (x.v[i] != kInfinite) ++i;
+  while (x.v[i] != kInfiniteVertex) ++i;
   const Vec2 &a = p_[x.v[(i + 1) % 3]], &b = p_[x.v[(i + 2) % 3]];
   const int o = orient2d(a, b, q);
   if (o != 0) return o > 0;
@@ -66,7 +66,7 @@ uint32_t Triangulation2d::make(uint32_t a, uint32_t b, uint32_t c) {
   inside_[t] = 0;
   if (!at_vertex_.empty())
     for (uint32_t v : {a, b, c})
-      if (v != kInfinite) at_vertex_[v] = t;
+      if (v != kInfiniteVertex) at_vertex_[v] = t;
   return t;
 }
 
@@ -77,8 +77,8 @@ void Triangulation2d::release(uint32_t t) {
 
 void Triangulation2d::start(uint32_t a, uint32_t b, uint32_t c) {
   if (orient2d(p_[a], p_[b], p_[c]) < 0) std::swap(b, c);
-  const uint32_t f = make(a, b, c), g0 = make(b, a, kInfinite), g1 = make(c, b, kInfinite),
-                 g2 = make(a, c, kInfinite);
+  const uint32_t f = make(a, b, c), g0 = make(b, a, kInfiniteVertex),
+                 g1 = make(c, b, kInfiniteVertex), g2 = make(a, c, kInfiniteVertex);
   // f's edge opposite a is (b, c): the ghost g1; opposite b (c, a): g2; opposite c: g0.
   t_[f].n[0] = g1, t_[f].n[1] = g2, t_[f].n[2] = g0;
   // Each ghost (x, y, inf): opposite inf is f; the other two are ghosts sharing the edges
@@ -98,7 +98,7 @@ uint32_t Triangulation2d::locate(const Vec2& q, uint32_t from) {
   uint32_t t = from == kNone ? hint_ : from;
   if (ghost(t)) {
     int i = 0;
-    while (t_[t].v[i] != kInfinite) ++i;
+    while (t_[t].v[i] != kInfiniteVertex) ++i;
     t = t_[t].n[i];
   }
   uint32_t came_from = kNone;  // q is on the inner side of the edge walked through
@@ -138,7 +138,7 @@ void Triangulation2d::find_cavity(uint32_t t0, const Vec2& q) {
       if (mark_[nb] == 2 * round_) continue;
       if (mark_[nb] != 2 * round_ + 1) {
         const uint32_t u = t_[t].v[(e + 1) % 3], w = t_[t].v[(e + 2) % 3];
-        const bool wall = walls && u != kInfinite && w != kInfinite && kept(u, w);
+        const bool wall = walls && u != kInfiniteVertex && w != kInfiniteVertex && kept(u, w);
         if (!wall && conflict(nb, q)) {
           mark_[nb] = 2 * round_;
           cavity_.push_back(nb);
@@ -216,7 +216,7 @@ std::vector<uint32_t> Triangulation2d::split_edge(uint32_t a, uint32_t b, uint32
 void Triangulation2d::legalize(uint32_t t, uint32_t i) {
   const int k = corner(t, i);
   const uint32_t u = t_[t].v[(k + 1) % 3], w = t_[t].v[(k + 2) % 3], nb = t_[t].n[k];
-  if (u == kInfinite || w == kInfinite || ghost(nb) || kept(u, w)) return;
+  if (u == kInfiniteVertex || w == kInfiniteVertex || ghost(nb) || kept(u, w)) return;
   int m = 0;
   while (t_[nb].v[m] == u || t_[nb].v[m] == w) ++m;
   const uint32_t e = t_[nb].v[m];
@@ -246,8 +246,8 @@ uint32_t Triangulation2d::peel(uint32_t a, uint32_t b) {
   const uint32_t across_bc = t_[t].n[k], across_ca = t_[t].n[(k + 1) % 3];
   const int j = corner(g, b);
   const uint32_t ghost_before = t_[g].n[j], ghost_after = t_[g].n[(j + 1) % 3];
-  t_[g] = {{c, a, kInfinite}, {ghost_before, t, across_ca}};
-  t_[t] = {{b, c, kInfinite}, {g, ghost_after, across_bc}};
+  t_[g] = {{c, a, kInfiniteVertex}, {ghost_before, t, across_ca}};
+  t_[t] = {{b, c, kInfiniteVertex}, {g, ghost_after, across_bc}};
   relink(across_ca, t, g);
   relink(ghost_after, g, t);
   at_vertex_[a] = at_vertex_[c] = g;
@@ -271,7 +271,7 @@ uint32_t Triangulation2d::insert(uint32_t i) {
   const Vec2& q = p_[i];
   const uint32_t t0 = locate(q);
   for (uint32_t v : t_[t0].v)
-    if (v != kInfinite && p_[v] == q) return v;
+    if (v != kInfiniteVertex && p_[v] == q) return v;
   find_cavity(t0, q);
   fill_cavity(i);
   return i;
@@ -305,7 +305,7 @@ void Triangulation2d::insert_constraint(uint32_t a, uint32_t b) {
       int i = 0;
       while (x.v[i] != a) ++i;
       const uint32_t u = x.v[(i + 1) % 3], w = x.v[(i + 2) % 3];
-      if (u != kInfinite && w != kInfinite) {
+      if (u != kInfiniteVertex && w != kInfiniteVertex) {
         const int ou = orient2d(p_[a], p_[b], p_[u]), ow = orient2d(p_[a], p_[b], p_[w]);
         auto ahead = [&](uint32_t v) { return (p_[v] - p_[a]).dot(p_[b] - p_[a]) > 0; };
         if (ou == 0 && ahead(u))
@@ -439,7 +439,7 @@ void Triangulation2d::mark_inside(bool inside_only) {
     for (int e = 0; e < 3; ++e) {
       const uint32_t g = t_[t].n[e];
       const uint32_t u = t_[t].v[(e + 1) % 3], w = t_[t].v[(e + 2) % 3];
-      const bool wall = u != kInfinite && w != kInfinite && kept(u, w);
+      const bool wall = u != kInfiniteVertex && w != kInfiniteVertex && kept(u, w);
       const int d = depth[t] + (wall ? 1 : 0);
       if (depth[g] >= 0 && depth[g] <= d) continue;
       depth[g] = d;

@@ -18,9 +18,6 @@ namespace polylab {
 
 class Triangulation2d {
  public:
-  static constexpr uint32_t kNone = UINT32_MAX;
-  static constexpr uint32_t kInfinite = kInfiniteVertex;
-
   explicit Triangulation2d(std::vector<Vec2> points) : p_(std::move(points)) {}
 
   const std::vector<Vec2>& points() const { return p_; }
@@ -52,11 +49,11 @@ class Triangulation2d {
   bool alive(uint32_t t) const { return !dead_[t]; }
   bool ghost(uint32_t t) const {
     const Triangle& x = t_[t];
-    return x.v[0] == kInfinite || x.v[1] == kInfinite || x.v[2] == kInfinite;
+    return x.v[0] == kInfiniteVertex || x.v[1] == kInfiniteVertex || x.v[2] == kInfiniteVertex;
   }
   /// Counter-clockwise corners; neighbour(t, i) is across the edge opposite corner i.
   uint32_t vertex(uint32_t t, int i) const { return t_[t].v[i]; }
-  /// Where vertex v (or kInfinite) is among t's corners; t must have it.
+  /// Where vertex v (or kInfiniteVertex) is among t's corners; t must have it.
   int corner(uint32_t t, uint32_t v) const {
     int k = 0;
     while (t_[t].v[k] != v) ++k;

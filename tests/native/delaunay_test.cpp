@@ -386,8 +386,8 @@ TEST(LawsonTrace, EachStepIsTheDecisionItSays) {
     const LawsonTrace at = lawson_trace(points, k);
     ASSERT_EQ(at.events.size(), all.events.size());
     const auto& t = e.triangle;
-    const bool finite = t[0] != LawsonTrace::kInfinite && t[1] != LawsonTrace::kInfinite &&
-                        t[2] != LawsonTrace::kInfinite;
+    const bool finite =
+        t[0] != kInfiniteVertex && t[1] != kInfiniteVertex && t[2] != kInfiniteVertex;
     if (e.kind == LawsonEvent::kFlip) {
       ++flips;
       // The corner across the edge lies in the circle of the triangle with the new point (or
