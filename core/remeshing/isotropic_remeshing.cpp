@@ -176,10 +176,12 @@ class Remesher {
           progress.step((pass + double(i) / double(m_.edges_size())) / 10,
                         "collapsing short edges");
         const EdgeId e(static_cast<uint32_t>(i));
-        if (m_.is_deleted(e) || !(edge_length(m_, e) < low_)) continue;
+        if (m_.is_deleted(e)) continue;
+        // Refused last pass, and nothing near it has changed since (the cheaper test first).
         if (pass > 0 && changed[m_.vertex(e, 0).idx()] < pass &&
             changed[m_.vertex(e, 1).idx()] < pass)
-          continue;  // refused last pass, and nothing near it has changed since
+          continue;
+        if (!(edge_length(m_, e) < low_)) continue;
         // Remove the vertex of lower valence (Botsch and Kobbelt), the other if that one may
         // not go; the second direction is only tested when the first fails.
         const HalfedgeId h01 = m_.halfedge(e, 0), h10 = m_.halfedge(e, 1);
