@@ -12,6 +12,7 @@
 #include "core/mesh/operators.h"
 #include "core/parallel/parallel_for.h"
 #include "core/remeshing/edge_flips.h"
+#include "core/spatial/surface_walk.h"
 #include "core/spatial/triangle_bvh.h"
 
 namespace polylab {
@@ -29,9 +30,12 @@ class Remesher {
     efeature_ = m_.edge_property<uint8_t>("e:remesh_feature", 0);
     vfeature_ = m_.vertex_property<uint8_t>("v:remesh_feature", 0);
     vlocked_ = m_.vertex_property<uint8_t>("v:remesh_locked", 0);
+    hint_ = m_.vertex_property<uint32_t>("v:remesh_hint", UINT32_MAX);
     detect_features();
     if (p_.project) {
       surface_ = std::make_unique<TriangleBvh>(m_);
+      walk_ = std::make_unique<SurfaceWalk>(m_);
+      for (VertexId v : m_.vertices()) hint_[v] = walk_->triangle_at(v.idx());
       std::vector<std::array<Vec3, 3>> segments;
       for (EdgeId e : m_.edges())
         if (efeature_[e]) {
@@ -45,6 +49,7 @@ class Remesher {
     m_.remove_edge_property("e:remesh_feature");
     m_.remove_vertex_property("v:remesh_feature");
     m_.remove_vertex_property("v:remesh_locked");
+    m_.remove_vertex_property("v:remesh_hint");
   }
 
   void run(Progress& progress) {
@@ -130,6 +135,7 @@ class Remesher {
             split_edge(m_, e, 0.5 * (m_.position(m_.from_vertex(h)) + m_.position(b)));
         vlocked_[v] = 0;
         vfeature_[v] = feature;
+        hint_[v] = hint_[b];  // the midpoint is on a triangle near its ends' ones
         // split_edge leaves e from the old start to v; the other half runs from v to b, and
         // the edges across the faces are new and not features.
         for (HalfedgeId g : m_.halfedges(v))
@@ -367,7 +373,7 @@ class Remesher {
           for (size_t i = begin; i < end; ++i) {
             const VertexId v(static_cast<uint32_t>(i));
             if (m_.is_deleted(v)) continue;
-            moved[i] = relaxed(v, project);
+            moved[i] = relaxed(v, project);  // writes only v's own hint
           }
         },
         &progress, "relaxing and projecting");
@@ -376,7 +382,7 @@ class Remesher {
 
   // Where the relaxation takes v: toward its neighbours' centroid within the tangent plane
   // (feature vertices along their feature line), projected onto the input.
-  Vec3 relaxed(VertexId v, bool project) const {
+  Vec3 relaxed(VertexId v, bool project) {
     const Vec3& p = m_.position(v);
     if (vlocked_[v] || m_.is_isolated(v)) return p;
     Vec3 target = Vec3::Zero();
@@ -407,16 +413,42 @@ class Remesher {
       const Vec3 u = target / weight - p;
       target = p + u - normal * normal.dot(u);
     }
-    if (p_.project && project) {
-      const TriangleBvh* onto = vfeature_[v] && features_ ? features_.get() : surface_.get();
-      // The surface is near (the move is tangential, from a point on it): a search within
-      // half an edge prunes most of the BVH, and the full search is the fallback.
-      TriangleBvh::Hit hit = onto->closest_within(target, 0.5 * p_.target_edge_length);
-      if (hit.triangle == UINT32_MAX) hit = onto->closest(target);
-      target = hit.point;
+    if (!p_.project || !project) return target;
+    const TriangleBvh* onto = vfeature_[v] && features_ ? features_.get() : surface_.get();
+    // The surface is near: the move is tangential and short, from a point on it.
+    double bound = 0.5 * p_.target_edge_length;
+    SurfaceWalk::Hit walked;
+    if (onto == surface_.get()) {
+      // A walk from the triangle v was last projected onto settles in a few triangle tests.
+      // It may stop at a local minimum of the distance (above a valley of a rough surface),
+      // but then no nearer than the distance it stopped at: near enough, that is taken as it
+      // is; farther, the BVH looks for anything nearer.
+      walked = walk_->closest_from(target, hint_[v]);
+      if (walked.converged) {
+        const double distance = std::sqrt(walked.distance2);
+        if (distance < kWalkTrusted * p_.target_edge_length) {
+          hint_[v] = walked.triangle;
+          return walked.point;
+        }
+        bound = std::min(bound, distance);
+      }
     }
-    return target;
+    // A search within half an edge (or the walk's distance) prunes most of the BVH; the full
+    // search is the fallback.
+    TriangleBvh::Hit hit = onto->closest_within(target, bound);
+    if (hit.triangle == UINT32_MAX && walked.converged) {
+      hint_[v] = walked.triangle;
+      return walked.point;  // nothing nearer than the walk's point
+    }
+    if (hit.triangle == UINT32_MAX) hit = onto->closest(target);
+    if (onto == surface_.get()) hint_[v] = surface_->face(hit.triangle).idx();  // = the walk's
+    return hit.point;
   }
+
+  // A walk's point within this many target edges of the query is taken without a BVH search:
+  // a local minimum there is at most that much farther than the nearest point. On rough
+  // scans, a bound five times larger gave measurably worse Hausdorff distances.
+  static constexpr double kWalkTrusted = 0.01;
 
   HalfedgeMesh& m_;
   const IsotropicRemeshParams& p_;
@@ -424,7 +456,10 @@ class Remesher {
   double high_, low_;
   EdgeProperty<uint8_t> efeature_;
   VertexProperty<uint8_t> vfeature_, vlocked_;
+  // Per vertex, the input triangle it was last projected onto: where its next walk starts.
+  VertexProperty<uint32_t> hint_;
   std::unique_ptr<TriangleBvh> surface_, features_;
+  std::unique_ptr<SurfaceWalk> walk_;
 };
 
 }  // namespace

@@ -37,7 +37,9 @@ struct IsotropicRemeshReport {
 /// shorter than 4/5 of it (unless that makes an edge longer than 4/3, breaks the link
 /// condition or flips a face), flip edges toward valence 6 (4 on boundaries), move vertices
 /// toward the centroid of their neighbours within the tangent plane (feature vertices along
-/// their feature line), and project onto the input through a BVH. Then three rounds per
+/// their feature line), and project onto the input: by a walk over the input's triangles from
+/// the one the vertex was last on (SurfaceWalk), with a BVH search where the walk ends farther
+/// than a hundredth of an edge from the point, and for feature lines. Then three rounds per
 /// iteration of random valence-neutral flips (which move 5-7 dislocations until pairs meet
 /// and cancel), greedy valence flips and relaxation: they take the share of valence-6
 /// vertices on a sphere or the bunny from about 81% to over 90%, for about 70% more time.

@@ -14,6 +14,7 @@
 #include "core/remeshing/edge_flips.h"
 #include "core/remeshing/isotropic_remeshing.h"
 #include "core/samples/samples.h"
+#include "core/spatial/triangle_bvh.h"
 #include "test_util.h"
 
 using namespace polylab;
@@ -263,6 +264,29 @@ TEST(Remesh, KeepsFeaturesAndBoundaries) {
     EXPECT_LT(nearest, 1e-12) << corner.transpose();
   }
   EXPECT_NEAR(edge_length_stats(sheet).mean / 0.05, 1.0, 0.1);
+}
+
+TEST(Remesh, EveryVertexLandsOnARoughOpenScan) {
+  // Projection onto a noisy scan with holes: after the last relaxation every free vertex is
+  // on the input (the walks and the BVH find points of it), the rims stay on the rims.
+  const HalfedgeMesh input = rough_open_bunny();
+  HalfedgeMesh m = input;
+  IsotropicRemeshParams p;
+  p.target_edge_length = 0.006 * bounding_box(input).diagonal();  // finer than the input
+  p.iterations = 5;
+  remesh_isotropic(m, p, quiet);
+  EXPECT_MESH_VALID(m);
+  EXPECT_EQ(boundary_loops(m).size(), boundary_loops(input).size());
+  EXPECT_GT(m.n_faces(), 2 * input.n_faces());
+  const TriangleBvh surface(input);
+  double farthest = 0;
+  for (VertexId v : m.vertices())
+    farthest = std::max(farthest, surface.closest(m.position(v)).distance);
+  EXPECT_LT(farthest, 1e-12 * bounding_box(input).diagonal());
+  const DistanceReport d = mesh_distance(m, input, {100000, 1}, quiet);
+  EXPECT_LT(d.hausdorff, p.target_edge_length);  // no detail finer than an edge is lost
+  std::printf("[ figures  ] %zu faces, Hausdorff %.3f edges, RMS %.4f edges\n", m.n_faces(),
+              d.hausdorff / p.target_edge_length, d.rms / p.target_edge_length);
 }
 
 TEST(Remesh, RefusesBadInputAndKeepsTheMesh) {

@@ -9,11 +9,14 @@
 
 #include "core/geometry/closest_point.h"
 #include "core/geometry/random.h"
+#include "core/mesh/build.h"
+#include "core/mesh/measures.h"
 #include "core/ops/registry.h"
 #include "core/samples/samples.h"
 #include "core/spatial/bsp_tree.h"
 #include "core/spatial/obb_tree.h"
 #include "core/spatial/point_tree.h"
+#include "core/spatial/surface_walk.h"
 #include "core/spatial/triangle_bvh.h"
 #include "test_util.h"
 
@@ -261,6 +264,79 @@ TEST(TriangleBvh, PicksTheFirstTriangleOnARayAsBruteForceDoes) {
     EXPECT_NEAR((hit.point - (origin + nearest * direction)).norm(), 0, 1e-12);
   }
   EXPECT_GT(hits, 150u);  // most rays aim at the torus
+}
+
+TEST(SurfaceWalk, FindsTheBvhsClosestPointForPointsMovedAlongANoisyOpenScan) {
+  // The remesher's case: a point on the surface (at a vertex) moved along it by up to half an
+  // edge, and off it by a little, walks from a triangle at that vertex. The bunny (a real
+  // scan) gets two holes, as scans have, and noise makes it rough.
+  HalfedgeMesh mesh = rough_open_bunny();
+  const double edge = edge_length_stats(mesh).mean;
+  const std::vector<Vec3> normals = vertex_normals(mesh);
+  const TriangleBvh bvh(mesh);
+  const SurfaceWalk walk(mesh);
+  ASSERT_EQ(walk.size(), mesh.n_faces());
+  Random random(7);
+  size_t same = 0, queries = 0, moved = 0, boundary = 0;
+  for (VertexId v : mesh.vertices()) {
+    Vec3 tangent = normals[v.idx()].cross(Vec3(random.normal(), random.normal(), random.normal()));
+    tangent.normalize();
+    const Vec3 p = mesh.position(v) + random.uniform(0, 0.5 * edge) * tangent +
+                   0.05 * edge * random.normal() * normals[v.idx()];
+    const uint32_t start = walk.triangle_at(v.idx());
+    ASSERT_LT(start, walk.size());
+    const SurfaceWalk::Hit walked = walk.closest_from(p, start);
+    const TriangleBvh::Hit global = bvh.closest(p);
+    ++queries;
+    ASSERT_TRUE(walked.converged);
+    ASSERT_LT(walked.triangle, walk.size());
+    EXPECT_NEAR(walked.distance2, (walked.point - p).squaredNorm(), 1e-15);
+    // Never nearer than the nearest point there is.
+    EXPECT_GE(std::sqrt(walked.distance2), global.distance - 1e-12);
+    if (std::abs(std::sqrt(walked.distance2) - global.distance) < 1e-12) ++same;
+    moved += walked.triangle != start;
+    boundary += mesh.is_boundary(v);
+  }
+  EXPECT_GT(boundary, 10u);  // the holes' rims are among the starts
+  // Most points leave their start triangle, and all but a few that stop at a local minimum
+  // of the rough scan's distance (above a valley) end where the BVH's exhaustive search does.
+  EXPECT_GT(moved, queries / 2);
+  EXPECT_GE(same, queries * 95 / 100) << same << " of " << queries;
+}
+
+TEST(SurfaceWalk, StaysOnTheSheetItStartsOnAndRefusesAMeshWithHoles) {
+  // Two parallel grids 0.1 apart: a point 0.04 above the lower one, walking from the upper one,
+  // ends on the upper one (its own sheet), although the lower one is nearer.
+  PolygonSoup soup = to_soup(make_grid(10, 10));
+  const uint32_t lower_vertices = uint32_t(soup.positions.size());
+  const size_t lower_faces = soup.face_offsets.size() - 1;
+  for (uint32_t i = 0; i < lower_vertices; ++i)
+    soup.positions.push_back(soup.positions[i] + Vec3(0, 0, 0.1));
+  for (size_t f = 0; f < lower_faces; ++f) {
+    for (uint32_t k = soup.face_offsets[f]; k < soup.face_offsets[f + 1]; ++k)
+      soup.face_vertices.push_back(soup.face_vertices[k] + lower_vertices);
+    soup.face_offsets.push_back(uint32_t(soup.face_vertices.size()));
+  }
+  HalfedgeMesh mesh = build_mesh(soup).mesh;
+  const SurfaceWalk walk(mesh);
+  const Vec3 p(0.52, 0.47, 0.04);
+  const SurfaceWalk::Hit on_upper = walk.closest_from(p, uint32_t(lower_faces));
+  EXPECT_TRUE(on_upper.converged);
+  EXPECT_GE(on_upper.triangle, lower_faces);
+  EXPECT_NEAR(on_upper.point.z(), 0.1, 1e-12);
+  EXPECT_NEAR((on_upper.point - Vec3(0.52, 0.47, 0.1)).norm(), 0, 1e-12);
+  const SurfaceWalk::Hit on_lower = walk.closest_from(p, 0);
+  EXPECT_LT(on_lower.triangle, lower_faces);
+  EXPECT_NEAR((on_lower.point - Vec3(0.52, 0.47, 0)).norm(), 0, 1e-12);
+  // Beyond the rim: the closest point is on the boundary edge.
+  const SurfaceWalk::Hit outside = walk.closest_from(Vec3(1.3, 0.25, 0.02), 0);
+  EXPECT_TRUE(outside.converged);
+  EXPECT_NEAR((outside.point - Vec3(1, 0.25, 0)).norm(), 0, 1e-12);
+  // A bad start is no hit; a step bound too small to arrive is reported.
+  EXPECT_EQ(walk.closest_from(p, uint32_t(walk.size())).triangle, UINT32_MAX);
+  EXPECT_FALSE(walk.closest_from(Vec3(0.95, 0.95, 0), 0, 2).converged);
+  mesh.delete_face(FaceId(3));
+  EXPECT_THROW(SurfaceWalk{mesh}, std::logic_error);
 }
 
 TEST(SpatialOperations, EachLevelsBoxesCoverTheModel) {

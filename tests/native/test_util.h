@@ -11,8 +11,10 @@
 
 #include "core/error.h"
 #include "core/mesh/halfedge_mesh.h"
+#include "core/mesh/measures.h"
 #include "core/mesh/validity.h"
 #include "core/ops/registry.h"
+#include "core/samples/samples.h"
 
 #define EXPECT_MESH_VALID(mesh)                                     \
   do {                                                              \
@@ -22,6 +24,23 @@
 
 /// A progress that nobody watches, for the calls that take one.
 inline polylab::Progress quiet;
+
+/// The bunny (a real scan) as scans come: two holes cut in it, and noise of a tenth of its mean
+/// edge along the normals.
+inline polylab::HalfedgeMesh rough_open_bunny() {
+  polylab::HalfedgeMesh mesh = polylab::make_bunny();
+  const double edge = polylab::edge_length_stats(mesh).mean;
+  for (const polylab::VertexId centre : {polylab::VertexId(100), polylab::VertexId(1200)}) {
+    const polylab::Vec3 c = mesh.position(centre);
+    for (polylab::FaceId f : mesh.faces())
+      if ((polylab::face_centroid(mesh, f) - c).norm() < 4 * edge) mesh.delete_face(f);
+  }
+  mesh.garbage_collection();
+  polylab::NoiseParams noise;
+  noise.sigma = 0.1 * edge;
+  polylab::add_noise(mesh, noise);
+  return mesh;
+}
 
 /// A point cloud with a normal per point.
 struct Cloud {
