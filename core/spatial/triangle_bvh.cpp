@@ -47,59 +47,72 @@ TriangleBvh::TriangleBvh(const std::vector<std::array<Vec3, 3>>& triangles) {
   build_nodes();
 }
 
+// A triangle while the tree is built: the nodes split these, not the triangles themselves, and
+// the triangles are put in the leaves' order once at the end.
+struct TriangleBvh::BuildItem {
+  Vec3 sum;           // a + b + c: three times the centroid, the split key
+  uint32_t triangle;  // its index before the build
+  uint32_t position;  // its place when its node is split: ties go to the earlier
+};
+
 void TriangleBvh::build_nodes() {
   if (triangles_.empty()) return;
-  nodes_.reserve(2 * triangles_.size() / kLeafSize + 2);
+  const uint32_t n = uint32_t(triangles_.size());
+  std::vector<BuildItem> items(n);
+  for (uint32_t i = 0; i < n; ++i) {
+    const Triangle& t = triangles_[i];
+    items[i] = {t.a + t.b + t.c, i, 0};
+  }
+  nodes_.reserve(2 * n / kLeafSize + 2);
   nodes_.push_back({});
-  build(0, 0, uint32_t(triangles_.size()), 0);
+  build(items, 0, 0, n, 0);
+  std::vector<Triangle> triangles(n);
+  std::vector<uint32_t> faces(n);
+  for (uint32_t i = 0; i < n; ++i) {
+    triangles[i] = triangles_[items[i].triangle];
+    faces[i] = face_of_[items[i].triangle];
+  }
+  triangles_.swap(triangles);
+  face_of_.swap(faces);
 }
 
-void TriangleBvh::build(uint32_t node, uint32_t first, uint32_t count, int depth) {
+void TriangleBvh::build(std::vector<BuildItem>& items, uint32_t node, uint32_t first,
+                        uint32_t count, int depth) {
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  Eigen::Vector3d clo = lo, chi = hi;  // bounds of the centroids, to choose the split axis
-  for (uint32_t i = first; i < first + count; ++i) {
-    const Triangle& t = triangles_[i];
-    lo = lo.cwiseMin(t.a).cwiseMin(t.b).cwiseMin(t.c);
-    hi = hi.cwiseMax(t.a).cwiseMax(t.b).cwiseMax(t.c);
-    const Vec3 c = (t.a + t.b + t.c) / 3;
-    clo = clo.cwiseMin(c);
-    chi = chi.cwiseMax(c);
-  }
-  nodes_[node].min = lo;
-  nodes_[node].max = hi;
   if (count <= kLeafSize || depth > 60) {
-    nodes_[node].left_or_first = first;
-    nodes_[node].count = count;
+    for (uint32_t i = first; i < first + count; ++i) {
+      const Triangle& t = triangles_[items[i].triangle];
+      lo = lo.cwiseMin(t.a).cwiseMin(t.b).cwiseMin(t.c);
+      hi = hi.cwiseMax(t.a).cwiseMax(t.b).cwiseMax(t.c);
+    }
+    nodes_[node] = {lo, hi, first, count};
     return;
   }
   // Median split on the longest axis of the centroids: balanced, so queries are O(log n).
+  Eigen::Vector3d clo = lo, chi = hi;
+  for (uint32_t i = first; i < first + count; ++i) {
+    const Vec3 c = items[i].sum / 3;
+    clo = clo.cwiseMin(c);
+    chi = chi.cwiseMax(c);
+    items[i].position = i;
+  }
   int axis = 0;
   (chi - clo).maxCoeff(&axis);
   const uint32_t mid = first + count / 2;
-  auto centroid = [axis](const Triangle& t) { return t.a[axis] + t.b[axis] + t.c[axis]; };
-  // Keep face_of_ in step with triangles_ by sorting indices, then permuting both.
-  std::vector<uint32_t> order(count);
-  for (uint32_t i = 0; i < count; ++i) order[i] = first + i;
-  std::nth_element(
-      order.begin(), order.begin() + (mid - first), order.end(), [&](uint32_t x, uint32_t y) {
-        const double cx = centroid(triangles_[x]), cy = centroid(triangles_[y]);
-        return cx != cy ? cx < cy : x < y;  // ties by index: the same tree in every library
-      });
-  std::vector<Triangle> tris(count);
-  std::vector<uint32_t> faces(count);
-  for (uint32_t i = 0; i < count; ++i) {
-    tris[i] = triangles_[order[i]];
-    faces[i] = face_of_[order[i]];
-  }
-  std::copy(tris.begin(), tris.end(), triangles_.begin() + first);
-  std::copy(faces.begin(), faces.end(), face_of_.begin() + first);
+  std::nth_element(items.begin() + first, items.begin() + mid, items.begin() + first + count,
+                   [axis](const BuildItem& x, const BuildItem& y) {
+                     const double cx = x.sum[axis], cy = y.sum[axis];
+                     // Ties by place: the same tree in every library.
+                     return cx != cy ? cx < cy : x.position < y.position;
+                   });
   const uint32_t left = uint32_t(nodes_.size());
   nodes_.push_back({});
   nodes_.push_back({});
-  nodes_[node].left_or_first = left;
-  nodes_[node].count = 0;
-  build(left, first, mid - first, depth + 1);
-  build(left + 1, mid, first + count - mid, depth + 1);
+  build(items, left, first, mid - first, depth + 1);
+  build(items, left + 1, mid, first + count - mid, depth + 1);
+  // A node's box is its children's together (the same as over its triangles, read once).
+  nodes_[node] = {nodes_[left].min.cwiseMin(nodes_[left + 1].min),
+                  nodes_[left].max.cwiseMax(nodes_[left + 1].max), left, 0};
 }
 
 std::vector<TriangleBvh::NodeBox> TriangleBvh::node_boxes() const {

@@ -72,8 +72,10 @@ class TriangleBvh {
     uint32_t left_or_first = 0;  // child index (internal) or first triangle (leaf)
     uint32_t count = 0;          // 0 for internal nodes
   };
+  struct BuildItem;
   void build_nodes();
-  void build(uint32_t node, uint32_t first, uint32_t count, int depth);
+  void build(std::vector<BuildItem>& items, uint32_t node, uint32_t first, uint32_t count,
+             int depth);
   template <class Visit>
   void visit_near(const Vec3& p, const double& bound2, Visit&& visit,
                   std::vector<uint32_t>* visited = nullptr) const;
