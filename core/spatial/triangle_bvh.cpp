@@ -26,6 +26,8 @@ inline double box_distance2(const Eigen::Vector3d& p, const Eigen::Vector3d& lo,
 }  // namespace
 
 TriangleBvh::TriangleBvh(const HalfedgeMesh& mesh) {
+  triangles_.reserve(mesh.n_faces());  // exact for triangles; polygons grow it
+  face_of_.reserve(mesh.n_faces());
   for (FaceId f : mesh.faces()) {
     const HalfedgeId h0 = mesh.halfedge(f);
     const Vec3& a = mesh.position(mesh.from_vertex(h0));
