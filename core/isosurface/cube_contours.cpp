@@ -102,12 +102,30 @@ CubeContour make_contour(int inside, int joined) {
   return c;
 }
 
+// The faces whose inside corners are diagonal (ambiguous): only their bits of `joined` count.
+int ambiguous_faces(int inside) {
+  int mask = 0;
+  for (int f = 0; f < 6; ++f) {
+    const int* q = kFaces.corner[f];
+    const int in0 = (inside >> q[0]) & 1, in1 = (inside >> q[1]) & 1;
+    if (in0 == ((inside >> q[2]) & 1) && in1 == ((inside >> q[3]) & 1) && in0 != in1)
+      mask |= 1 << f;
+  }
+  return mask;
+}
+
 struct Tables {
   std::vector<CubeContour> contour;  // [inside << 6 | joined]
+  // Only the keys cube_contour makes, whose joined bits are all on ambiguous faces: 656 of the
+  // 16384. The table is built on the first isosurface of a session, in WebAssembly in its
+  // slow baseline code.
   Tables() : contour(256 * 64) {
-    for (int inside = 0; inside < 256; ++inside)
+    for (int inside = 0; inside < 256; ++inside) {
+      const int mask = ambiguous_faces(inside);
       for (int joined = 0; joined < 64; ++joined)
-        contour[size_t(inside << 6 | joined)] = make_contour(inside, joined);
+        if ((joined & ~mask) == 0)
+          contour[size_t(inside << 6 | joined)] = make_contour(inside, joined);
+    }
   }
 };
 
@@ -121,11 +139,11 @@ const Tables& tables() {
 const CubeContour& cube_contour(const float v[8], int inside) {
   // Asymptotic decider on the ambiguous faces: the saddle of the bilinear interpolant
   // (q0 q2 - q1 q3) / (q0 + q2 - q1 - q3) below the level joins the inside corners.
+  const int ambiguous = ambiguous_faces(inside);
   int joined = 0;
   for (int f = 0; f < 6; ++f) {
+    if (!((ambiguous >> f) & 1)) continue;
     const int* q = kFaces.corner[f];
-    const bool in0 = (inside >> q[0]) & 1, in1 = (inside >> q[1]) & 1;
-    if (in0 != ((inside >> q[2]) & 1) || in1 != ((inside >> q[3]) & 1) || in0 == in1) continue;
     const double a = v[q[0]], b = v[q[1]], c = v[q[2]], d = v[q[3]];
     const double denominator = a + c - b - d;
     const double saddle = denominator != 0 ? (a * c - b * d) / denominator : 0;

@@ -5,10 +5,15 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/parallel/parallel_for.h"
 
 namespace polylab {
 
 namespace {
+
+// The long loops run in chunks through serial_chunks, so that a cold call in WebAssembly
+// leaves baseline code after the first chunks.
+constexpr size_t kChunk = size_t(1) << 16;
 
 void check_soup(const PolygonSoup& soup) {
   const size_t nv = soup.positions.size();
@@ -18,24 +23,26 @@ void check_soup(const PolygonSoup& soup) {
     throw InputError("face offsets end at " + std::to_string(soup.face_offsets.back()) +
                      " but there are " + std::to_string(soup.face_vertices.size()) +
                      " face vertex indices");
-  for (size_t f = 0; f + 1 < soup.face_offsets.size(); ++f) {
-    // Offsets that run past the indices, or back (a snapshot's are the file's), are refused
-    // before any index is read; in 64 bits, so that an offset near 2^32 cannot wrap.
-    if (soup.face_offsets[f + 1] > soup.face_vertices.size())
-      throw InputError("face " + std::to_string(f) + " ends at index " +
-                       std::to_string(soup.face_offsets[f + 1]) + " but there are " +
-                       std::to_string(soup.face_vertices.size()) + " face vertex indices");
-    if (uint64_t(soup.face_offsets[f + 1]) < uint64_t(soup.face_offsets[f]) + 3)
-      throw InputError(
-          "face " + std::to_string(f) + " has " +
-          std::to_string(int64_t(soup.face_offsets[f + 1]) - int64_t(soup.face_offsets[f])) +
-          " vertices; a face needs at least 3");
-    for (uint32_t c = soup.face_offsets[f]; c < soup.face_offsets[f + 1]; ++c)
-      if (soup.face_vertices[c] >= nv)
-        throw InputError("face " + std::to_string(f) + " uses vertex " +
-                         std::to_string(soup.face_vertices[c]) + " but there are only " +
-                         std::to_string(nv) + " vertices");
-  }
+  serial_chunks(soup.face_offsets.size() - 1, kChunk, [&](size_t begin, size_t end) {
+    for (size_t f = begin; f < end; ++f) {
+      // Offsets that run past the indices, or back (a snapshot's are the file's), are refused
+      // before any index is read; in 64 bits, so that an offset near 2^32 cannot wrap.
+      if (soup.face_offsets[f + 1] > soup.face_vertices.size())
+        throw InputError("face " + std::to_string(f) + " ends at index " +
+                         std::to_string(soup.face_offsets[f + 1]) + " but there are " +
+                         std::to_string(soup.face_vertices.size()) + " face vertex indices");
+      if (uint64_t(soup.face_offsets[f + 1]) < uint64_t(soup.face_offsets[f]) + 3)
+        throw InputError(
+            "face " + std::to_string(f) + " has " +
+            std::to_string(int64_t(soup.face_offsets[f + 1]) - int64_t(soup.face_offsets[f])) +
+            " vertices; a face needs at least 3");
+      for (uint32_t c = soup.face_offsets[f]; c < soup.face_offsets[f + 1]; ++c)
+        if (soup.face_vertices[c] >= nv)
+          throw InputError("face " + std::to_string(f) + " uses vertex " +
+                           std::to_string(soup.face_vertices[c]) + " but there are only " +
+                           std::to_string(nv) + " vertices");
+    }
+  });
   auto check_size = [](size_t got, size_t want, const std::string& what) {
     if (got != 0 && got != want)
       throw InputError(what + " has " + std::to_string(got) + " entries, expected " +
@@ -94,25 +101,27 @@ BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params) {
   // Written in place rather than pushed: this loop runs once per face of every mesh built.
   uint32_t nf = 0, nc = 0;
   bool triangles = true;
-  for (uint32_t f = 0; f < soup.num_faces(); ++f) {
-    const uint32_t b = soup.face_offsets[f], e = soup.face_offsets[f + 1];
-    const uint32_t* v = &soup.face_vertices[b];
-    if (uses_a_vertex_twice(v, e - b)) {
-      if (reject)
-        throw InputError("face " + std::to_string(f) +
-                         " uses the same vertex twice (a degenerate face)");
-      ++report.degenerate_faces;
-      report.dropped_faces.push_back(f);
-      continue;
+  serial_chunks(soup.num_faces(), kChunk, [&](size_t begin, size_t end) {
+    for (uint32_t f = uint32_t(begin); f < end; ++f) {
+      const uint32_t b = soup.face_offsets[f], e = soup.face_offsets[f + 1];
+      const uint32_t* v = &soup.face_vertices[b];
+      if (uses_a_vertex_twice(v, e - b)) {
+        if (reject)
+          throw InputError("face " + std::to_string(f) +
+                           " uses the same vertex twice (a degenerate face)");
+        ++report.degenerate_faces;
+        report.dropped_faces.push_back(f);
+        continue;
+      }
+      triangles = triangles && e - b == 3;
+      kept_faces[nf++] = f;
+      for (uint32_t c = b; c < e; ++c, ++nc) {
+        cv[nc] = soup.face_vertices[c];
+        if (corner_uvs) corner_src[nc] = c;
+      }
+      offsets[nf] = nc;
     }
-    triangles = triangles && e - b == 3;
-    kept_faces[nf++] = f;
-    for (uint32_t c = b; c < e; ++c, ++nc) {
-      cv[nc] = soup.face_vertices[c];
-      if (corner_uvs) corner_src[nc] = c;
-    }
-    offsets[nf] = nc;
-  }
+  });
   kept_faces.resize(nf);
   offsets.resize(nf + 1);
   cv.resize(nc);
@@ -148,71 +157,79 @@ BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params) {
   std::vector<uint32_t> mate(nc, kNone);
   {
     std::vector<uint32_t> bucket_start(nv_in + 1, 0);
-    for (uint32_t c = 0; c < nc; ++c) ++bucket_start[std::min(cv[c], cv[next_corner(c)]) + 1];
+    serial_chunks(nc, kChunk, [&](size_t begin, size_t end) {
+      for (uint32_t c = uint32_t(begin); c < end; ++c)
+        ++bucket_start[std::min(cv[c], cv[next_corner(c)]) + 1];
+    });
     for (uint32_t v = 0; v < nv_in; ++v) bucket_start[v + 1] += bucket_start[v];
     std::vector<uint32_t> fill(bucket_start.begin(), bucket_start.end() - 1);
     // Each entry packs (upper endpoint, corner, whether the corner runs from the lower
     // endpoint) so that a plain integer sort groups the edges, uses in corner order, and the
     // groups read no other array.
     std::vector<uint64_t> keyed(nc);
-    for (uint32_t c = 0; c < nc; ++c) {
-      const uint32_t a = cv[c], b = cv[next_corner(c)];
-      keyed[fill[std::min(a, b)]++] =
-          (uint64_t(std::max(a, b)) << 32) | (uint64_t(c) << 1) | uint64_t(a < b);
-    }
+    serial_chunks(nc, kChunk, [&](size_t begin, size_t end) {
+      for (uint32_t c = uint32_t(begin); c < end; ++c) {
+        const uint32_t a = cv[c], b = cv[next_corner(c)];
+        keyed[fill[std::min(a, b)]++] =
+            (uint64_t(std::max(a, b)) << 32) | (uint64_t(c) << 1) | uint64_t(a < b);
+      }
+    });
     auto upper = [](uint64_t key) { return uint32_t(key >> 32); };
     auto corner = [](uint64_t key) { return uint32_t(key) >> 1; };
     auto forward = [](uint64_t key) { return (key & 1) != 0; };
-    for (uint32_t v = 0; v < nv_in; ++v) {
-      const auto begin = keyed.begin() + bucket_start[v], end = keyed.begin() + bucket_start[v + 1];
-      // A bucket holds a vertex's few edges: insertion sort, without std::sort's set-up.
-      if (end - begin <= 16) {
-        for (auto i = begin + (begin != end); i < end; ++i)
-          for (auto j = i; j != begin && *(j - 1) > *j; --j) std::iter_swap(j - 1, j);
-      } else {
-        std::sort(begin, end);
-      }
-      for (auto g = begin; g != end;) {
-        auto g_end = g + 1;
-        while (g_end != end && upper(*g_end) == upper(*g)) ++g_end;
-        const size_t uses = size_t(g_end - g);
-        if (uses == 2 && forward(g[0]) != forward(g[1])) {
-          mate[corner(g[0])] = corner(g[1]);
-          mate[corner(g[1])] = corner(g[0]);
-        } else if (uses >= 2) {
-          const uint32_t a = forward(g[0]) ? v : upper(g[0]), b = forward(g[0]) ? upper(g[0]) : v;
-          if (uses > 2) {
-            ++report.non_manifold_edges;
-            if (reject) {
-              std::ostringstream msg;
-              msg << "edge (" << std::min(a, b) << ", " << std::max(a, b) << ") is shared by "
-                  << uses << " faces (";
-              for (auto it = g; it != g_end; ++it)
-                msg << (it == g ? "" : ", ") << input_face_of(corner(*it));
-              msg << "); a manifold edge belongs to at most 2 faces";
-              throw InputError(msg.str());
-            }
-          } else {
-            ++report.inconsistent_edges;
-            if (reject)
-              throw InputError("faces " + std::to_string(input_face_of(corner(g[0]))) + " and " +
-                               std::to_string(input_face_of(corner(g[1]))) +
-                               " both run along edge " + std::to_string(a) + " -> " +
-                               std::to_string(b) +
-                               " in the same direction: their orientations are inconsistent");
-          }
-          // Split: glue the first use to the first use running the other way; the rest
-          // become boundary edges.
-          for (auto it = g + 1; it != g_end; ++it)
-            if (forward(*it) != forward(*g)) {
-              mate[corner(*g)] = corner(*it);
-              mate[corner(*it)] = corner(*g);
-              break;
-            }
+    serial_chunks(nv_in, kChunk, [&](size_t first, size_t last) {
+      for (uint32_t v = uint32_t(first); v < last; ++v) {
+        const auto begin = keyed.begin() + bucket_start[v],
+                   end = keyed.begin() + bucket_start[v + 1];
+        // A bucket holds a vertex's few edges: insertion sort, without std::sort's set-up.
+        if (end - begin <= 16) {
+          for (auto i = begin + (begin != end); i < end; ++i)
+            for (auto j = i; j != begin && *(j - 1) > *j; --j) std::iter_swap(j - 1, j);
+        } else {
+          std::sort(begin, end);
         }
-        g = g_end;
+        for (auto g = begin; g != end;) {
+          auto g_end = g + 1;
+          while (g_end != end && upper(*g_end) == upper(*g)) ++g_end;
+          const size_t uses = size_t(g_end - g);
+          if (uses == 2 && forward(g[0]) != forward(g[1])) {
+            mate[corner(g[0])] = corner(g[1]);
+            mate[corner(g[1])] = corner(g[0]);
+          } else if (uses >= 2) {
+            const uint32_t a = forward(g[0]) ? v : upper(g[0]), b = forward(g[0]) ? upper(g[0]) : v;
+            if (uses > 2) {
+              ++report.non_manifold_edges;
+              if (reject) {
+                std::ostringstream msg;
+                msg << "edge (" << std::min(a, b) << ", " << std::max(a, b) << ") is shared by "
+                    << uses << " faces (";
+                for (auto it = g; it != g_end; ++it)
+                  msg << (it == g ? "" : ", ") << input_face_of(corner(*it));
+                msg << "); a manifold edge belongs to at most 2 faces";
+                throw InputError(msg.str());
+              }
+            } else {
+              ++report.inconsistent_edges;
+              if (reject)
+                throw InputError("faces " + std::to_string(input_face_of(corner(g[0]))) + " and " +
+                                 std::to_string(input_face_of(corner(g[1]))) +
+                                 " both run along edge " + std::to_string(a) + " -> " +
+                                 std::to_string(b) +
+                                 " in the same direction: their orientations are inconsistent");
+            }
+            // Split: glue the first use to the first use running the other way; the rest
+            // become boundary edges.
+            for (auto it = g + 1; it != g_end; ++it)
+              if (forward(*it) != forward(*g)) {
+                mate[corner(*g)] = corner(*it);
+                mate[corner(*it)] = corner(*g);
+                break;
+              }
+          }
+          g = g_end;
+        }
       }
-    }
+    });
   }
 
   // 3. Fans: the corners around a vertex joined across glued edges. Corner c's successor in
@@ -225,36 +242,38 @@ BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params) {
   {
     std::vector<uint32_t> fan_vertex(nc, kNone);
     std::vector<uint8_t> used(nv_in, 0), non_manifold(nv_in, 0);
-    for (uint32_t c = 0; c < nc; ++c) {
-      if (fan_vertex[c] != kNone) continue;
-      const uint32_t v = cv[c];
-      uint32_t w = v;
-      if (!used[v]) {
-        used[v] = 1;
-      } else {
-        if (reject)
-          throw InputError("vertex " + std::to_string(v) +
-                           " is non-manifold: its faces form several fans that meet only at "
-                           "this vertex");
-        if (!non_manifold[v]) {
-          non_manifold[v] = 1;
-          ++report.non_manifold_vertices;
+    serial_chunks(nc, kChunk, [&](size_t begin, size_t end) {
+      for (uint32_t c = uint32_t(begin); c < end; ++c) {
+        if (fan_vertex[c] != kNone) continue;
+        const uint32_t v = cv[c];
+        uint32_t w = v;
+        if (!used[v]) {
+          used[v] = 1;
+        } else {
+          if (reject)
+            throw InputError("vertex " + std::to_string(v) +
+                             " is non-manifold: its faces form several fans that meet only at "
+                             "this vertex");
+          if (!non_manifold[v]) {
+            non_manifold[v] = 1;
+            ++report.non_manifold_vertices;
+          }
+          w = uint32_t(origin.size());
+          origin.push_back(v);
         }
-        w = uint32_t(origin.size());
-        origin.push_back(v);
+        fan_vertex[c] = w;
+        for (uint32_t d = c; mate[d] != kNone;) {
+          d = next_corner(mate[d]);
+          if (fan_vertex[d] != kNone) break;  // back at c: a closed fan
+          fan_vertex[d] = w;
+        }
+        for (uint32_t d = c; mate[prev_corner(d)] != kNone;) {
+          d = mate[prev_corner(d)];
+          if (fan_vertex[d] != kNone) break;
+          fan_vertex[d] = w;
+        }
       }
-      fan_vertex[c] = w;
-      for (uint32_t d = c; mate[d] != kNone;) {
-        d = next_corner(mate[d]);
-        if (fan_vertex[d] != kNone) break;  // back at c: a closed fan
-        fan_vertex[d] = w;
-      }
-      for (uint32_t d = c; mate[prev_corner(d)] != kNone;) {
-        d = mate[prev_corner(d)];
-        if (fan_vertex[d] != kNone) break;
-        fan_vertex[d] = w;
-      }
-    }
+    });
     cv.swap(fan_vertex);
     report.added_vertices = origin.size() - nv_in;
   }
@@ -263,40 +282,44 @@ BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params) {
   // 4. Halfedges. Corner c owns the halfedge from cv[c] to cv[next(c)].
   std::vector<uint32_t> he(nc);
   uint32_t ne = 0;
-  for (uint32_t c = 0; c < nc; ++c) {
-    if (mate[c] == kNone) {
-      he[c] = 2 * ne++;
-    } else if (c < mate[c]) {
-      he[c] = 2 * ne;
-      he[mate[c]] = 2 * ne + 1;
-      ++ne;
+  serial_chunks(nc, kChunk, [&](size_t begin, size_t end) {
+    for (uint32_t c = uint32_t(begin); c < end; ++c) {
+      if (mate[c] == kNone) {
+        he[c] = 2 * ne++;
+      } else if (c < mate[c]) {
+        he[c] = 2 * ne;
+        he[mate[c]] = 2 * ne + 1;
+        ++ne;
+      }
     }
-  }
+  });
   HalfedgeMesh& mesh = result.mesh;
   mesh.resize_for_build(nv, ne, nf);
   auto& hconn = mesh.halfedge_connectivity();
   auto& vconn = mesh.vertex_connectivity();
   auto& fconn = mesh.face_connectivity();
   std::vector<HalfedgeId> boundary_out(nv);
-  for (uint32_t f = 0; f < nf; ++f) {
-    const uint32_t b = offsets[f], e = offsets[f + 1];
-    fconn[f].halfedge = HalfedgeId(he[b]);
-    for (uint32_t c = b; c < e; ++c) {
-      const uint32_t n = next_corner(c), p = prev_corner(c);
-      auto& h = hconn[he[c]];
-      h.to_vertex = VertexId(cv[n]);
-      h.next = HalfedgeId(he[n]);
-      h.prev = HalfedgeId(he[p]);
-      h.face = FaceId(f);
-      if (!vconn[cv[c]].halfedge.is_valid()) vconn[cv[c]].halfedge = HalfedgeId(he[c]);
-      if (mate[c] == kNone) {
-        const uint32_t o = he[c] ^ 1u;
-        hconn[o].to_vertex = VertexId(cv[c]);
-        hconn[o].face = FaceId();
-        boundary_out[cv[n]] = HalfedgeId(o);
+  serial_chunks(nf, kChunk, [&](size_t begin, size_t end) {
+    for (uint32_t f = uint32_t(begin); f < end; ++f) {
+      const uint32_t b = offsets[f], e = offsets[f + 1];
+      fconn[f].halfedge = HalfedgeId(he[b]);
+      for (uint32_t c = b; c < e; ++c) {
+        const uint32_t n = next_corner(c), p = prev_corner(c);
+        auto& h = hconn[he[c]];
+        h.to_vertex = VertexId(cv[n]);
+        h.next = HalfedgeId(he[n]);
+        h.prev = HalfedgeId(he[p]);
+        h.face = FaceId(f);
+        if (!vconn[cv[c]].halfedge.is_valid()) vconn[cv[c]].halfedge = HalfedgeId(he[c]);
+        if (mate[c] == kNone) {
+          const uint32_t o = he[c] ^ 1u;
+          hconn[o].to_vertex = VertexId(cv[c]);
+          hconn[o].face = FaceId();
+          boundary_out[cv[n]] = HalfedgeId(o);
+        }
       }
     }
-  }
+  });
   for (uint32_t c = 0; c < nc; ++c) {
     if (mate[c] != kNone) continue;
     const HalfedgeId b(he[c] ^ 1u);

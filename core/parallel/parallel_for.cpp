@@ -163,4 +163,10 @@ void parallel_for(size_t n, size_t grain, const std::function<void(size_t, size_
   if (failure) std::rethrow_exception(failure);
 }
 
+void serial_chunks(size_t n, size_t grain,
+                   const std::function<void(size_t begin, size_t end)>& body) {
+  grain = std::max<size_t>(grain, 1);
+  for (size_t begin = 0; begin < n; begin += grain) body(begin, std::min(n, begin + grain));
+}
+
 }  // namespace polylab

@@ -26,4 +26,14 @@ void set_thread_count(size_t threads);
 void parallel_for(size_t n, size_t grain, const std::function<void(size_t begin, size_t end)>& body,
                   Progress* progress = nullptr, const char* stage = "");
 
+/// Calls body(begin, end) for the chunks [0, grain), [grain, 2 grain), ... of [0, n) in order,
+/// on the calling thread: for a long loop whose steps depend on the ones before. Why chunks at
+/// all: a WebAssembly engine moves a function from its baseline code to optimized code only
+/// between calls (V8 has no on-stack replacement for wasm), so a loop over millions of
+/// elements in one call runs the whole of its first, cold, call in baseline code, about three
+/// times slower. A loop body called per chunk through here is a function of its own, and
+/// switches after the first chunks.
+void serial_chunks(size_t n, size_t grain,
+                   const std::function<void(size_t begin, size_t end)>& body);
+
 }  // namespace polylab

@@ -19,6 +19,10 @@ namespace polylab {
 
 namespace {
 
+// The passes over the edges run in chunks (serial_chunks, in order): a cold run in
+// WebAssembly then leaves baseline code after the first chunks, not after the whole remesh.
+constexpr size_t kChunk = size_t(1) << 14;
+
 class Remesher {
  public:
   Remesher(HalfedgeMesh& mesh, const IsotropicRemeshParams& params, IsotropicRemeshReport& report)
@@ -124,24 +128,25 @@ class Remesher {
   void split_long_edges() {
     for (int pass = 0; pass < 10; ++pass) {
       size_t splits = 0;
-      const size_t edges = m_.edges_size();
-      for (size_t i = 0; i < edges; ++i) {
-        const EdgeId e(static_cast<uint32_t>(i));
-        if (m_.is_deleted(e) || !(edge_length(m_, e) > high_)) continue;
-        const HalfedgeId h = m_.halfedge(e, 0);
-        const VertexId b = m_.to_vertex(h);
-        const bool feature = efeature_[e] != 0;
-        const VertexId v =
-            split_edge(m_, e, 0.5 * (m_.position(m_.from_vertex(h)) + m_.position(b)));
-        vlocked_[v] = 0;
-        vfeature_[v] = feature;
-        hint_[v] = hint_[b];  // the midpoint is on a triangle near its ends' ones
-        // split_edge leaves e from the old start to v; the other half runs from v to b, and
-        // the edges across the faces are new and not features.
-        for (HalfedgeId g : m_.halfedges(v))
-          efeature_[m_.edge(g)] = feature && (m_.edge(g) == e || m_.to_vertex(g) == b);
-        ++splits;
-      }
+      serial_chunks(m_.edges_size(), kChunk, [&](size_t begin, size_t end) {
+        for (size_t i = begin; i < end; ++i) {
+          const EdgeId e(static_cast<uint32_t>(i));
+          if (m_.is_deleted(e) || !(edge_length(m_, e) > high_)) continue;
+          const HalfedgeId h = m_.halfedge(e, 0);
+          const VertexId b = m_.to_vertex(h);
+          const bool feature = efeature_[e] != 0;
+          const VertexId v =
+              split_edge(m_, e, 0.5 * (m_.position(m_.from_vertex(h)) + m_.position(b)));
+          vlocked_[v] = 0;
+          vfeature_[v] = feature;
+          hint_[v] = hint_[b];  // the midpoint is on a triangle near its ends' ones
+          // split_edge leaves e from the old start to v; the other half runs from v to b, and
+          // the edges across the faces are new and not features.
+          for (HalfedgeId g : m_.halfedges(v))
+            efeature_[m_.edge(g)] = feature && (m_.edge(g) == e || m_.to_vertex(g) == b);
+          ++splits;
+        }
+      });
       r_.splits += splits;
       if (splits == 0) break;
     }
@@ -177,39 +182,41 @@ class Remesher {
     std::vector<int> changed(m_.vertices_size(), 0);
     for (int pass = 0; pass < 10; ++pass) {
       size_t collapses = 0;
-      for (size_t i = 0; i < m_.edges_size(); ++i) {
-        if ((i & 0xFFFF) == 0)
-          progress.step((pass + double(i) / double(m_.edges_size())) / 10,
-                        "collapsing short edges");
-        const EdgeId e(static_cast<uint32_t>(i));
-        if (m_.is_deleted(e)) continue;
-        // Refused last pass, and nothing near it has changed since (the cheaper test first).
-        if (pass > 0 && changed[m_.vertex(e, 0).idx()] < pass &&
-            changed[m_.vertex(e, 1).idx()] < pass)
-          continue;
-        if (!(edge_length(m_, e) < low_)) continue;
-        // Remove the vertex of lower valence (Botsch and Kobbelt), the other if that one may
-        // not go; the second direction is only tested when the first fails.
-        const HalfedgeId h01 = m_.halfedge(e, 0), h10 = m_.halfedge(e, 1);
-        const bool first01 = m_.valence(m_.from_vertex(h01)) <= m_.valence(m_.from_vertex(h10));
-        HalfedgeId h = first01 ? h01 : h10;
-        if (!collapse_allowed(h)) {
-          h = first01 ? h10 : h01;
-          if (!collapse_allowed(h)) continue;
+      serial_chunks(m_.edges_size(), kChunk, [&](size_t begin, size_t end) {
+        for (size_t i = begin; i < end; ++i) {
+          if ((i & 0xFFFF) == 0)
+            progress.step((pass + double(i) / double(m_.edges_size())) / 10,
+                          "collapsing short edges");
+          const EdgeId e(static_cast<uint32_t>(i));
+          if (m_.is_deleted(e)) continue;
+          // Refused last pass, and nothing near it has changed since (the cheaper test first).
+          if (pass > 0 && changed[m_.vertex(e, 0).idx()] < pass &&
+              changed[m_.vertex(e, 1).idx()] < pass)
+            continue;
+          if (!(edge_length(m_, e) < low_)) continue;
+          // Remove the vertex of lower valence (Botsch and Kobbelt), the other if that one may
+          // not go; the second direction is only tested when the first fails.
+          const HalfedgeId h01 = m_.halfedge(e, 0), h10 = m_.halfedge(e, 1);
+          const bool first01 = m_.valence(m_.from_vertex(h01)) <= m_.valence(m_.from_vertex(h10));
+          HalfedgeId h = first01 ? h01 : h10;
+          if (!collapse_allowed(h)) {
+            h = first01 ? h10 : h01;
+            if (!collapse_allowed(h)) continue;
+          }
+          // The collapse deletes edge(prev(h)) and edge(next(opposite(h))); a feature there
+          // passes to the edge of the same triangle that stays.
+          if (!m_.is_boundary(h) && efeature_[m_.edge(m_.prev(h))])
+            efeature_[m_.edge(m_.next(h))] = 1;
+          const HalfedgeId o = m_.opposite(h);
+          if (!m_.is_boundary(o) && efeature_[m_.edge(m_.next(o))])
+            efeature_[m_.edge(m_.prev(o))] = 1;
+          const VertexId kept = m_.to_vertex(h);
+          collapse(m_, h);
+          ++collapses;
+          changed[kept.idx()] = pass + 1;
+          for (VertexId w : m_.vertices(kept)) changed[w.idx()] = pass + 1;
         }
-        // The collapse deletes edge(prev(h)) and edge(next(opposite(h))); a feature there
-        // passes to the edge of the same triangle that stays.
-        if (!m_.is_boundary(h) && efeature_[m_.edge(m_.prev(h))])
-          efeature_[m_.edge(m_.next(h))] = 1;
-        const HalfedgeId o = m_.opposite(h);
-        if (!m_.is_boundary(o) && efeature_[m_.edge(m_.next(o))])
-          efeature_[m_.edge(m_.prev(o))] = 1;
-        const VertexId kept = m_.to_vertex(h);
-        collapse(m_, h);
-        ++collapses;
-        changed[kept.idx()] = pass + 1;
-        for (VertexId w : m_.vertices(kept)) changed[w.idx()] = pass + 1;
-      }
+      });
       r_.collapses += collapses;
       if (collapses == 0) break;
     }
@@ -241,32 +248,34 @@ class Remesher {
       return std::abs(valence[v.idx()] + change - (m_.is_boundary(v) ? 4 : 6));
     };
     size_t collapses = 0;
-    for (size_t i = 0; i < m_.edges_size(); ++i) {
-      const EdgeId e(static_cast<uint32_t>(i));
-      if (m_.is_deleted(e) || m_.is_boundary(e) || efeature_[e]) continue;
-      const HalfedgeId h = m_.halfedge(e, 0), o = m_.halfedge(e, 1);
-      const VertexId a = m_.from_vertex(h), b = m_.to_vertex(h);
-      if (vfeature_[a] || vfeature_[b] || m_.is_boundary(a) || m_.is_boundary(b)) continue;
-      const VertexId c = m_.to_vertex(m_.next(h)), d = m_.to_vertex(m_.next(o));
-      const int before = deviation(a) + deviation(b) + deviation(c) + deviation(d);
-      // The merged vertex keeps the neighbours of both ends but a, b, c, d counted once.
-      const int after = std::abs(valence[a.idx()] + valence[b.idx()] - 4 - 6) + deviation(c, -1) +
-                        deviation(d, -1);
-      if (after >= before) continue;
-      const Vec3 mid = 0.5 * (m_.position(a) + m_.position(b));
-      const Vec3 old_b = m_.position(b);
-      m_.position(b) = mid;
-      const bool ok = collapse_allowed(h);
-      if (!ok) {
-        m_.position(b) = old_b;
-        continue;
+    serial_chunks(m_.edges_size(), kChunk, [&](size_t begin, size_t end) {
+      for (size_t i = begin; i < end; ++i) {
+        const EdgeId e(static_cast<uint32_t>(i));
+        if (m_.is_deleted(e) || m_.is_boundary(e) || efeature_[e]) continue;
+        const HalfedgeId h = m_.halfedge(e, 0), o = m_.halfedge(e, 1);
+        const VertexId a = m_.from_vertex(h), b = m_.to_vertex(h);
+        if (vfeature_[a] || vfeature_[b] || m_.is_boundary(a) || m_.is_boundary(b)) continue;
+        const VertexId c = m_.to_vertex(m_.next(h)), d = m_.to_vertex(m_.next(o));
+        const int before = deviation(a) + deviation(b) + deviation(c) + deviation(d);
+        // The merged vertex keeps the neighbours of both ends but a, b, c, d counted once.
+        const int after = std::abs(valence[a.idx()] + valence[b.idx()] - 4 - 6) + deviation(c, -1) +
+                          deviation(d, -1);
+        if (after >= before) continue;
+        const Vec3 mid = 0.5 * (m_.position(a) + m_.position(b));
+        const Vec3 old_b = m_.position(b);
+        m_.position(b) = mid;
+        const bool ok = collapse_allowed(h);
+        if (!ok) {
+          m_.position(b) = old_b;
+          continue;
+        }
+        collapse(m_, h);
+        ++collapses;
+        // b has the merged ring, c and d lost an edge: b and its ring are counted again.
+        valence[b.idx()] = int(m_.valence(b));
+        for (VertexId w : m_.vertices(b)) valence[w.idx()] = int(m_.valence(w));
       }
-      collapse(m_, h);
-      ++collapses;
-      // b has the merged ring, c and d lost an edge: b and its ring are counted again.
-      valence[b.idx()] = int(m_.valence(b));
-      for (VertexId w : m_.vertices(b)) valence[w.idx()] = int(m_.valence(w));
-    }
+    });
     r_.collapses += collapses;
   }
 
@@ -293,17 +302,19 @@ class Remesher {
       progress.set_range(0.75 + 0.25 * round / rounds, 0.75 + 0.25 * (round + 1) / rounds);
       progress.step(0, "moving irregular vertices together");
       Valences valences(m_);
-      for (size_t i = 0; i < m_.edges_size(); ++i) {
-        const EdgeId e{uint32_t(i)};
-        if (m_.is_deleted(e)) continue;
-        // Lowering flips always, neutral ones with probability 1/2.
-        const int gain = glide_gain(e, valences);
-        if (gain > 0 || (gain == 0 && random.uniform() < 0.5)) {
-          valences.flip(m_, e);
-          flip(m_, e);
-          ++r_.flips;
+      serial_chunks(m_.edges_size(), kChunk, [&](size_t begin, size_t end) {
+        for (size_t i = begin; i < end; ++i) {
+          const EdgeId e{uint32_t(i)};
+          if (m_.is_deleted(e)) continue;
+          // Lowering flips always, neutral ones with probability 1/2.
+          const int gain = glide_gain(e, valences);
+          if (gain > 0 || (gain == 0 && random.uniform() < 0.5)) {
+            valences.flip(m_, e);
+            flip(m_, e);
+            ++r_.flips;
+          }
         }
-      }
+      });
       equalize_valences(progress);
       // Projection every other round: the relaxation stays in the tangent plane.
       tangential_relaxation(progress, round % 2 == 1 || round == rounds - 1);

@@ -20,6 +20,10 @@ namespace polylab::qem {
 
 namespace {
 
+// The long serial loops run in chunks (serial_chunks), so that a cold run in WebAssembly
+// leaves baseline code after the first chunks.
+constexpr size_t kChunk = size_t(1) << 14;
+
 struct Candidate {
   uint32_t a, b;
   float error;
@@ -93,14 +97,17 @@ class BatchedSimplifier {
             edge_goal < ranked_.size() ? 1.5f * ranked_[edge_goal].error : INFINITY;
         const size_t before = log_.size();
         last_pass_begin = before;
-        for (const Candidate& c : ranked_) {
-          if (faces_ <= target) break;
-          if (c.error > error_limit) break;
-          if (touched_[c.a] || touched_[c.b]) continue;
-          if (collapse_if_ok(c.a, c.b, max_squared_error, error_limit) &&
-              (log_.size() & 0x3FF) == 0)
-            step();
-        }
+        bool done = false;
+        serial_chunks(ranked_.size(), kChunk, [&](size_t begin, size_t end) {
+          for (size_t i = begin; i < end && !done; ++i) {
+            const Candidate& c = ranked_[i];
+            done = faces_ <= target || c.error > error_limit;
+            if (done || touched_[c.a] || touched_[c.b]) continue;
+            if (collapse_if_ok(c.a, c.b, max_squared_error, error_limit) &&
+                (log_.size() & 0x3FF) == 0)
+              step();
+          }
+        });
         if (log_.size() == before) {
           report.stopped_by_error = over_bound;
           break;
@@ -142,13 +149,17 @@ class BatchedSimplifier {
     apply_merges();
     const size_t n = m_.vertices_size();
     first_.assign(n + 1, 0);
-    for (uint32_t v : corners_) ++first_[v + 1];
+    serial_chunks(corners_.size(), kChunk, [&](size_t begin, size_t end) {
+      for (size_t c = begin; c < end; ++c) ++first_[corners_[c] + 1];
+    });
     for (size_t v = 0; v < n; ++v) first_[v + 1] += first_[v];
     fan_.resize(corners_.size());
     fill_.assign(first_.begin(), first_.end() - 1);
-    for (size_t t = 0; t < corners_.size(); t += 3)
-      for (int k = 0; k < 3; ++k)
-        fan_[fill_[corners_[t + k]]++] = {corners_[t + (k + 1) % 3], corners_[t + (k + 2) % 3]};
+    serial_chunks(corners_.size() / 3, kChunk, [&](size_t begin, size_t end) {
+      for (size_t t = 3 * begin; t < 3 * end; t += 3)
+        for (int k = 0; k < 3; ++k)
+          fan_[fill_[corners_[t + k]]++] = {corners_[t + (k + 1) % 3], corners_[t + (k + 2) % 3]};
+    });
   }
 
   // Calls f(u, w) for each live triangle (v, u, w) at a vertex v that has not merged this
@@ -312,7 +323,7 @@ class BatchedSimplifier {
       p_.on_collapse({from, to, x, chosen_error, std::sqrt(chosen_error)}, faces_ - removed);
     blend_.merge(VertexId(from), VertexId(to), x);
     pos_[to] = x;
-    quadric_[to] = q;
+    quadric_[to] += quadric_[from];  // q: the same sums (addition commutes), without a copy
     constrained_[to] |= constrained_[from];
     boundary_[to] |= boundary_[from];
     merged_into_[from] = to;

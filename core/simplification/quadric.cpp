@@ -4,6 +4,7 @@
 
 #include "core/measures/quality.h"
 #include "core/mesh/measures.h"
+#include "core/parallel/parallel_for.h"
 
 namespace polylab::qem {
 
@@ -38,17 +39,20 @@ InitialQuadrics initial_quadrics(const HalfedgeMesh& m, const std::vector<uint32
   q.quadric.resize(m.vertices_size());
   q.constrained.assign(m.vertices_size(), 0);
   const std::vector<Vec3>& pos = m.positions();
-  for (size_t t = 0; t < corners.size(); t += 3) {
-    const Vec3 &p0 = pos[corners[t]], &p1 = pos[corners[t + 1]], &p2 = pos[corners[t + 2]];
-    const Vec3 cross = (p1 - p0).cross(p2 - p0);
-    const double area = 0.5 * cross.norm();
-    if (!(area > 0)) continue;
-    const Vec3 n = cross.normalized();
-    // Unweighted planes, as Garland and Heckbert: area weights let small protruding features
-    // (ear tips, noses) collapse early, which raised the Hausdorff error in our tests.
-    const Quadric plane = Quadric::plane(n, -n.dot(p0), 1.0);
-    for (int k = 0; k < 3; ++k) q.quadric[corners[t + k]] += plane;
-  }
+  // In chunks of triangles (serial_chunks): a cold run in WebAssembly leaves baseline code.
+  serial_chunks(corners.size() / 3, size_t(1) << 14, [&](size_t begin, size_t end) {
+    for (size_t t = 3 * begin; t < 3 * end; t += 3) {
+      const Vec3 &p0 = pos[corners[t]], &p1 = pos[corners[t + 1]], &p2 = pos[corners[t + 2]];
+      const Vec3 cross = (p1 - p0).cross(p2 - p0);
+      const double area = 0.5 * cross.norm();
+      if (!(area > 0)) continue;
+      const Vec3 n = cross.normalized();
+      // Unweighted planes, as Garland and Heckbert: area weights let small protruding features
+      // (ear tips, noses) collapse early, which raised the Hausdorff error in our tests.
+      const Quadric plane = Quadric::plane(n, -n.dot(p0), 1.0);
+      for (int k = 0; k < 3; ++k) q.quadric[corners[t + k]] += plane;
+    }
+  });
   const double cos_feature = std::cos(p.feature_angle * M_PI / 180);
   for (EdgeId e : m.edges()) {
     const bool boundary = m.is_boundary(e);

@@ -34,9 +34,13 @@ struct Quadric {
     b0 += o.b0, b1 += o.b1, b2 += o.b2, c += o.c;
     return *this;
   }
+  // Field by field rather than as a copy then +=: in WebAssembly (without bulk memory) a copy
+  // of the 80-byte struct is a call to memcpy, a large part of a simplification's profile.
   Quadric operator+(const Quadric& o) const {
-    Quadric q = *this;
-    q += o;
+    Quadric q;
+    q.a00 = a00 + o.a00, q.a01 = a01 + o.a01, q.a02 = a02 + o.a02, q.a11 = a11 + o.a11;
+    q.a12 = a12 + o.a12, q.a22 = a22 + o.a22, q.b0 = b0 + o.b0, q.b1 = b1 + o.b1;
+    q.b2 = b2 + o.b2, q.c = c + o.c;
     return q;
   }
   double eval(const Vec3& x) const {
@@ -73,8 +77,10 @@ struct Quadric {
 /// right (a corner held by constraint planes) or better, that endpoint wins. The midpoint
 /// itself never does: the minimizer minimizes q(x) + e |x - mid|^2, so q there is at most
 /// q(mid). Recomputed when needed rather than stored: a few dozen flops are cheaper than a
-/// cache miss into an array.
-inline Vec3 best_position(const Quadric& q, const Vec3& pa, const Vec3& pb, double& error) {
+/// cache miss into an array. Always inlined: in WebAssembly its call, the arguments passed
+/// through the stack, stood out in the profile of the batched loop.
+__attribute__((always_inline)) inline Vec3 best_position(const Quadric& q, const Vec3& pa,
+                                                         const Vec3& pb, double& error) {
   const Vec3 mid = 0.5 * (pa + pb);
   Vec3 best = q.minimizer(mid);
   error = q.eval(best);

@@ -42,6 +42,27 @@ TEST(Parallel, EveryIndexRunsOnceInChunksThatDoNotDependOnTheThreads) {
     }
 }
 
+TEST(Parallel, SerialChunksRunInOrderOnTheCallersThread) {
+  const Threads use(3);
+  for (size_t n : {0, 1, 99, 100, 101, 1000}) {
+    std::vector<std::pair<size_t, size_t>> chunks;
+    serial_chunks(n, 100, [&](size_t begin, size_t end) { chunks.push_back({begin, end}); });
+    ASSERT_EQ(chunks.size(), (n + 99) / 100) << n;
+    for (size_t c = 0; c < chunks.size(); ++c)
+      EXPECT_EQ(chunks[c], std::make_pair(100 * c, std::min(n, 100 * c + 100))) << n;
+  }
+  const std::thread::id caller = std::this_thread::get_id();
+  std::set<std::thread::id> ids;
+  serial_chunks(64, 1, [&](size_t, size_t) { ids.insert(std::this_thread::get_id()); });
+  EXPECT_EQ(ids, std::set<std::thread::id>{caller});
+  EXPECT_EQ(error_of([] {
+              serial_chunks(1000, 10, [](size_t begin, size_t) {
+                if (begin == 500) throw InputError("chunk 50 failed");
+              });
+            }),
+            "chunk 50 failed");
+}
+
 TEST(Parallel, UsesTheThreadsItIsGiven) {
   const Threads use(2);
   std::mutex mutex;

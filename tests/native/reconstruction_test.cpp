@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "core/isosurface/analytic_fields.h"
+#include "core/isosurface/cube_contours.h"
 #include "core/isosurface/dual_contouring.h"
 #include "core/isosurface/dual_marching_cubes.h"
 #include "core/isosurface/marching_cubes.h"
@@ -95,6 +96,24 @@ TEST(MarchingCubes, AnalyticFieldsGiveClosedManifoldsOfTheRightTopology) {
     EXPECT_LE(euler_characteristic(*m), 0);
     EXPECT_GE(genus(*m), 10);
   }
+}
+
+TEST(MarchingCubes, TheAsymptoticDeciderJoinsDiagonalCornersBelowTheSaddle) {
+  // Two diagonal corners of one face inside (-1), its other two at `other`, the rest of the
+  // cube at 1: the saddle of the face's bilinear interpolant, (1 - other^2) / (-2 - 2 other),
+  // is below the level for other < 1, where the corners join across the face in one loop;
+  // above it they stay two corner triangles.
+  const int faces[6][4] = {{0, 2, 6, 4}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                           {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 5, 7, 6}};
+  for (const auto& q : faces)
+    for (const float other : {0.5f, 2.0f}) {
+      float v[8];
+      std::fill(v, v + 8, 1.0f);
+      v[q[0]] = v[q[2]] = -1;
+      v[q[1]] = v[q[3]] = other;
+      const CubeContour& c = cube_contour(v, (1 << q[0]) | (1 << q[2]));
+      EXPECT_EQ(int(c.loops), other < 1 ? 1 : 2) << "face " << q[0] << q[1] << q[2] << q[3];
+    }
 }
 
 TEST(MarchingCubes, SaddleFacesNeverCrack) {
