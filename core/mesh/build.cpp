@@ -11,10 +11,6 @@ namespace polylab {
 
 namespace {
 
-// The long loops run in chunks through serial_chunks, so that a cold call in WebAssembly
-// leaves baseline code after the first chunks.
-constexpr size_t kChunk = size_t(1) << 16;
-
 void check_soup(const PolygonSoup& soup) {
   const size_t nv = soup.positions.size();
   if (soup.face_offsets.empty() || soup.face_offsets.front() != 0)
@@ -23,7 +19,7 @@ void check_soup(const PolygonSoup& soup) {
     throw InputError("face offsets end at " + std::to_string(soup.face_offsets.back()) +
                      " but there are " + std::to_string(soup.face_vertices.size()) +
                      " face vertex indices");
-  serial_chunks(soup.face_offsets.size() - 1, kChunk, [&](size_t begin, size_t end) {
+  serial_chunks(soup.face_offsets.size() - 1, kSerialChunk, [&](size_t begin, size_t end) {
     for (size_t f = begin; f < end; ++f) {
       // Offsets that run past the indices, or back (a snapshot's are the file's), are refused
       // before any index is read; in 64 bits, so that an offset near 2^32 cannot wrap.
@@ -78,6 +74,8 @@ bool uses_a_vertex_twice(const uint32_t* v, size_t n) {
 
 }  // namespace
 
+// The long loops here run in order through serial_chunks, which lets a cold run in
+// WebAssembly leave baseline code after the first chunks.
 BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params) {
   check_soup(soup);
   const bool reject = params.policy == NonManifoldPolicy::Reject;
@@ -101,7 +99,7 @@ BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params) {
   // Written in place rather than pushed: this loop runs once per face of every mesh built.
   uint32_t nf = 0, nc = 0;
   bool triangles = true;
-  serial_chunks(soup.num_faces(), kChunk, [&](size_t begin, size_t end) {
+  serial_chunks(soup.num_faces(), kSerialChunk, [&](size_t begin, size_t end) {
     for (uint32_t f = uint32_t(begin); f < end; ++f) {
       const uint32_t b = soup.face_offsets[f], e = soup.face_offsets[f + 1];
       const uint32_t* v = &soup.face_vertices[b];
@@ -157,7 +155,7 @@ BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params) {
   std::vector<uint32_t> mate(nc, kNone);
   {
     std::vector<uint32_t> bucket_start(nv_in + 1, 0);
-    serial_chunks(nc, kChunk, [&](size_t begin, size_t end) {
+    serial_chunks(nc, kSerialChunk, [&](size_t begin, size_t end) {
       for (uint32_t c = uint32_t(begin); c < end; ++c)
         ++bucket_start[std::min(cv[c], cv[next_corner(c)]) + 1];
     });
@@ -167,7 +165,7 @@ BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params) {
     // endpoint) so that a plain integer sort groups the edges, uses in corner order, and the
     // groups read no other array.
     std::vector<uint64_t> keyed(nc);
-    serial_chunks(nc, kChunk, [&](size_t begin, size_t end) {
+    serial_chunks(nc, kSerialChunk, [&](size_t begin, size_t end) {
       for (uint32_t c = uint32_t(begin); c < end; ++c) {
         const uint32_t a = cv[c], b = cv[next_corner(c)];
         keyed[fill[std::min(a, b)]++] =
@@ -177,7 +175,7 @@ BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params) {
     auto upper = [](uint64_t key) { return uint32_t(key >> 32); };
     auto corner = [](uint64_t key) { return uint32_t(key) >> 1; };
     auto forward = [](uint64_t key) { return (key & 1) != 0; };
-    serial_chunks(nv_in, kChunk, [&](size_t first, size_t last) {
+    serial_chunks(nv_in, kSerialChunk, [&](size_t first, size_t last) {
       for (uint32_t v = uint32_t(first); v < last; ++v) {
         const auto begin = keyed.begin() + bucket_start[v],
                    end = keyed.begin() + bucket_start[v + 1];
@@ -242,7 +240,7 @@ BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params) {
   {
     std::vector<uint32_t> fan_vertex(nc, kNone);
     std::vector<uint8_t> used(nv_in, 0), non_manifold(nv_in, 0);
-    serial_chunks(nc, kChunk, [&](size_t begin, size_t end) {
+    serial_chunks(nc, kSerialChunk, [&](size_t begin, size_t end) {
       for (uint32_t c = uint32_t(begin); c < end; ++c) {
         if (fan_vertex[c] != kNone) continue;
         const uint32_t v = cv[c];
@@ -282,7 +280,7 @@ BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params) {
   // 4. Halfedges. Corner c owns the halfedge from cv[c] to cv[next(c)].
   std::vector<uint32_t> he(nc);
   uint32_t ne = 0;
-  serial_chunks(nc, kChunk, [&](size_t begin, size_t end) {
+  serial_chunks(nc, kSerialChunk, [&](size_t begin, size_t end) {
     for (uint32_t c = uint32_t(begin); c < end; ++c) {
       if (mate[c] == kNone) {
         he[c] = 2 * ne++;
@@ -299,7 +297,7 @@ BuildResult build_mesh(const PolygonSoup& soup, const BuildParams& params) {
   auto& vconn = mesh.vertex_connectivity();
   auto& fconn = mesh.face_connectivity();
   std::vector<HalfedgeId> boundary_out(nv);
-  serial_chunks(nf, kChunk, [&](size_t begin, size_t end) {
+  serial_chunks(nf, kSerialChunk, [&](size_t begin, size_t end) {
     for (uint32_t f = uint32_t(begin); f < end; ++f) {
       const uint32_t b = offsets[f], e = offsets[f + 1];
       fconn[f].halfedge = HalfedgeId(he[b]);

@@ -94,15 +94,6 @@ bool HalfedgeMesh::is_manifold(VertexId v) const {
   return gaps < 2;
 }
 
-size_t HalfedgeMesh::valence(VertexId v) const {
-  size_t n = 0;
-  for (HalfedgeId h : halfedges(v)) {
-    (void)h;
-    ++n;
-  }
-  return n;
-}
-
 size_t HalfedgeMesh::valence(FaceId f) const {
   size_t n = 0;
   for (HalfedgeId h : halfedges(f)) {

@@ -397,6 +397,17 @@ inline EdgeId EdgeOf::operator()(const HalfedgeMesh& m, HalfedgeId h) const {
   return m.edge(h);
 }
 
+// Inline: the remesher and the flips ask for valences in their inner loops, and in
+// WebAssembly an out-of-line call there showed in the profile.
+inline size_t HalfedgeMesh::valence(VertexId v) const {
+  size_t n = 0;
+  for (HalfedgeId h : halfedges(v)) {
+    (void)h;
+    ++n;
+  }
+  return n;
+}
+
 template <>
 inline void ElementIterator<VertexId>::skip_deleted() {
   while (index_ < end_ && mesh_->is_deleted(VertexId(index_))) ++index_;

@@ -100,10 +100,6 @@ BoundingBox bounding_box(const HalfedgeMesh& mesh) {
   return box;
 }
 
-double edge_length(const HalfedgeMesh& mesh, EdgeId e) {
-  return (mesh.position(mesh.vertex(e, 0)) - mesh.position(mesh.vertex(e, 1))).norm();
-}
-
 EdgeLengthStats edge_length_stats(const HalfedgeMesh& mesh) {
   EdgeLengthStats s;
   double sum = 0, sum_sq = 0;

@@ -53,6 +53,9 @@ struct EdgeLengthStats {
 };
 EdgeLengthStats edge_length_stats(const HalfedgeMesh& mesh);
 
-double edge_length(const HalfedgeMesh& mesh, EdgeId e);
+// Inline: called per edge in the remesher's passes.
+inline double edge_length(const HalfedgeMesh& mesh, EdgeId e) {
+  return (mesh.position(mesh.vertex(e, 0)) - mesh.position(mesh.vertex(e, 1))).norm();
+}
 
 }  // namespace polylab

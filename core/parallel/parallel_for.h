@@ -36,4 +36,8 @@ void parallel_for(size_t n, size_t grain, const std::function<void(size_t begin,
 void serial_chunks(size_t n, size_t grain,
                    const std::function<void(size_t begin, size_t end)>& body);
 
+/// The grain the kernels give serial_chunks: a call per chunk costs nothing beside its work,
+/// and a cold run leaves baseline code within the first few chunks.
+constexpr size_t kSerialChunk = size_t(1) << 14;
+
 }  // namespace polylab

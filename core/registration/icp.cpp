@@ -99,16 +99,20 @@ RigidTransform icp_in_order(const std::vector<Vec3>& source,
                              : target.tree.nearest(moved[i], nearest[i], &nearest_d2[i]);
       }
     });
-    for (size_t i = 0; i < source.size(); ++i) {
-      const uint32_t j = nearest[i];
-      const double d2 = nearest_d2[i];
-      if (d2 > reject2 ||
-          (check_normals && (t.rotation * source_normals[i]).dot(target.normals[j]) < min_cos)) {
-        if (told) rejected.emplace_back(uint32_t(i), j);
-        continue;
+    // The serial loops run in chunks (serial_chunks), in order: a cold run in WebAssembly
+    // then leaves baseline code after the first chunks, not after the whole alignment.
+    serial_chunks(source.size(), kSerialChunk, [&](size_t begin, size_t end) {
+      for (size_t i = begin; i < end; ++i) {
+        const uint32_t j = nearest[i];
+        const double d2 = nearest_d2[i];
+        if (d2 > reject2 ||
+            (check_normals && (t.rotation * source_normals[i]).dot(target.normals[j]) < min_cos)) {
+          if (told) rejected.emplace_back(uint32_t(i), j);
+          continue;
+        }
+        pairs.push_back({uint32_t(i), j, d2});
       }
-      pairs.push_back({uint32_t(i), j, d2});
-    }
+    });
     if (params.adaptive_rejection && pairs.size() > 3) {
       d2.resize(pairs.size());
       for (size_t k = 0; k < pairs.size(); ++k) d2[k] = pairs[k].distance2;
@@ -140,11 +144,15 @@ RigidTransform icp_in_order(const std::vector<Vec3>& source,
           "ICP found fewer than 3 corresponding pairs: the models do not overlap "
           "(align them roughly first, or raise the rejection distance)");
     double sum = 0;
-    for (const Pair& p : pairs)
-      sum += plane ? std::pow((moved[p.source] - target.tree.points()[p.target])
-                                  .dot(target.normals[p.target]),
-                              2)
-                   : p.distance2;
+    serial_chunks(pairs.size(), kSerialChunk, [&](size_t begin, size_t end) {
+      for (size_t k = begin; k < end; ++k) {
+        const Pair& p = pairs[k];
+        sum += plane ? std::pow((moved[p.source] - target.tree.points()[p.target])
+                                    .dot(target.normals[p.target]),
+                                2)
+                     : p.distance2;
+      }
+    });
     const double rms = std::sqrt(sum / double(pairs.size()));
     r.rms.push_back(rms);
     r.pairs = pairs.size();
@@ -166,15 +174,18 @@ RigidTransform icp_in_order(const std::vector<Vec3>& source,
       // translation u: a 6x6 normal system.
       Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
       Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
-      for (const Pair& p : pairs) {
-        const Vec3& q = target.tree.points()[p.target];
-        const Vec3& n = target.normals[p.target];
-        const Vec3& x = moved[p.source];
-        Eigen::Matrix<double, 6, 1> a;
-        a << x.cross(n), n;
-        A += a * a.transpose();
-        b += a * (q - x).dot(n);
-      }
+      serial_chunks(pairs.size(), kSerialChunk, [&](size_t begin, size_t end) {
+        for (size_t k = begin; k < end; ++k) {
+          const Pair& p = pairs[k];
+          const Vec3& q = target.tree.points()[p.target];
+          const Vec3& n = target.normals[p.target];
+          const Vec3& x = moved[p.source];
+          Eigen::Matrix<double, 6, 1> a;
+          a << x.cross(n), n;
+          A += a * a.transpose();
+          b += a * (q - x).dot(n);
+        }
+      });
       const Eigen::Matrix<double, 6, 1> x = A.ldlt().solve(b);
       if (!x.allFinite())
         throw InputError("ICP: the pairs do not constrain the pose (a plane or a line?)");

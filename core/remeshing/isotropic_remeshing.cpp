@@ -19,10 +19,6 @@ namespace polylab {
 
 namespace {
 
-// The passes over the edges run in chunks (serial_chunks, in order): a cold run in
-// WebAssembly then leaves baseline code after the first chunks, not after the whole remesh.
-constexpr size_t kChunk = size_t(1) << 14;
-
 class Remesher {
  public:
   Remesher(HalfedgeMesh& mesh, const IsotropicRemeshParams& params, IsotropicRemeshReport& report)
@@ -128,7 +124,7 @@ class Remesher {
   void split_long_edges() {
     for (int pass = 0; pass < 10; ++pass) {
       size_t splits = 0;
-      serial_chunks(m_.edges_size(), kChunk, [&](size_t begin, size_t end) {
+      serial_chunks(m_.edges_size(), kSerialChunk, [&](size_t begin, size_t end) {
         for (size_t i = begin; i < end; ++i) {
           const EdgeId e(static_cast<uint32_t>(i));
           if (m_.is_deleted(e) || !(edge_length(m_, e) > high_)) continue;
@@ -182,7 +178,7 @@ class Remesher {
     std::vector<int> changed(m_.vertices_size(), 0);
     for (int pass = 0; pass < 10; ++pass) {
       size_t collapses = 0;
-      serial_chunks(m_.edges_size(), kChunk, [&](size_t begin, size_t end) {
+      serial_chunks(m_.edges_size(), kSerialChunk, [&](size_t begin, size_t end) {
         for (size_t i = begin; i < end; ++i) {
           if ((i & 0xFFFF) == 0)
             progress.step((pass + double(i) / double(m_.edges_size())) / 10,
@@ -248,7 +244,7 @@ class Remesher {
       return std::abs(valence[v.idx()] + change - (m_.is_boundary(v) ? 4 : 6));
     };
     size_t collapses = 0;
-    serial_chunks(m_.edges_size(), kChunk, [&](size_t begin, size_t end) {
+    serial_chunks(m_.edges_size(), kSerialChunk, [&](size_t begin, size_t end) {
       for (size_t i = begin; i < end; ++i) {
         const EdgeId e(static_cast<uint32_t>(i));
         if (m_.is_deleted(e) || m_.is_boundary(e) || efeature_[e]) continue;
@@ -302,7 +298,7 @@ class Remesher {
       progress.set_range(0.75 + 0.25 * round / rounds, 0.75 + 0.25 * (round + 1) / rounds);
       progress.step(0, "moving irregular vertices together");
       Valences valences(m_);
-      serial_chunks(m_.edges_size(), kChunk, [&](size_t begin, size_t end) {
+      serial_chunks(m_.edges_size(), kSerialChunk, [&](size_t begin, size_t end) {
         for (size_t i = begin; i < end; ++i) {
           const EdgeId e{uint32_t(i)};
           if (m_.is_deleted(e)) continue;

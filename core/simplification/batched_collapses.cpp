@@ -20,10 +20,6 @@ namespace polylab::qem {
 
 namespace {
 
-// The long serial loops run in chunks (serial_chunks), so that a cold run in WebAssembly
-// leaves baseline code after the first chunks.
-constexpr size_t kChunk = size_t(1) << 14;
-
 struct Candidate {
   uint32_t a, b;
   float error;
@@ -98,7 +94,7 @@ class BatchedSimplifier {
         const size_t before = log_.size();
         last_pass_begin = before;
         bool done = false;
-        serial_chunks(ranked_.size(), kChunk, [&](size_t begin, size_t end) {
+        serial_chunks(ranked_.size(), kSerialChunk, [&](size_t begin, size_t end) {
           for (size_t i = begin; i < end && !done; ++i) {
             const Candidate& c = ranked_[i];
             done = faces_ <= target || c.error > error_limit;
@@ -149,13 +145,13 @@ class BatchedSimplifier {
     apply_merges();
     const size_t n = m_.vertices_size();
     first_.assign(n + 1, 0);
-    serial_chunks(corners_.size(), kChunk, [&](size_t begin, size_t end) {
+    serial_chunks(corners_.size(), kSerialChunk, [&](size_t begin, size_t end) {
       for (size_t c = begin; c < end; ++c) ++first_[corners_[c] + 1];
     });
     for (size_t v = 0; v < n; ++v) first_[v + 1] += first_[v];
     fan_.resize(corners_.size());
     fill_.assign(first_.begin(), first_.end() - 1);
-    serial_chunks(corners_.size() / 3, kChunk, [&](size_t begin, size_t end) {
+    serial_chunks(corners_.size() / 3, kSerialChunk, [&](size_t begin, size_t end) {
       for (size_t t = 3 * begin; t < 3 * end; t += 3)
         for (int k = 0; k < 3; ++k)
           fan_[fill_[corners_[t + k]]++] = {corners_[t + (k + 1) % 3], corners_[t + (k + 2) % 3]};

@@ -40,7 +40,7 @@ InitialQuadrics initial_quadrics(const HalfedgeMesh& m, const std::vector<uint32
   q.constrained.assign(m.vertices_size(), 0);
   const std::vector<Vec3>& pos = m.positions();
   // In chunks of triangles (serial_chunks): a cold run in WebAssembly leaves baseline code.
-  serial_chunks(corners.size() / 3, size_t(1) << 14, [&](size_t begin, size_t end) {
+  serial_chunks(corners.size() / 3, kSerialChunk, [&](size_t begin, size_t end) {
     for (size_t t = 3 * begin; t < 3 * end; t += 3) {
       const Vec3 &p0 = pos[corners[t]], &p1 = pos[corners[t + 1]], &p2 = pos[corners[t + 2]];
       const Vec3 cross = (p1 - p0).cross(p2 - p0);
