@@ -243,23 +243,23 @@ if (peers.length > 0) {
     '',
     'Simplification side by side: the 1.3M-triangle bumpy sphere (1pct, 10pct), the bunny, a 25k-face torus (error: fraction of the bbox diagonal, symmetric):',
     '',
-    '| method | faces | ms | Hausdorff | RMS |',
-    '|---|---:|---:|---:|---:|',
+    '| method | faces | warm ms | cold ms | Hausdorff | RMS |',
+    '|---|---:|---:|---:|---:|---:|',
   );
   for (const r of rows.filter((x) => x.case.startsWith('simplify.qem'))) {
-    for (const [where, ms, f] of [
-      ['native', r.native_ms, r.figures.native],
-      ['wasm', r.wasm_ms, r.figures.wasm],
+    for (const [where, ms, coldMs, f] of [
+      ['native', r.native_ms, r.native_cold_ms, r.figures.native],
+      ['wasm', r.wasm_ms, r.wasm_cold_ms, r.figures.wasm],
     ]) {
       if (f)
         lines.push(
-          `| Polylab ${r.case.replace('simplify.', '')} (${where}) | ${f.faces} | ${fmt(ms)} | ${pct(f.hausdorff_ratio)} | ${pct(f.rms_ratio)} |`,
+          `| Polylab ${r.case.replace('simplify.', '')} (${where}) | ${f.faces} | ${fmt(ms)} | ${fmt(coldMs)} | ${pct(f.hausdorff_ratio)} | ${pct(f.rms_ratio)} |`,
         );
     }
   }
   for (const p of peers)
     lines.push(
-      `| ${p.case} (npm, wasm) | ${p.faces} | ${fmt(p.ms)} | ${pct(p.hausdorff_ratio)} | ${pct(p.rms_ratio)} |`,
+      `| ${p.case} (npm, wasm) | ${p.faces} | ${fmt(p.ms)} | ${fmt(p.cold_ms)} | ${pct(p.hausdorff_ratio)} | ${pct(p.rms_ratio)} |`,
     );
   // Issue 19's aims: Polylab's wasm time at or below meshoptimizer's, RMS at most 0.75 of its,
   // Hausdorff no worse.
@@ -272,8 +272,8 @@ if (peers.length > 0) {
     '',
     'Against meshoptimizer (npm, wasm), same run: Polylab wasm over each meshoptimizer method',
     '',
-    '| case | meshoptimizer | time ratio | RMS ratio | Hausdorff ratio |',
-    '|---|---|---:|---:|---:|',
+    '| case | meshoptimizer | warm time ratio | cold time ratio | RMS ratio | Hausdorff ratio |',
+    '|---|---|---:|---:|---:|---:|',
   );
   for (const [ours, label] of pairs) {
     const r = rows.find((x) => x.case === ours);
@@ -282,7 +282,7 @@ if (peers.length > 0) {
       const p = peers.find((x) => x.case === `meshoptimizer.${method}_${label}`);
       if (!p || !f || !r.wasm_ms) continue;
       lines.push(
-        `| ${ours} | ${method} | ${fmt(r.wasm_ms / p.ms, 2)} | ${fmt(f.rms_ratio / p.rms_ratio, 2)} | ${fmt(f.hausdorff_ratio / p.hausdorff_ratio, 2)} |`,
+        `| ${ours} | ${method} | ${fmt(r.wasm_ms / p.ms, 2)} | ${fmt(r.wasm_cold_ms && p.cold_ms ? r.wasm_cold_ms / p.cold_ms : undefined, 2)} | ${fmt(f.rms_ratio / p.rms_ratio, 2)} | ${fmt(f.hausdorff_ratio / p.hausdorff_ratio, 2)} |`,
       );
     }
   }

@@ -4,6 +4,7 @@ import { spawnSync } from 'node:child_process';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { register } from 'node:module';
 import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { performance } from 'node:perf_hooks';
 
 // Reads the binary PLY that `polylab_bench --write` makes (x y z; uchar-int triangles).
@@ -50,40 +51,59 @@ export function measureDistance(cli, file, reference, samples = 200000) {
   return { hausdorff_ratio: figures.hausdorff_ratio, rms_ratio: figures.rms_ratio };
 }
 
-// meshoptimizer's simplifier (npm, WebAssembly) on the benchmark mesh to each ratio: `simplify`
-// keeps vertices where they are (what three.js's SimplifyModifier runs), `simplifyWithUpdate`
-// also moves them to better places.
-export async function meshoptimizerSimplify(input, ratios, cli, scratch, label = '') {
+// One meshoptimizer simplification (npm, WebAssembly) of `mesh` to `ratio` of its triangles:
+// `simplify` keeps vertices where they are (what three.js's SimplifyModifier runs),
+// `simplifyWithUpdate` also moves them to better places. The time is from arrays in memory to
+// arrays out, as polylab_bench times Polylab's.
+async function meshoptimizerOnce(mesh, ratio, method) {
   const { MeshoptSimplifier } = await import('meshoptimizer');
   await MeshoptSimplifier.ready;
+  const target = 3 * Math.floor((ratio * mesh.indices.length) / 3);
+  const indices = mesh.indices.slice();
+  const positions = mesh.positions.slice();
+  const t0 = performance.now();
+  let simplified;
+  if (method === 'simplify') {
+    simplified = MeshoptSimplifier.simplify(indices, positions, 3, target, 1.0)[0];
+  } else {
+    const [count] = MeshoptSimplifier.simplifyWithUpdate(
+      indices,
+      positions,
+      3,
+      new Float32Array(0),
+      0,
+      [],
+      null,
+      target,
+      1.0,
+    );
+    simplified = indices.subarray(0, count);
+  }
+  return { ms: performance.now() - t0, indices: simplified, positions };
+}
+
+// meshoptimizer's simplifier on the benchmark mesh to each ratio, by each method. Warm is the
+// median of three calls after a first one in this process; cold is the first call in a fresh
+// Node process (this file run with --meshopt-cold), as polylab_bench --cold measures Polylab.
+export async function meshoptimizerSimplify(input, ratios, cli, scratch, label = '') {
   const mesh = readTrianglePly(input);
   const rows = [];
   for (const ratio of ratios) {
-    const target = 3 * Math.floor((ratio * mesh.indices.length) / 3);
     for (const method of ['simplify', 'simplifyWithUpdate']) {
+      const child = spawnSync(
+        process.execPath,
+        [fileURLToPath(import.meta.url), '--meshopt-cold', input, String(ratio), method],
+        {
+          encoding: 'utf8',
+        },
+      );
+      if (child.status !== 0) throw new Error(`meshoptimizer cold run failed: ${child.stderr}`);
+      const cold = JSON.parse(child.stdout);
       const times = [];
       let result;
-      for (let repeat = 0; repeat < 3; ++repeat) {
-        const indices = mesh.indices.slice();
-        const positions = mesh.positions.slice();
-        const t0 = performance.now();
-        if (method === 'simplify') {
-          result = { indices: MeshoptSimplifier.simplify(indices, positions, 3, target, 1.0)[0], positions };
-        } else {
-          const [count] = MeshoptSimplifier.simplifyWithUpdate(
-            indices,
-            positions,
-            3,
-            new Float32Array(0),
-            0,
-            [],
-            null,
-            target,
-            1.0,
-          );
-          result = { indices: indices.subarray(0, count), positions };
-        }
-        times.push(performance.now() - t0);
+      for (let repeat = 0; repeat < 4; ++repeat) {
+        result = await meshoptimizerOnce(mesh, ratio, method);
+        if (repeat > 0) times.push(result.ms);
       }
       times.sort((a, b) => a - b);
       const out = join(scratch, `meshopt_${label}${method}_${ratio}.obj`);
@@ -91,12 +111,19 @@ export async function meshoptimizerSimplify(input, ratios, cli, scratch, label =
       rows.push({
         case: `meshoptimizer.${method}_${label}${ratio * 100}pct`,
         ms: times[1],
+        cold_ms: cold.ms,
         faces: result.indices.length / 3,
         ...measureDistance(cli, out, input),
       });
     }
   }
   return rows;
+}
+
+if (process.argv[1] === fileURLToPath(import.meta.url) && process.argv[2] === '--meshopt-cold') {
+  const [input, ratio, method] = process.argv.slice(3);
+  const { ms } = await meshoptimizerOnce(readTrianglePly(input), Number(ratio), method);
+  console.log(JSON.stringify({ ms }));
 }
 
 // quickhull3d (npm, JavaScript) on the million points in a ball that polylab_bench's hull case

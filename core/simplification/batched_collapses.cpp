@@ -185,6 +185,7 @@ class BatchedSimplifier {
     parallel_for(triangles, kGrain, [&](size_t begin, size_t end) {
       std::vector<Candidate>& out = chunk_candidates_[begin / kGrain];
       out.clear();
+      out.reserve(3 * (end - begin));  // at most three edges a triangle: no regrowth
       for (size_t t = 3 * begin; t < 3 * end; t += 3)
         for (int k = 0; k < 3; ++k) {
           const uint32_t a = corners_[t + k], b = corners_[t + (k + 1) % 3];
@@ -208,18 +209,18 @@ class BatchedSimplifier {
             out.push_back({a, b, rank});
         }
     });
-    candidates_.clear();
+    // A counting sort by bucket, stable: straight from the chunks' lists, in chunk order.
+    std::vector<uint32_t> count(kBuckets + 1, 0);
+    size_t total = 0;
     for (size_t c = 0; c < chunks; ++c) {
-      candidates_.insert(candidates_.end(), chunk_candidates_[c].begin(),
-                         chunk_candidates_[c].end());
+      for (const Candidate& e : chunk_candidates_[c]) ++count[bucket(e.error) + 1];
+      total += chunk_candidates_[c].size();
       over_bound |= chunk_over_bound[c] != 0;
     }
-    std::vector<uint32_t> count(kBuckets + 1, 0);
-    for (const Candidate& c : candidates_) ++count[bucket(c.error) + 1];
     for (uint32_t i = 0; i < kBuckets; ++i) count[i + 1] += count[i];
-    ranked_.resize(candidates_.size());
-    for (uint32_t i = 0; i < candidates_.size(); ++i)
-      ranked_[count[bucket(candidates_[i].error)]++] = candidates_[i];
+    ranked_.resize(total);
+    for (size_t c = 0; c < chunks; ++c)
+      for (const Candidate& e : chunk_candidates_[c]) ranked_[count[bucket(e.error)]++] = e;
   }
 
   // The link condition (Dey et al.; the topology stays): the two vertices' only common
@@ -377,7 +378,6 @@ class BatchedSimplifier {
   // whether it merged or was merged into this pass (until the next pass has ranked its edges).
   std::vector<uint32_t> merged_into_;
   std::vector<uint8_t> boundary_, touched_;
-  std::vector<Candidate> candidates_;
   std::vector<std::vector<Candidate>> chunk_candidates_;  // rank_edges' per chunk
   std::vector<Candidate> ranked_;                         // the candidates in rank order
   std::vector<uint32_t> mark_;  // link_ok's stamps of a vertex's neighbours
