@@ -77,22 +77,19 @@ class BatchedSimplifier {
     };
     // On a cancel, the collapses made so far still reach the halfedge mesh: it stays valid.
     // (Its positions and attributes already change collapse by collapse.)
-    size_t last_pass_begin = 0;  // the collapses of the last pass: log_[last_pass_begin ..)
     try {
       while (faces_ > target) {
         step();
         rebuild_fans();
         bool over_bound = false;
         rank_edges(max_squared_error, over_bound);  // reads touched_: the last pass's
-        for (size_t i = last_pass_begin; i < log_.size(); ++i)
-          touched_[log_[i].first] = touched_[log_[i].second] = 0;
+        for (const auto& [from, to] : pass_collapses_) touched_[from] = touched_[to] = 0;
+        pass_collapses_.clear();
         // Most collapses remove two faces; edges ranked far beyond what this pass needs wait
         // for the next, when their neighbours' errors are known (meshoptimizer's pass limit).
         const size_t edge_goal = (faces_ - target) / 2;
         const float error_limit =
             edge_goal < ranked_.size() ? 1.5f * ranked_[edge_goal].error : INFINITY;
-        const size_t before = log_.size();
-        last_pass_begin = before;
         bool done = false;
         serial_chunks(ranked_.size(), kSerialChunk, [&](size_t begin, size_t end) {
           for (size_t i = begin; i < end && !done; ++i) {
@@ -100,11 +97,11 @@ class BatchedSimplifier {
             done = faces_ <= target || c.error > error_limit;
             if (done || touched_[c.a] || touched_[c.b]) continue;
             if (collapse_if_ok(c.a, c.b, max_squared_error, error_limit) &&
-                (log_.size() & 0x3FF) == 0)
+                (collapses_ & 0x3FF) == 0)
               step();
           }
         });
-        if (log_.size() == before) {
+        if (pass_collapses_.empty()) {
           report.stopped_by_error = over_bound;
           break;
         }
@@ -115,7 +112,7 @@ class BatchedSimplifier {
     }
     write_back();
     report.faces_after = faces_;
-    report.collapses = log_.size();
+    report.collapses = collapses_;
     report.max_error = max_error_;
     return report;
   }
@@ -144,18 +141,21 @@ class BatchedSimplifier {
   void rebuild_fans() {
     apply_merges();
     const size_t n = m_.vertices_size();
-    first_.assign(n + 1, 0);
+    // Counted at v + 2 and summed, first_[v + 1] is where v's fan starts; filling it moves
+    // it to where the fan ends, which is where v + 1's starts: first_ is then in place.
+    first_.assign(n + 2, 0);
     serial_chunks(corners_.size(), kSerialChunk, [&](size_t begin, size_t end) {
-      for (size_t c = begin; c < end; ++c) ++first_[corners_[c] + 1];
+      for (size_t c = begin; c < end; ++c) ++first_[corners_[c] + 2];
     });
-    for (size_t v = 0; v < n; ++v) first_[v + 1] += first_[v];
+    for (size_t v = 0; v < n; ++v) first_[v + 2] += first_[v + 1];
     fan_.resize(corners_.size());
-    fill_.assign(first_.begin(), first_.end() - 1);
     serial_chunks(corners_.size() / 3, kSerialChunk, [&](size_t begin, size_t end) {
       for (size_t t = 3 * begin; t < 3 * end; t += 3)
         for (int k = 0; k < 3; ++k)
-          fan_[fill_[corners_[t + k]]++] = {corners_[t + (k + 1) % 3], corners_[t + (k + 2) % 3]};
+          fan_[first_[corners_[t + k] + 1]++] = {corners_[t + (k + 1) % 3],
+                                                 corners_[t + (k + 2) % 3]};
     });
+    first_.pop_back();
   }
 
   // Calls f(u, w) for each live triangle (v, u, w) at a vertex v that has not merged this
@@ -326,7 +326,8 @@ class BatchedSimplifier {
     merged_into_[from] = to;
     faces_ -= removed;
     touched_[from] = touched_[to] = 1;
-    log_.push_back({from, to});
+    pass_collapses_.push_back({from, to});
+    ++collapses_;
     max_error_ = std::max(max_error_, std::sqrt(chosen_error));
     return true;
   }
@@ -372,7 +373,7 @@ class BatchedSimplifier {
   // never; kOverBound: beyond the error bound).
   std::vector<float> corner_error_;
   static constexpr float kOverBound = -1;
-  std::vector<uint32_t> first_, fill_;
+  std::vector<uint32_t> first_;
   std::vector<FanEntry> fan_;  // vertex v's: fan_[first_[v] .. first_[v + 1])
   // Per vertex: the vertex it merged into (itself if none), whether it is on a boundary and
   // whether it merged or was merged into this pass (until the next pass has ranked its edges).
@@ -383,7 +384,9 @@ class BatchedSimplifier {
   std::vector<uint32_t> mark_;  // link_ok's stamps of a vertex's neighbours
   uint32_t stamp_ = 0;
   std::vector<FanEntry> far_edges_;  // link_ok's
-  std::vector<std::pair<uint32_t, uint32_t>> log_;
+  // This pass's collapses (from, to), whose vertices' touched_ marks the next pass clears.
+  std::vector<std::pair<uint32_t, uint32_t>> pass_collapses_;
+  size_t collapses_ = 0;
   size_t faces_ = 0;
   double max_error_ = 0;
 };
