@@ -12,6 +12,9 @@
 #else
 #include <sys/resource.h>
 #endif
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 namespace polylab::bench {
 
@@ -42,6 +45,16 @@ void report_figure(const std::string& key, double value) {
 
 int main(int argc, char** argv) {
   using namespace polylab::bench;
+#ifdef __GLIBC__
+  // Freed memory stays in the process for the next allocations, as a wasm module keeps the
+  // memory it grew. Otherwise glibc hands every large block back to the system on free and maps
+  // fresh zero pages for the next one: each native repeat paid a page fault per 4 kB that the
+  // wasm repeats do not, on some virtual machines more than the work itself. Cold runs still
+  // pay for their first touch, in both. (The CLI keeps glibc's default, which holds less memory
+  // at its peak.)
+  mallopt(M_MMAP_MAX, 0);         // large blocks from the heap, not from fresh mappings
+  mallopt(M_TRIM_THRESHOLD, -1);  // and the heap never handed back
+#endif
   if (argc == 3 && std::strcmp(argv[1], "--write") == 0) return write_inputs(argv[2]);
   if (argc == 3 && std::strcmp(argv[1], "--cold") == 0) {
     for (const Case& c : registry()) {
