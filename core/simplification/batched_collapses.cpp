@@ -93,6 +93,7 @@ class BatchedSimplifier {
         bool done = false;
         serial_chunks(ranked_.size(), kSerialChunk, [&](size_t begin, size_t end) {
           for (size_t i = begin; i < end && !done; ++i) {
+            read_ahead(i);
             const Candidate& c = ranked_[i];
             done = faces_ <= target || c.error > error_limit;
             if (done || touched_[c.a] || touched_[c.b]) continue;
@@ -221,6 +222,31 @@ class BatchedSimplifier {
     ranked_.resize(total);
     for (size_t c = 0; c < chunks; ++c)
       for (const Candidate& e : chunk_candidates_[c]) ranked_[count[bucket(e.error)]++] = e;
+  }
+
+  // The collapse loop is bound by cache misses that come in chains: a vertex's quadric and
+  // fan start, then its fan, then the fan's vertices. Reading ahead what the next candidates'
+  // collapses will read lets those misses overlap instead of each stalling a collapse in
+  // turn: plain loads summed into a volatile (WebAssembly has no prefetch), each link of the
+  // chain read nearer than the one it depends on, which has arrived by then. Candidates the
+  // loop will skip (a vertex already touched this pass) are not read.
+  void read_ahead(size_t i) {
+    auto ahead = [&](size_t distance) -> const Candidate* {
+      if (i + distance >= ranked_.size()) return nullptr;
+      const Candidate& c = ranked_[i + distance];
+      return touched_[c.a] | touched_[c.b] ? nullptr : &c;
+    };
+    double sum = 0;
+    if (const Candidate* c = ahead(8))
+      for (const uint32_t v : {c->a, c->b})
+        sum += quadric_[v].a00 + quadric_[v].c + pos_[v].x() + double(first_[v]);
+    if (const Candidate* c = ahead(4))
+      for (const uint32_t v : {c->a, c->b}) sum += double(fan_[first_[v]].u);
+    if (const Candidate* c = ahead(2))
+      for (const uint32_t v : {c->a, c->b})
+        for (uint32_t k = first_[v]; k < first_[v + 1]; ++k)
+          sum += pos_[fan_[k].u].x() + double(merged_into_[fan_[k].u]);
+    read_ahead_sum_ = sum;
   }
 
   // The link condition (Dey et al.; the topology stays): the two vertices' only common
@@ -383,7 +409,8 @@ class BatchedSimplifier {
   std::vector<Candidate> ranked_;                         // the candidates in rank order
   std::vector<uint32_t> mark_;  // link_ok's stamps of a vertex's neighbours
   uint32_t stamp_ = 0;
-  std::vector<FanEntry> far_edges_;  // link_ok's
+  volatile double read_ahead_sum_ = 0;  // read_ahead's loads, kept from being optimized away
+  std::vector<FanEntry> far_edges_;     // link_ok's
   // This pass's collapses (from, to), whose vertices' touched_ marks the next pass clears.
   std::vector<std::pair<uint32_t, uint32_t>> pass_collapses_;
   size_t collapses_ = 0;
