@@ -53,20 +53,22 @@ struct Quadric {
   // The minimizer, regularized toward `near`: (A + e I) x = -b + e near with e = 1e-3 of A's
   // trace. Where the quadric is well conditioned this is its optimum (to 1e-3); in directions
   // where it is flat (nearly coplanar planes, valleys) the vertex stays at `near` instead of
-  // running off, like the truncated pseudo-inverse of Lindstrom (2000), at the cost of one
-  // 3x3 Cholesky solve. A is positive semidefinite, so A + e I is definite.
+  // running off, like the truncated pseudo-inverse of Lindstrom (2000). A is positive
+  // semidefinite, so A + e I is definite with a condition number of at most about 3000:
+  // Cramer's rule (the adjugate over the determinant) is accurate for it, and needs one
+  // division where a Cholesky solve has three in a dependent chain; this runs once per edge
+  // and pass.
   Vec3 minimizer(const Vec3& near) const {
     const double e = 1e-3 * (a00 + a11 + a22) + 1e-300;
     const double m00 = a00 + e, m11 = a11 + e, m22 = a22 + e;
     const double r0 = -b0 + e * near.x(), r1 = -b1 + e * near.y(), r2 = -b2 + e * near.z();
-    // Three reciprocals instead of six divisions: this runs once per edge and pass.
-    const double i0 = 1 / m00;
-    const double l10 = a01 * i0, l20 = a02 * i0;
-    const double d1 = m11 - l10 * a01, i1 = 1 / d1;
-    const double l21 = (a12 - l20 * a01) * i1;
-    const double d2 = m22 - l20 * a02 - l21 * l21 * d1, i2 = 1 / d2;
-    const double y0 = r0, y1 = r1 - l10 * y0, y2 = r2 - l20 * y0 - l21 * y1;
-    const double x2 = y2 * i2, x1 = y1 * i1 - l21 * x2, x0 = y0 * i0 - l10 * x1 - l20 * x2;
+    const double c00 = m11 * m22 - a12 * a12, c01 = a02 * a12 - a01 * m22,
+                 c02 = a01 * a12 - a02 * m11, c11 = m00 * m22 - a02 * a02,
+                 c12 = a01 * a02 - m00 * a12, c22 = m00 * m11 - a01 * a01;
+    const double inv = 1 / (m00 * c00 + a01 * c01 + a02 * c02);
+    const double x0 = (c00 * r0 + c01 * r1 + c02 * r2) * inv,
+                 x1 = (c01 * r0 + c11 * r1 + c12 * r2) * inv,
+                 x2 = (c02 * r0 + c12 * r1 + c22 * r2) * inv;
     const Vec3 x(x0, x1, x2);
     return x.allFinite() ? x : near;
   }
