@@ -40,24 +40,51 @@ bool principal_frame(const std::vector<Vec3>& points, Vec3& centroid, Eigen::Mat
   return true;
 }
 
+// Points (and their normals, if any) in a Morton order, with each one's index in the input.
+// ICP sorts both models so: consecutive searches for the sorted source walk the same part of
+// the target's tree (a rigid motion keeps neighbours together), and the loops over the pairs
+// read both models' arrays nearly in memory order instead of jumping through them, which on
+// large scans cost more than the searches themselves.
+struct SortedPoints {
+  std::vector<Vec3> points, normals;  // normals: empty if the source has none
+  std::vector<uint32_t> original;     // per sorted point, its index in the input
+};
+
+SortedPoints morton_sorted(const std::vector<Vec3>& points, const std::vector<Vec3>& normals) {
+  SortedPoints s;
+  s.original = morton_order(points);
+  s.points.reserve(points.size());
+  for (const uint32_t i : s.original) s.points.push_back(points[i]);
+  if (normals.size() == points.size()) {
+    s.normals.reserve(points.size());
+    for (const uint32_t i : s.original) s.normals.push_back(normals[i]);
+  }
+  return s;
+}
+
 }  // namespace
 
+// The tree is built over the points in a Morton order, and the normals are put in that order
+// before the member `normals` (declared after `tree`) takes them.
 IcpTarget::IcpTarget(std::vector<Vec3> points, std::vector<Vec3> target_normals)
-    : tree(std::move(points)),
+    : tree([&] {
+        SortedPoints sorted = morton_sorted(points, target_normals);
+        target_normals = std::move(sorted.normals);
+        return std::move(sorted.points);
+      }()),
       normals(std::move(target_normals)),
       size(BoundingBox::of(tree.points()).diagonal()) {}
 
 namespace {
 
-// ICP with the source's queries in `order`, a Morton order over the source, so that
-// consecutive searches walk the same part of the target's tree (a rigid motion keeps
-// neighbours together). Each result goes to its own slot: the order changes no bit of the
-// outcome. Coarse alignment runs it from several poses with one order.
-RigidTransform icp_in_order(const std::vector<Vec3>& source,
-                            const std::vector<Vec3>& source_normals,
-                            const std::vector<uint32_t>& order, const IcpTarget& target,
-                            const RigidTransform& initial, const IcpParams& params,
-                            Progress& progress, IcpReport* report) {
+// ICP of a sorted source. Each search's result goes to its own slot and the sums run in the
+// sorted order: the thread count changes no bit of the outcome. Coarse alignment runs it from
+// several poses with one sorted source; on_iteration sees the source's own indices and order.
+RigidTransform icp_sorted(const SortedPoints& sorted, const IcpTarget& target,
+                          const RigidTransform& initial, const IcpParams& params,
+                          Progress& progress, IcpReport* report) {
+  const std::vector<Vec3>& source = sorted.points;
+  const std::vector<Vec3>& source_normals = sorted.normals;
   if (source.size() < 3 || target.tree.size() < 3)
     throw InputError("ICP needs at least 3 points in each model");
   const bool plane = params.metric == IcpMetric::PointToPlane;
@@ -78,6 +105,7 @@ RigidTransform icp_in_order(const std::vector<Vec3>& source,
   std::vector<double> nearest_d2(source.size());
   const bool told = bool(params.on_iteration);
   std::vector<std::pair<uint32_t, uint32_t>> kept, rejected;  // for on_iteration
+  std::vector<Vec3> moved_in_source_order;                    // for on_iteration
   StoppingParams stopping = params.stopping;
   stopping.max_iterations = params.max_iterations;
   stopping.exact = exact;
@@ -92,11 +120,10 @@ RigidTransform icp_in_order(const std::vector<Vec3>& source,
     // The nearest target points in parallel, each into its own slot; the pairs after, in order.
     parallel_for(source.size(), 2048, [&](size_t first, size_t last) {
       for (size_t n = first; n < last; ++n) {
-        const uint32_t i = order[n];
-        moved[i] = t.apply(source[i]);
+        moved[n] = t.apply(source[n]);
         // From the second iteration on, last iteration's nearest point bounds the search.
-        nearest[i] = it == 0 ? target.tree.nearest(moved[i], &nearest_d2[i])
-                             : target.tree.nearest(moved[i], nearest[i], &nearest_d2[i]);
+        nearest[n] = it == 0 ? target.tree.nearest(moved[n], &nearest_d2[n])
+                             : target.tree.nearest(moved[n], nearest[n], &nearest_d2[n]);
       }
     });
     // The serial loops run in chunks (serial_chunks), in order: a cold run in WebAssembly
@@ -107,7 +134,7 @@ RigidTransform icp_in_order(const std::vector<Vec3>& source,
         const double d2 = nearest_d2[i];
         if (d2 > reject2 ||
             (check_normals && (t.rotation * source_normals[i]).dot(target.normals[j]) < min_cos)) {
-          if (told) rejected.emplace_back(uint32_t(i), j);
+          if (told) rejected.emplace_back(sorted.original[i], j);
           continue;
         }
         pairs.push_back({uint32_t(i), j, d2});
@@ -124,7 +151,7 @@ RigidTransform icp_in_order(const std::vector<Vec3>& source,
       auto far = [&](const Pair& p) { return p.distance2 > limit2; };
       if (told)
         for (const Pair& p : pairs)
-          if (far(p)) rejected.emplace_back(p.source, p.target);
+          if (far(p)) rejected.emplace_back(sorted.original[p.source], p.target);
       pairs.erase(std::remove_if(pairs.begin(), pairs.end(), far), pairs.end());
     }
     if (params.trim_fraction > 0 && !pairs.empty()) {
@@ -135,7 +162,7 @@ RigidTransform icp_in_order(const std::vector<Vec3>& source,
                          [](const Pair& a, const Pair& b) { return a.distance2 < b.distance2; });
         if (told)
           for (size_t k = keep; k < pairs.size(); ++k)
-            rejected.emplace_back(pairs[k].source, pairs[k].target);
+            rejected.emplace_back(sorted.original[pairs[k].source], pairs[k].target);
         pairs.resize(keep);
       }
     }
@@ -159,8 +186,11 @@ RigidTransform icp_in_order(const std::vector<Vec3>& source,
     r.final_rms = rms;
     if (told) {
       kept.clear();
-      for (const Pair& p : pairs) kept.emplace_back(p.source, p.target);
-      params.on_iteration({it, rms, &t, &moved, &kept, &rejected});
+      for (const Pair& p : pairs) kept.emplace_back(sorted.original[p.source], p.target);
+      moved_in_source_order.resize(moved.size());
+      for (size_t i = 0; i < moved.size(); ++i)
+        moved_in_source_order[sorted.original[i]] = moved[i];
+      params.on_iteration({it, rms, &t, &moved_in_source_order, &kept, &rejected});
     }
     if (rule.observe(rms) != StopReason::Running) {
       r.stopped = rule.reason();
@@ -212,8 +242,8 @@ RigidTransform icp_in_order(const std::vector<Vec3>& source,
 RigidTransform icp(const std::vector<Vec3>& source, const std::vector<Vec3>& source_normals,
                    const IcpTarget& target, const RigidTransform& initial, const IcpParams& params,
                    Progress& progress, IcpReport* report) {
-  return icp_in_order(source, source_normals, morton_order(source), target, initial, params,
-                      progress, report);
+  return icp_sorted(morton_sorted(source, source_normals), target, initial, params, progress,
+                    report);
 }
 
 RigidTransform coarse_alignment(const std::vector<Vec3>& source,
@@ -234,7 +264,7 @@ RigidTransform coarse_alignment(const std::vector<Vec3>& source,
   refine.adaptive_rejection = false;
   RigidTransform best;
   double best_rms = INFINITY;
-  const std::vector<uint32_t> order = morton_order(source);
+  const SortedPoints sorted = morton_sorted(source, source_normals);
   const double signs[4][2] = {{1, 1}, {-1, 1}, {1, -1}, {-1, -1}};
   for (int k = 0; k < 4; ++k) {
     progress.set_range(0.25 * k, 0.25 * (k + 1));
@@ -248,7 +278,7 @@ RigidTransform coarse_alignment(const std::vector<Vec3>& source,
     IcpReport report;
     RigidTransform t;
     try {
-      t = icp_in_order(source, source_normals, order, target, start, refine, progress, &report);
+      t = icp_sorted(sorted, target, start, refine, progress, &report);
     } catch (const InputError&) {
       continue;  // this pose has no overlap; another will
     }

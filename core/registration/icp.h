@@ -57,7 +57,9 @@ struct IcpReport {
   bool converged() const { return stopped == StopReason::Converged; }
 };
 
-/// The target side: points, optional normals (needed by point-to-plane), and their tree.
+/// The target side: points, optional normals (needed by point-to-plane), and their tree. The
+/// points are kept in a Morton order, not the caller's (for coherent memory access): the
+/// target indices of IcpIteration's pairs refer to tree.points().
 struct IcpTarget {
   explicit IcpTarget(std::vector<Vec3> points, std::vector<Vec3> normals = {});
   PointKdTree tree;
