@@ -1,9 +1,9 @@
 // Each flattening on a 100k-triangle disc (a bumpy, irregular height field), with the flips
 // and distortion of its result.
 #include <cmath>
-#include <random>
 
 #include "bench.h"
+#include "core/geometry/random.h"
 #include "core/parametrization/arap.h"
 #include "core/parametrization/distortion.h"
 #include "core/parametrization/fixed_boundary.h"
@@ -21,11 +21,17 @@ std::vector<Vec2> result;
 const HalfedgeMesh& disc() {
   static const HalfedgeMesh mesh = [] {
     HalfedgeMesh m = make_grid(224, 224);
-    std::mt19937 rng(3);
-    std::uniform_real_distribution<double> jitter(-0.3 / 224, 0.3 / 224);
+    // Polylab's own generator: the standard distributions differ between the native and the
+    // WebAssembly standard libraries, which would give the two builds different inputs.
+    Random rng(3);
+    const double jitter = 0.3 / 224;
     for (VertexId v : m.vertices()) {
       Vec3& p = m.position(v);
-      if (!m.is_boundary(v)) p += Vec3(jitter(rng), jitter(rng), 0);
+      if (!m.is_boundary(v)) {
+        const double dx = rng.uniform(-jitter, jitter);  // one by one: the order of a call's
+        const double dy = rng.uniform(-jitter, jitter);  // arguments is the compiler's choice
+        p += Vec3(dx, dy, 0);
+      }
       p.z() = 0.15 * std::sin(7 * p.x()) * std::cos(5 * p.y()) + 0.1 * p.x() * p.y();
     }
     return m;
