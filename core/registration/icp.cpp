@@ -46,7 +46,7 @@ bool principal_frame(const std::vector<Vec3>& points, Vec3& centroid, Eigen::Mat
 // read both models' arrays nearly in memory order instead of jumping through them, which on
 // large scans cost more than the searches themselves.
 struct SortedPoints {
-  std::vector<Vec3> points, normals;  // normals: empty if the source has none
+  std::vector<Vec3> points, normals;  // normals: empty unless the input has one per point
   std::vector<uint32_t> original;     // per sorted point, its index in the input
 };
 
@@ -134,7 +134,7 @@ RigidTransform icp_sorted(const SortedPoints& sorted, const IcpTarget& target,
         const double d2 = nearest_d2[i];
         if (d2 > reject2 ||
             (check_normals && (t.rotation * source_normals[i]).dot(target.normals[j]) < min_cos)) {
-          if (told) rejected.emplace_back(sorted.original[i], j);
+          if (told) rejected.emplace_back(uint32_t(i), j);
           continue;
         }
         pairs.push_back({uint32_t(i), j, d2});
@@ -151,7 +151,7 @@ RigidTransform icp_sorted(const SortedPoints& sorted, const IcpTarget& target,
       auto far = [&](const Pair& p) { return p.distance2 > limit2; };
       if (told)
         for (const Pair& p : pairs)
-          if (far(p)) rejected.emplace_back(sorted.original[p.source], p.target);
+          if (far(p)) rejected.emplace_back(p.source, p.target);
       pairs.erase(std::remove_if(pairs.begin(), pairs.end(), far), pairs.end());
     }
     if (params.trim_fraction > 0 && !pairs.empty()) {
@@ -162,7 +162,7 @@ RigidTransform icp_sorted(const SortedPoints& sorted, const IcpTarget& target,
                          [](const Pair& a, const Pair& b) { return a.distance2 < b.distance2; });
         if (told)
           for (size_t k = keep; k < pairs.size(); ++k)
-            rejected.emplace_back(sorted.original[pairs[k].source], pairs[k].target);
+            rejected.emplace_back(pairs[k].source, pairs[k].target);
         pairs.resize(keep);
       }
     }
@@ -185,8 +185,11 @@ RigidTransform icp_sorted(const SortedPoints& sorted, const IcpTarget& target,
     r.pairs = pairs.size();
     r.final_rms = rms;
     if (told) {
+      // The lists hold sorted indices until here; on_iteration gets the caller's.
       kept.clear();
-      for (const Pair& p : pairs) kept.emplace_back(sorted.original[p.source], p.target);
+      for (const Pair& p : pairs) kept.emplace_back(p.source, p.target);
+      for (auto* list : {&kept, &rejected})
+        for (auto& pair : *list) pair.first = sorted.original[pair.first];
       moved_in_source_order.resize(moved.size());
       for (size_t i = 0; i < moved.size(); ++i)
         moved_in_source_order[sorted.original[i]] = moved[i];
